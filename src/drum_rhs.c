@@ -22,12 +22,13 @@
  *              limit creeps at less than eps and the stop threshold 2 eps is always met;
  *   |U|^(2/5) -> (U^2 + eps^2)^(1/5), relative change below (eps/U)^2 / 5 where U >> eps. */
 #include "drum_internal.h"
+#include "drum_root5.h"
 
 #include <math.h>
 
 double drum_D(const drum_const *c, double cos_theta, double U)
 {
-    return c->D_coef0 * pow(cos_theta, -0.2) * pow(U * U + c->eps * c->eps, 0.2);
+    return c->D_coef0 * pow(cos_theta, -0.2) * drum_root5(U * U + c->eps * c->eps);
 }
 
 /* Summed in mirror pairs (x_{N-1-i} = -x_i exactly), so that the mirrored state gives
@@ -62,7 +63,7 @@ double drum_total_flux(const drum *m, const double *U, double cos_theta)
     const double dcoef = c->D_coef0 * pow(cos_theta, -0.2);
     const double eps2 = c->eps * c->eps;
     double sum = 0.0;
-    for (int j = 1; j < c->N; j++) sum += U[j] * dcoef * pow(U[j] * U[j] + eps2, 0.2);
+    for (int j = 1; j < c->N; j++) sum += U[j] * dcoef * drum_root5(U[j] * U[j] + eps2);
     return sum * c->dx;
 }
 
@@ -91,7 +92,7 @@ int drum_rhs(sunrealtype t, N_Vector y, N_Vector ydot, void *user)
     Q[0] = Q[N] = 0.0;
     for (int j = 1; j < N; j++) {
         const double U = Y[IDX_U(j)];
-        const double D = dcoef * pow(U * U + eps2, 0.2);
+        const double D = dcoef * drum_root5(U * U + eps2);
         double ds;
         const double s = sigma_reg(U * inv_eps, &ds);
         const double Ul = (j > 1) ? Y[IDX_U(j - 1)] : 0.0;
@@ -133,7 +134,7 @@ int drum_jac(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix J, void *user,
     for (int j = 1; j < N; j++) {
         const double U = Y[IDX_U(j)];
         const double r = U * U + eps2;
-        const double D = dcoef * pow(r, 0.2);
+        const double D = dcoef * drum_root5(r);
         const double dD = 0.4 * D * U / r; /* dD/dU */
         const double dQ = D + U * dD;      /* dQ/dU */
         const int col = IDX_U(j);

@@ -8,6 +8,7 @@
  * B = I - gamma J_band; BDF_GMRES lets GMRES see the whole Jacobian through difference
  * quotients, preconditioned by B. */
 #include "drum_internal.h"
+#include "drum_root5.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -31,7 +32,7 @@ void drum_dtheta_column(drum *m, const double *Y)
         double dQ = 0.0;
         if (j < N) {
             const double U = Y[IDX_U(j)];
-            const double D = dcoef * pow(U * U + eps2, 0.2);
+            const double D = dcoef * drum_root5(U * U + eps2);
             const double dD = 0.2 * tt * D; /* D grows like (cos theta)^(-1/5) */
             double ds;
             const double s = sigma_reg(U * inv_eps, &ds);

@@ -1,0 +1,46 @@
+/* r^(1/5) for the layer depth D = D_coef0 (cos theta)^(-1/5) (U^2 + u_reg^2)^(1/5) (eq. 82,
+ * regularised as in drum_rhs.c), which every right-hand side evaluates on all N-1 faces:
+ * libm's pow was 17 percent of the run time (perf, 120 s default scene).
+ *
+ * r = m 2^e with m in [1, 2) and e = 5q + k, k in 0..4, so r^(1/5) = 2^q (m 2^k)^(1/5).
+ * A degree-5 fit of m^(1/5) (relative error 3e-6) times 2^(k/5) gives y0; one correction
+ * y = y0 (1 + delta)^(1/5), delta = m 2^k / y0^5 - 1, by three terms of the binomial series
+ * (the fourth is below 1e-20) leaves the rounding of about ten operations: within 2 ulp of
+ * the correctly rounded value (tests/unit/test_root5.c sweeps it against pow).
+ * Valid for normal, positive, finite r; the callers pass r >= u_reg^2 >= 1e-18. */
+#ifndef DRUMFMU_DRUM_ROOT5_H
+#define DRUMFMU_DRUM_ROOT5_H
+
+#include <stdint.h>
+#include <string.h>
+
+static inline double drum_root5(double r)
+{
+    static const double two_k5[5] = {1.0, 1.1486983549970351, 1.3195079107728942, 1.515716566510398,
+                                     1.7411011265922482};
+    uint64_t b;
+    memcpy(&b, &r, sizeof b);
+    const int e = (int)((b >> 52) & 0x7ff) - 1023;
+    b = (b & UINT64_C(0x000fffffffffffff)) | UINT64_C(0x3ff0000000000000);
+    double m;
+    memcpy(&m, &b, sizeof m);
+    const int q = (e + 1025) / 5 - 205; /* floor(e / 5) for every normal exponent */
+    const int k = e - 5 * q;
+    const double t = m - 1.5;
+    double y = 0.0041277875176758847;
+    y = y * t - 0.0079218799956158725;
+    y = y * t + 0.015367067444867434;
+    y = y * t - 0.038496867492678027;
+    y = y * t + 0.14459783337661977;
+    y = y * t + 1.0844710206605761;
+    y *= two_k5[k];
+    const double y2 = y * y;
+    const double d = (m * (double)(1 << k)) / (y2 * y2 * y) - 1.0;
+    y += y * (d * (0.2 + d * (-0.08 + d * 0.048)));
+    uint64_t s = (uint64_t)(q + 1023) << 52; /* 2^q: q in -205..205 */
+    double p2;
+    memcpy(&p2, &s, sizeof p2);
+    return y * p2;
+}
+
+#endif

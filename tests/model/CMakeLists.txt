@@ -1,0 +1,12 @@
+# Unit tests of src/ on their own (the acceptance tests go through the .fmu, elsewhere).
+foreach(_t root5)
+  add_executable(test_${_t} test_${_t}.c)
+  target_include_directories(test_${_t} PRIVATE ${PROJECT_SOURCE_DIR}/src ${SUNDIALS_INCLUDE_DIR})
+  target_link_libraries(test_${_t} PRIVATE drum_model m)
+  if(DRUMFMU_SANITIZE)
+    target_compile_options(test_${_t} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer)
+    target_link_options(test_${_t} PRIVATE -fsanitize=address,undefined)
+  endif()
+  add_test(NAME model_${_t} COMMAND test_${_t})
+  set_tests_properties(model_${_t} PROPERTIES LABELS "model" TIMEOUT 60)
+endforeach()
