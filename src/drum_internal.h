@@ -114,6 +114,8 @@ void drum_kernels_vector(N_Vector v);
 void drum_kernels_band(SUNMatrix A, SUNLinearSolver LS);
 sunindextype drum_band_lu(SUNMatrixContent_Band a, sunindextype *piv); /* 0 or 1 + singular column */
 void drum_band_solve(const SUNMatrixContent_Band a, const sunindextype *piv, double *x);
+void drum_band_solve2(const SUNMatrixContent_Band a, const sunindextype *pa, double *xa,
+                      const SUNMatrixContent_Band b, const sunindextype *pb, double *xb);
 
 /* The first member of a custom direct solver's content (drum_direct_ls). */
 typedef struct drum_ls_head {

@@ -289,6 +289,68 @@ void drum_band_solve(const SUNMatrixContent_Band a, const sunindextype *piv, dou
     else if (a->ml == 5 && a->s_mu == 10) solve_fixed(a, piv, xd, 5, 10);
 }
 
+/* Two solves with factors of the same size and shape (ML = 2, SMU = 4) in one pass: the
+ * substitutions are chains of dependent rows, latency-bound, and two independent chains
+ * interleaved run in about the time of one (drum_mirror_ls.c solves its two sides so).
+ * Each system sees exactly the operations of drum_band_solve, in the same order. */
+void drum_band_solve2(const SUNMatrixContent_Band a, const sunindextype *pa, double *xa,
+                      const SUNMatrixContent_Band b, const sunindextype *pb, double *xb)
+{
+    enum { ML = 2, SMU = 4 };
+    const sunindextype n = a->N;
+    if (b->N != n || a->ml != ML || a->s_mu != SMU || b->ml != ML || b->s_mu != SMU || n <= SMU) {
+        drum_band_solve(a, pa, xa);
+        drum_band_solve(b, pb, xb);
+        return;
+    }
+    for (sunindextype k = 0; k < n - ML; k++) {
+        const double *ca = a->cols[k] + SMU, *cb = b->cols[k] + SMU;
+        const sunindextype la = pa[k], lb = pb[k];
+        const double ma = xa[la], mb = xb[lb];
+        xa[la] = xa[k];
+        xa[k] = ma;
+        xb[lb] = xb[k];
+        xb[k] = mb;
+        for (int i = 1; i <= ML; i++) {
+            xa[k + i] += ma * ca[i];
+            xb[k + i] += mb * cb[i];
+        }
+    }
+    for (sunindextype k = n - ML; k < n - 1; k++) {
+        const double *ca = a->cols[k] + SMU, *cb = b->cols[k] + SMU;
+        const sunindextype la = pa[k], lb = pb[k];
+        const double ma = xa[la], mb = xb[lb];
+        xa[la] = xa[k];
+        xa[k] = ma;
+        xb[lb] = xb[k];
+        xb[k] = mb;
+        for (sunindextype i = k + 1; i < n; i++) {
+            xa[i] += ma * ca[i - k];
+            xb[i] += mb * cb[i - k];
+        }
+    }
+    for (sunindextype k = n - 1; k >= SMU; k--) {
+        const double *ca = a->cols[k] + SMU, *cb = b->cols[k] + SMU;
+        const double ya = xa[k] * ca[0], yb = xb[k] * cb[0];
+        xa[k] = ya;
+        xb[k] = yb;
+        for (int i = 1; i <= SMU; i++) {
+            xa[k - i] -= ya * ca[-i];
+            xb[k - i] -= yb * cb[-i];
+        }
+    }
+    for (sunindextype k = SMU - 1; k >= 0; k--) {
+        const double *ca = a->cols[k] + SMU, *cb = b->cols[k] + SMU;
+        const double ya = xa[k] * ca[0], yb = xb[k] * cb[0];
+        xa[k] = ya;
+        xb[k] = yb;
+        for (sunindextype i = 0; i < k; i++) {
+            xa[i] -= ya * ca[i - k];
+            xb[i] -= yb * cb[i - k];
+        }
+    }
+}
+
 static int ls_solve(SUNLinearSolver S, SUNMatrix A, N_Vector x, N_Vector b, sunrealtype tol)
 {
     (void)tol;

@@ -1,0 +1,146 @@
+/* The default linear solver (src/drum_mirror_ls.c) on its own, on matrices shaped like
+ * CVODE's Newton matrices M = I - gamma J (half-bandwidth 2, interleaved g and U):
+ *  - it solves: the residual of M x = b is at round-off, |M x - b| <= 1e3 eps |M| |x|
+ *    (the factor covers the growth of partial pivoting on these small bands);
+ *  - it is mirror-exact: with P the signed reversal (drum_mirror_ls.c), the solution of
+ *    (P M P) x' = P b is P x bit for bit, the property fact 5 rests on;
+ *  - its answers agree with a plain band LU (SUNDIALS' own) to the same round-off;
+ *  - a zero column, in either half, is reported by a non-zero set-up flag, not a crash.
+ * For N = 4 (the smallest grid: one unknown per side), 8, 200 and 1602, with matrices
+ * from diagonally dominant (small gamma) to far from it (gamma G / dx ~ 100). */
+#include "drum_internal.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <sunlinsol/sunlinsol_band.h>
+
+static int failures;
+#define FAIL(...) do { printf("FAIL: " __VA_ARGS__); printf("\n"); failures++; } while (0)
+
+static unsigned long long rng = 88172645463325252ULL;
+static double urand(void) /* in [-1, 1) */
+{
+    rng ^= rng << 13; rng ^= rng >> 7; rng ^= rng << 17;
+    return (double)(rng >> 11) * (2.0 / 9007199254740992.0) - 1.0;
+}
+
+static double sgn(sunindextype k) { return k % 2 == 0 ? 1.0 : -1.0; }
+
+/* Entries shaped like drum_jac: U rows carry the slope coupling +-G/dx to the two cells and
+ * a large friction diagonal, g rows the flux coupling dQ/dU/dx to the two faces. */
+static void fill(SUNMatrix M, double gamma)
+{
+    const sunindextype n = SM_COLUMNS_B(M);
+    SUNMatZero(M);
+    for (sunindextype r = 0; r < n; r++) {
+        SM_ELEMENT_B(M, r, r) = 1.0;
+        if (r % 2 == 1) { /* a face */
+            SM_ELEMENT_B(M, r, r) += gamma * 1e4 * (0.5 + 0.5 * urand());
+            SM_ELEMENT_B(M, r, r - 1) = gamma * 4e3 * (1.0 + 0.1 * urand());
+            SM_ELEMENT_B(M, r, r + 1) = -gamma * 4e3 * (1.0 + 0.1 * urand());
+            if (r >= 3) SM_ELEMENT_B(M, r, r - 2) = gamma * 50.0 * urand();
+            if (r + 2 < n) SM_ELEMENT_B(M, r, r + 2) = gamma * 50.0 * urand();
+        } else {           /* a cell */
+            if (r >= 1) SM_ELEMENT_B(M, r, r - 1) = gamma * 10.0 * urand();
+            if (r + 1 < n) SM_ELEMENT_B(M, r, r + 1) = gamma * 10.0 * urand();
+        }
+    }
+}
+
+static void mirror_matrix(SUNMatrix M, SUNMatrix Mm)
+{
+    const sunindextype n = SM_COLUMNS_B(M);
+    SUNMatZero(Mm);
+    for (sunindextype j = 0; j < n; j++)
+        for (sunindextype i = j - 2; i <= j + 2; i++)
+            if (i >= 0 && i < n)
+                SM_ELEMENT_B(Mm, n - 1 - i, n - 1 - j) = sgn(i) * sgn(j) * SM_ELEMENT_B(M, i, j);
+}
+
+static int case_run(drum *m, double gamma)
+{
+    const int N = m->c.N;
+    const sunindextype n = 2 * N - 1;
+    SUNContext ctx = m->sunctx;
+    SUNMatrix M = SUNBandMatrix(n, 2, 2, ctx), Mm = SUNBandMatrix(n, 2, 2, ctx);
+    SUNMatrix Mp = SUNBandMatrix(n, 2, 2, ctx);
+    N_Vector b = N_VNew_Serial(n, ctx), bm = N_VNew_Serial(n, ctx), x = N_VNew_Serial(n, ctx);
+    N_Vector xm = N_VNew_Serial(n, ctx), xp = N_VNew_Serial(n, ctx);
+    SUNLinearSolver L = drum_mirror_ls_create(m), Lm = drum_mirror_ls_create(m);
+    SUNLinearSolver Lp = SUNLinSol_Band(xp, Mp, ctx);
+    if (!M || !Mm || !Mp || !b || !bm || !x || !xm || !xp || !L || !Lm || !Lp) {
+        FAIL("out of memory at N = %d", N);
+        return 1;
+    }
+    fill(M, gamma);
+    mirror_matrix(M, Mm);
+    SUNMatCopy(M, Mp);
+    double *bd = N_VGetArrayPointer(b), *bmd = N_VGetArrayPointer(bm);
+    for (sunindextype k = 0; k < n; k++) bd[k] = urand();
+    for (sunindextype k = 0; k < n; k++) bmd[n - 1 - k] = sgn(k) * bd[k];
+    if (SUNLinSolSetup(L, M) != 0 || SUNLinSolSetup(Lm, Mm) != 0 || SUNLinSolSetup(Lp, Mp) != 0) {
+        FAIL("set-up failed at N = %d, gamma = %g", N, gamma);
+        return 1;
+    }
+    SUNLinSolSolve(L, M, x, b, 0.0);
+    SUNLinSolSolve(Lm, Mm, xm, bm, 0.0);
+    N_VScale(1.0, b, xp);
+    SUNLinSolSolve(Lp, Mp, xp, xp, 0.0);
+    const double *xd = N_VGetArrayPointer(x), *xmd = N_VGetArrayPointer(xm), *xpd = N_VGetArrayPointer(xp);
+    double res = 0.0, scale = 0.0, dplain = 0.0, xmax = 0.0;
+    long mirror_bad = 0;
+    for (sunindextype i = 0; i < n; i++) {
+        double r = -bd[i], s = 0.0;
+        for (sunindextype j = i - 2; j <= i + 2; j++)
+            if (j >= 0 && j < n) {
+                r += SM_ELEMENT_B(M, i, j) * xd[j];
+                s += fabs(SM_ELEMENT_B(M, i, j) * xd[j]);
+            }
+        if (fabs(r) > res) res = fabs(r);
+        if (s > scale) scale = s;
+        if (fabs(xd[i]) > xmax) xmax = fabs(xd[i]);
+        if (fabs(xd[i] - xpd[i]) > dplain) dplain = fabs(xd[i] - xpd[i]);
+        if (xmd[n - 1 - i] != sgn(i) * xd[i]) mirror_bad++;
+    }
+    const double tol = 1e3 * 2.2e-16 * scale;
+    printf("N = %4d, gamma = %-6g: residual %.2e (bound %.2e), against plain band LU %.2e of max |x| %.2e, "
+           "mirror mismatches %ld\n", N, gamma, res, tol, dplain, xmax, mirror_bad);
+    if (!(res <= tol)) FAIL("residual %.3g above %.3g at N = %d, gamma = %g", res, tol, N, gamma);
+    if (!(dplain <= 1e3 * 2.2e-16 * xmax * (1.0 + scale)))
+        FAIL("differs from the plain band LU by %.3g at N = %d, gamma = %g", dplain, N, gamma);
+    if (mirror_bad) FAIL("%ld entries not mirrored bit for bit at N = %d, gamma = %g", mirror_bad, N, gamma);
+
+    /* singular: a zero column, first in T, then in B (there the elimination meets it
+     * exactly; a zero pivot that rounding would have to produce is not promised by any LU) */
+    const sunindextype zs[2] = {0, n - 1};
+    for (int q = 0; q < 2; q++) {
+        fill(M, gamma);
+        for (sunindextype i = zs[q] - 2; i <= zs[q] + 2; i++)
+            if (i >= 0 && i < n) SM_ELEMENT_B(M, i, zs[q]) = 0.0;
+        if (SUNLinSolSetup(L, M) == 0)
+            FAIL("a matrix with column %ld zero was factored without a flag at N = %d", (long)zs[q], N);
+    }
+
+    SUNLinSolFree(L); SUNLinSolFree(Lm); SUNLinSolFree(Lp);
+    SUNMatDestroy(M); SUNMatDestroy(Mm); SUNMatDestroy(Mp);
+    N_VDestroy(b); N_VDestroy(bm); N_VDestroy(x); N_VDestroy(xm); N_VDestroy(xp);
+    return 0;
+}
+
+int main(void)
+{
+    const int grids[] = {4, 8, 200, 1602};
+    for (size_t g = 0; g < sizeof grids / sizeof grids[0]; g++) {
+        double p[DRUM_P_COUNT];
+        drum_params_default(p);
+        p[DRUM_P_N] = grids[g];
+        drum *m = drum_create(p, 0.0, NULL, NULL);
+        if (!m) { FAIL("drum_create at N = %d", grids[g]); continue; }
+        const double gammas[] = {1e-6, 1e-4, 1e-3, 2.5e-2};
+        for (size_t k = 0; k < sizeof gammas / sizeof gammas[0]; k++) case_run(m, gammas[k]);
+        drum_free(m);
+    }
+    if (failures) printf("%d failure(s)\n", failures);
+    return failures != 0;
+}
