@@ -252,11 +252,10 @@ static int ml_solve(SUNLinearSolver S, SUNMatrix A, N_Vector x, N_Vector b, sunr
     xi[NI / 2] = w[NI - 1];
     for (int q = 0; q < NI; q++) xh[q] = k->sg[q] * xi[NI - 1 - q];
     const double *w0 = top->W, *w1 = top->W + nT, *v0 = bot->W, *v1 = bot->W + nT;
-    for (sunindextype i = 0; i < nT; i++) xd[i] = top->y[i] - (w0[i] * xi[0] + w1[i] * xi[1]);
-    for (sunindextype i = 0; i < nT; i++) {
-        const double v = bot->y[i] - (v0[i] * xh[0] + v1[i] * xh[1]);
-        xd[n - 1 - i] = (i % 2 == 0) ? v : -v;
-    }
+    const double *yt = top->y, *yb = bot->y;
+    for (sunindextype i = 0; i < nT; i++) xd[i] = yt[i] - (w0[i] * xi[0] + w1[i] * xi[1]);
+    for (sunindextype i = 0; i < nT; i += 2) xd[n - 1 - i] = yb[i] - (v0[i] * xh[0] + v1[i] * xh[1]);
+    for (sunindextype i = 1; i < nT; i += 2) xd[n - 1 - i] = -(yb[i] - (v0[i] * xh[0] + v1[i] * xh[1]));
     for (int q = 0; q < NI; q++) xd[nT + q] = xi[q];
     k->head.last_flag = 0;
     return SUNLS_SUCCESS;

@@ -12,8 +12,7 @@ if [ "${DRUMFMU_SKIP_SANITIZE:-0}" != 1 ]; then
   cmake --build "$top/build-sanitize" -j2
   # drumsim's own suite already ran under the sanitizers (the drumsim_sanitize test); here
   # the unit tests of src/ and the C hosts of the FMU, physics and stability suites, which
-  # LeakSanitizer watches for
-  # the FMU's allocations too (the Python peers cannot load an instrumented host).
+  # LeakSanitizer watches for the FMU's allocations too (the Python peers cannot load an instrumented host).
   ctest --test-dir "$top/build-sanitize" --output-on-failure -j2 -R '^(model|fmu|physics|stability)_' \
     -E 'fmpy|deps|exports|valgrind' -LE slow
 fi
