@@ -55,7 +55,7 @@ typedef enum {
 
 /* Solver variants (DRUM_P_solver), for the work-precision study of docs/accuracy.md. */
 typedef enum {
-    DRUM_SOLVER_BDF_BAND = 0,     /* BDF, Newton, banded direct in a mirror-adapted basis (exact Omega -> -Omega
+    DRUM_SOLVER_BDF_BAND = 0,     /* BDF, Newton, banded direct LU from both ends (exact Omega -> -Omega
                                      symmetry); theta's coupling left out of the matrix */
     DRUM_SOLVER_BDF_BAND_EXACT,   /* the same with theta's rank-one coupling added exactly (Sherman-Morrison) */
     DRUM_SOLVER_BDF_GMRES,        /* BDF, Newton-Krylov (GMRES) preconditioned by the banded matrix */

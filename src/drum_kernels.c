@@ -189,7 +189,7 @@ static int m_scaleaddi(sunrealtype c, SUNMatrix A)
 
 /* LU with partial pivoting within the band (fill-in uses the extra ml superdiagonals that
  * SUNBandMatrix reserves); the multipliers are stored negated below the diagonal, the
- * diagonal of U as reciprocals. Only the model's two bandwidths are built, each with its
+ * diagonal of U as reciprocals. Only the model's bandwidth is built, with its
  * bounds fixed at compile time. */
 static inline __attribute__((always_inline)) sunindextype lu_fixed(SUNMatrixContent_Band a, sunindextype *piv,
                                                                    const int ML, const int SMU)
@@ -233,8 +233,7 @@ static inline __attribute__((always_inline)) sunindextype lu_fixed(SUNMatrixCont
 sunindextype drum_band_lu(SUNMatrixContent_Band a, sunindextype *piv)
 {
     if (a->ml == 2 && a->s_mu == 4) return lu_fixed(a, piv, 2, 4);
-    if (a->ml == 5 && a->s_mu == 10) return lu_fixed(a, piv, 5, 10);
-    return a->N + 1; /* no other shape is ever built (BAND_HALF, FOLD_HALF) */
+    return a->N + 1; /* no other shape is ever built (BAND_HALF) */
 }
 
 static int ls_setup(SUNLinearSolver S, SUNMatrix A)
@@ -244,9 +243,9 @@ static int ls_setup(SUNLinearSolver S, SUNMatrix A)
     return s->last_flag == 0 ? SUNLS_SUCCESS : (int)s->last_flag;
 }
 
-/* Substitutions with the bandwidths fixed at compile time (the model's matrices have
- * ml = 2, s_mu = 4 in natural order and ml = 5, s_mu = 10 folded, drum_mirror_ls.c), so
- * the compiler unrolls the inner loops; the rows near the ends, where the band is cut,
+/* Substitutions with the bandwidths fixed at compile time (the model's matrices, and the
+ * two halves of drum_mirror_ls.c, have ml = 2, s_mu = 4), so the compiler unrolls the
+ * inner loops; the rows near the ends, where the band is cut,
  * take the general loops. */
 static inline __attribute__((always_inline)) void solve_fixed(const SUNMatrixContent_Band a,
                                                               const sunindextype *piv, double *xd,
@@ -286,7 +285,6 @@ static inline __attribute__((always_inline)) void solve_fixed(const SUNMatrixCon
 void drum_band_solve(const SUNMatrixContent_Band a, const sunindextype *piv, double *xd)
 {
     if (a->ml == 2 && a->s_mu == 4) solve_fixed(a, piv, xd, 2, 4);
-    else if (a->ml == 5 && a->s_mu == 10) solve_fixed(a, piv, xd, 5, 10);
 }
 
 /* Two solves with factors of the same size and shape (ML = 2, SMU = 4) in one pass: the
