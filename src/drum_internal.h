@@ -19,7 +19,10 @@
  * theta = -(dx / M2) sum_i x_i g_i is then a function of y, not an unknown, so
  * integral(x h dx) = 0 holds by construction; and dg_i/dt = -(Q_{i+1} - Q_i)/dx - x_i Omega
  * (the report's eq. 85, frozen frame) has no global term, so integral(h dx) = 0 survives
- * even an approximate Newton matrix (its columns sum to zero). */
+ * even an approximate Newton matrix (its columns sum to zero) -- in exact arithmetic. In
+ * floating point CVODE's update g += correction drops the corrections below half an ulp of
+ * the large g_i on the deposit side, one-signed; drum_remove_mass_defect (drum_rhs.c)
+ * takes the defect out of h at every stop. */
 #define IDX_G(i) (2 * (i))
 #define IDX_U(j) (2 * (j) - 1)
 #define BAND_HALF 2
@@ -104,6 +107,7 @@ double drum_total_flux(const drum *m, const double *U, double cos_theta);
 double drum_theta_of(const drum *m, const double *y);
 void drum_pile_to_solver(drum *m);
 void drum_solver_to_pile(drum *m);
+void drum_remove_mass_defect(drum *m);
 
 /* drum_variants.c */
 void drum_dtheta_column(drum *m, const double *y);

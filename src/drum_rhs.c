@@ -57,6 +57,25 @@ void drum_solver_to_pile(drum *m)
     for (int j = 1; j < m->c.N; j++) m->U[j] = Y[IDX_U(j)];
 }
 
+/* Puts the pile back on integral(h dx) = 0 when it comes to rest. CVODE's unknowns g_i =
+ * h_i - x_i theta carry the tilt, |g| up to R theta ~ 0.09 m (ulp 1.4e-17 m), and at the end
+ * of a step zn[0] + acor drops every correction below half an ulp of g whole. In each
+ * avalanche a quarter (flowing) to two thirds (tail) of the corrections on the deposit side
+ * are that small and of one sign, while the compensating ones near the centre, where g ~ h is
+ * fine-grained, are kept: sum g loses the dropped part, the same way in every avalanche,
+ * about -7 ulp(R^2) of mass per avalanche at the defaults. In h the same correction is
+ * resolved to about 1e-19 m, so one shift here removes the defect instead of letting it add
+ * up over the avalanches. The shift is uniform, so integral(x h dx) and theta do not move,
+ * and summed in mirror pairs, so a mirrored pile gets the same shift. */
+void drum_remove_mass_defect(drum *m)
+{
+    const int N = m->c.N;
+    double s = 0.0;
+    for (int i = 0; i < N / 2; i++) s += m->h[i] + m->h[N - 1 - i];
+    const double shift = s / N;
+    for (int i = 0; i < N; i++) m->h[i] -= shift;
+}
+
 double drum_total_flux(const drum *m, const double *U, double cos_theta)
 {
     const drum_const *c = &m->c;

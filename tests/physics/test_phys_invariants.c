@@ -21,15 +21,16 @@
  *    worst linearly, to K 2 u |theta| R^2; as a random walk (unbiased roundings) to
  *    ~ sqrt(K) 2 u |theta| R^2.
  * Here K = 1.7e5 CVODE steps for 100 avalanches and |theta| ~ 0.5, so the worst case is
- * 1.7e5 u R^2 = 1.9e-11 R^2 and the random walk 410 u R^2 = 4.6e-14 R^2. Measured, the
- * growth is linear, not a random walk (~110 u R^2 after 25 avalanches, ~450 after 100,
- * ~1800 after 400: run with argv[2] = 400), a bias of ~4.5 u R^2 per avalanche, i.e.
- * ~2.7e-3 u R^2 per step, 1/370 of the per-step worst case; the roundings of the big g_i
- * (R |theta|, against mm for h) are not unbiased. So the tolerance is a statement for this
- * run length: 1e-12 R^2 = 9000 u R^2 is 20 times the measured value at 100 avalanches and 19
- * times below the worst-case bound, and it would be crossed after ~2000 avalanches (2.7 h of
- * drum time at this rate). The moment gets 1e-12 R^3 by the same count (measured: ~5 u R^3,
- * no growth, since theta is recomputed from g as the least-squares slope at every output).
+ * 1.7e5 u R^2 = 1.9e-11 R^2 and the random walk 410 u R^2 = 4.6e-14 R^2. Measured before
+ * src/drum_rhs.c's drum_remove_mass_defect, the growth was linear (~110 u R^2 after 25
+ * avalanches, ~450 after 100), a bias of ~4.5 u R^2 per avalanche: CVODE's update
+ * g += correction drops, whole, the corrections below half an ulp of the large g_i on the
+ * deposit side, and those are one-signed. The model now takes that defect out of h at
+ * every stop, so what is left is the excursion inside one avalanche (measured: up to
+ * 6.8 u R^2 here). The tolerance, 100 u R^2, is about 15 times that and 20 avalanches'
+ * worth of the bias: an accumulation across the 100 avalanches fails it. The moment gets
+ * 100 u R^3 (measured ~5 u R^3, no growth, since theta is recomputed from g as the
+ * least-squares slope at every output).
  * Both are far below what a non-conservative discretisation gives: an O(dx^2) defect, e.g.
  * using 2R^3/3 for the discrete second moment M2 (relative difference 1/N^2 = 1e-4), puts
  * the moment off by 1e-4 |theta| M2 ~ 3e-5 R^3, and a wall flux Q_0 != 0 of one creeping
@@ -51,7 +52,7 @@ int main(int argc, char **argv)
     phys_inst s;
     if (phys_open(&s, &api, "invariants", "Omega", OMEGA, "N", 100.0, NULL)) return test_done("test_phys_invariants");
     const double R = phys_param(&s, "R");
-    const double tol_mass = 1e-12 * R * R, tol_moment = 1e-12 * R * R * R;
+    const double tol_mass = 100.0 * U * R * R, tol_moment = 100.0 * U * R * R * R;
     phys_out y;
     double max_mass = 0.0, max_moment = 0.0, max_mass_flow = 0.0, max_mass_25 = -1.0;
     int bad = 0;
