@@ -243,109 +243,71 @@ static int ls_setup(SUNLinearSolver S, SUNMatrix A)
     return s->last_flag == 0 ? SUNLS_SUCCESS : (int)s->last_flag;
 }
 
-/* Substitutions with the bandwidths fixed at compile time (the model's matrices, and the
- * two halves of drum_mirror_ls.c, have ml = 2, s_mu = 4), so the compiler unrolls the
- * inner loops; the rows near the ends, where the band is cut,
- * take the general loops. */
-static inline __attribute__((always_inline)) void solve_fixed(const SUNMatrixContent_Band a,
-                                                              const sunindextype *piv, double *xd,
-                                                              const int ML, const int SMU)
+/* Substitutions for the one shape the model builds, ml = 2 and s_mu = 4 (CVODE's matrix and
+ * the two halves of drum_mirror_ls.c): one row of the forward substitution (the pivot swap,
+ * then cnt multipliers) and one of the backward (the diagonal is stored as its reciprocal,
+ * then cnt entries above it). With the counts fixed in the body of the band the compiler
+ * unrolls the inner loops; the rows near the ends, where the band is cut, pass smaller ones. */
+enum { SOLVE_ML = 2, SOLVE_SMU = 4 };
+
+static inline __attribute__((always_inline)) void fwd_row(const SUNMatrixContent_Band a, const sunindextype *piv,
+                                                          double *x, sunindextype k, sunindextype cnt)
 {
-    const sunindextype n = a->N;
-    for (sunindextype k = 0; k < n - ML; k++) {
-        const double *ck = a->cols[k] + SMU;
-        const sunindextype l = piv[k];
-        const double mult = xd[l];
-        xd[l] = xd[k];
-        xd[k] = mult;
-        for (int i = 1; i <= ML; i++) xd[k + i] += mult * ck[i];
-    }
-    for (sunindextype k = (n - ML > 0 ? n - ML : 0); k < n - 1; k++) {
-        const double *ck = a->cols[k] + SMU;
-        const sunindextype l = piv[k];
-        const double mult = xd[l];
-        xd[l] = xd[k];
-        xd[k] = mult;
-        for (sunindextype i = k + 1; i < n; i++) xd[i] += mult * ck[i - k];
-    }
-    for (sunindextype k = n - 1; k >= SMU; k--) {
-        const double *ck = a->cols[k] + SMU;
-        const double xk = xd[k] * ck[0];
-        xd[k] = xk;
-        for (int i = 1; i <= SMU; i++) xd[k - i] -= xk * ck[-i];
-    }
-    for (sunindextype k = (n - 1 < SMU - 1 ? n - 1 : SMU - 1); k >= 0; k--) {
-        const double *ck = a->cols[k] + SMU;
-        const double xk = xd[k] * ck[0];
-        xd[k] = xk;
-        for (sunindextype i = 0; i < k; i++) xd[i] -= xk * ck[i - k];
-    }
+    const double *ck = a->cols[k] + SOLVE_SMU;
+    const sunindextype l = piv[k];
+    const double mult = x[l];
+    x[l] = x[k];
+    x[k] = mult;
+    for (sunindextype i = 1; i <= cnt; i++) x[k + i] += mult * ck[i];
+}
+
+static inline __attribute__((always_inline)) void back_row(const SUNMatrixContent_Band a, double *x,
+                                                           sunindextype k, sunindextype cnt)
+{
+    const double *ck = a->cols[k] + SOLVE_SMU;
+    const double xk = x[k] * ck[0];
+    x[k] = xk;
+    for (sunindextype i = 1; i <= cnt; i++) x[k - i] -= xk * ck[-i];
 }
 
 void drum_band_solve(const SUNMatrixContent_Band a, const sunindextype *piv, double *xd)
 {
-    if (a->ml == 2 && a->s_mu == 4) solve_fixed(a, piv, xd, 2, 4);
+    const sunindextype n = a->N, ML = SOLVE_ML, SMU = SOLVE_SMU;
+    if (a->ml != ML || a->s_mu != SMU) return; /* no other shape is factored (drum_band_lu) */
+    for (sunindextype k = 0; k < n - ML; k++) fwd_row(a, piv, xd, k, ML);
+    for (sunindextype k = (n - ML > 0 ? n - ML : 0); k < n - 1; k++) fwd_row(a, piv, xd, k, n - 1 - k);
+    for (sunindextype k = n - 1; k >= SMU; k--) back_row(a, xd, k, SMU);
+    for (sunindextype k = (n - 1 < SMU - 1 ? n - 1 : SMU - 1); k >= 0; k--) back_row(a, xd, k, k);
 }
 
-/* Two solves with factors of the same size and shape (ML = 2, SMU = 4) in one pass: the
- * substitutions are chains of dependent rows, latency-bound, and two independent chains
- * interleaved run in about the time of one (drum_mirror_ls.c solves its two sides so).
- * Each system sees exactly the operations of drum_band_solve, in the same order. */
+/* Two solves with factors of the same size in one pass: the substitutions are chains of
+ * dependent rows, latency-bound, and two independent chains interleaved run in about the
+ * time of one (drum_mirror_ls.c solves its two halves so). Each system sees exactly the
+ * operations of drum_band_solve, in the same order. */
 void drum_band_solve2(const SUNMatrixContent_Band a, const sunindextype *pa, double *xa,
                       const SUNMatrixContent_Band b, const sunindextype *pb, double *xb)
 {
-    enum { ML = 2, SMU = 4 };
-    const sunindextype n = a->N;
-    if (b->N != n || a->ml != ML || a->s_mu != SMU || b->ml != ML || b->s_mu != SMU || n <= SMU) {
+    const sunindextype n = a->N, ML = SOLVE_ML, SMU = SOLVE_SMU;
+    if (b->N != n || a->ml != ML || a->s_mu != SMU || b->ml != ML || b->s_mu != SMU) {
         drum_band_solve(a, pa, xa);
         drum_band_solve(b, pb, xb);
         return;
     }
     for (sunindextype k = 0; k < n - ML; k++) {
-        const double *ca = a->cols[k] + SMU, *cb = b->cols[k] + SMU;
-        const sunindextype la = pa[k], lb = pb[k];
-        const double ma = xa[la], mb = xb[lb];
-        xa[la] = xa[k];
-        xa[k] = ma;
-        xb[lb] = xb[k];
-        xb[k] = mb;
-        for (int i = 1; i <= ML; i++) {
-            xa[k + i] += ma * ca[i];
-            xb[k + i] += mb * cb[i];
-        }
+        fwd_row(a, pa, xa, k, ML);
+        fwd_row(b, pb, xb, k, ML);
     }
-    for (sunindextype k = n - ML; k < n - 1; k++) {
-        const double *ca = a->cols[k] + SMU, *cb = b->cols[k] + SMU;
-        const sunindextype la = pa[k], lb = pb[k];
-        const double ma = xa[la], mb = xb[lb];
-        xa[la] = xa[k];
-        xa[k] = ma;
-        xb[lb] = xb[k];
-        xb[k] = mb;
-        for (sunindextype i = k + 1; i < n; i++) {
-            xa[i] += ma * ca[i - k];
-            xb[i] += mb * cb[i - k];
-        }
+    for (sunindextype k = (n - ML > 0 ? n - ML : 0); k < n - 1; k++) {
+        fwd_row(a, pa, xa, k, n - 1 - k);
+        fwd_row(b, pb, xb, k, n - 1 - k);
     }
     for (sunindextype k = n - 1; k >= SMU; k--) {
-        const double *ca = a->cols[k] + SMU, *cb = b->cols[k] + SMU;
-        const double ya = xa[k] * ca[0], yb = xb[k] * cb[0];
-        xa[k] = ya;
-        xb[k] = yb;
-        for (int i = 1; i <= SMU; i++) {
-            xa[k - i] -= ya * ca[-i];
-            xb[k - i] -= yb * cb[-i];
-        }
+        back_row(a, xa, k, SMU);
+        back_row(b, xb, k, SMU);
     }
-    for (sunindextype k = SMU - 1; k >= 0; k--) {
-        const double *ca = a->cols[k] + SMU, *cb = b->cols[k] + SMU;
-        const double ya = xa[k] * ca[0], yb = xb[k] * cb[0];
-        xa[k] = ya;
-        xb[k] = yb;
-        for (sunindextype i = 0; i < k; i++) {
-            xa[i] -= ya * ca[i - k];
-            xb[i] -= yb * cb[i - k];
-        }
+    for (sunindextype k = (n - 1 < SMU - 1 ? n - 1 : SMU - 1); k >= 0; k--) {
+        back_row(a, xa, k, k);
+        back_row(b, xb, k, k);
     }
 }
 
