@@ -5,3 +5,8 @@ target_link_libraries(drum_bench PRIVATE drum_model)
 add_subdirectory(explicit)
 add_executable(narrow_decay narrow_decay.c)
 target_link_libraries(narrow_decay PRIVATE drum_model)
+# restart_cost prices a CVODE restart per face arrest (docs/benchmarks.md); it reads the
+# model's internals, so it sees src/ and SUNDIALS' headers.
+add_executable(restart_cost restart_cost.c)
+target_include_directories(restart_cost PRIVATE ${PROJECT_SOURCE_DIR}/src ${SUNDIALS_INCLUDE_DIR})
+target_link_libraries(restart_cost PRIVATE drum_model)
