@@ -19,6 +19,14 @@
  * commutative addition, and solved in the mirror-adapted basis e = (y + s y') / 2,
  * o = (y - s y') / 2 of its pairs, in which the mirror only flips the o's.
  *
+ * The elimination pivots within T, within B and within I, never across them, so it needs the
+ * blocks A and Bh themselves to be regular, not only M. For CVODE's matrices M = I - gamma J
+ * they are: the g rows have a diagonal of exactly 1 and the U rows 1 plus gamma times the
+ * friction and advection stiffness, so only cancellation could make a block singular; a
+ * second reader measured the solves on CVODE's own matrices to 4e-15 relative (43 000 solves
+ * at N = 4 to 200, rtol 1e-3 to 1e-8). Should a block ever be singular, the set-up returns a
+ * positive flag and CVODE retries with a smaller step (a recoverable failure).
+ *
  * Against the previous solver (one band LU of the whole matrix in that basis, half-bandwidth
  * 5 and fill to 10) this needs the flops of a natural-order band LU (half-bandwidth 2,
  * fill to 4) plus two solves per side at each set-up and two short updates per solve. */
@@ -157,7 +165,8 @@ static int ml_setup(SUNLinearSolver S, SUNMatrix A)
     sunindextype flag = side_setup(k, a, 0, Z0);
     if (flag == 0) {
         flag = side_setup(k, a, 1, Z1);
-        if (flag != 0) flag += nT + NI; /* report the column in y's numbering */
+        /* side 1's column j is y's column n-1-j: report it in y's numbering (1 + index) */
+        if (flag != 0) flag = k->n + 1 - flag;
     }
     if (flag != 0) {
         k->head.last_flag = flag;
@@ -175,7 +184,7 @@ static int ml_setup(SUNLinearSolver S, SUNMatrix A)
             if (fabs(k->S[i][j]) > fabs(k->S[l][j])) l = i;
         k->piv[j] = l;
         if (k->S[l][j] == 0.0) {
-            k->head.last_flag = nT + j + 1;
+            k->head.last_flag = nT + j + 1; /* a column of the central block (folded basis) */
             return (int)k->head.last_flag;
         }
         /* only the columns still to be eliminated: the multipliers stay where the forward

@@ -65,8 +65,9 @@ void drum_solver_to_pile(drum *m)
  * fine-grained, are kept: sum g loses the dropped part, the same way in every avalanche,
  * about -7 ulp(R^2) of mass per avalanche at the defaults. In h the same correction is
  * resolved to about 1e-19 m, so one shift here removes the defect instead of letting it add
- * up over the avalanches. The shift is uniform, so integral(x h dx) and theta do not move,
- * and summed in mirror pairs, so a mirrored pile gets the same shift. */
+ * up over the avalanches. The shift is uniform, so integral(x h dx) and theta do not move
+ * beyond the rounding of each h_i, and it is summed in mirror pairs, so a mirrored pile
+ * gets the same shift. */
 void drum_remove_mass_defect(drum *m)
 {
     const int N = m->c.N;

@@ -6,8 +6,10 @@
  * A degree-5 fit of m^(1/5) (relative error 3e-6) times 2^(k/5) gives y0; one correction
  * y = y0 (1 + delta)^(1/5), delta = m 2^k / y0^5 - 1, by three terms of the binomial series
  * (the fourth is below 1e-20) leaves the rounding of about ten operations: within 2 ulp of
- * the correctly rounded value (tests/unit/test_root5.c sweeps it against pow).
- * Valid for normal, positive, finite r; the callers pass r >= u_reg^2 >= 1e-18. */
+ * the correctly rounded value (tests/model/test_root5.c sweeps it against powl).
+ * Valid for normal, positive, finite r; the callers pass r >= u_reg^2 >= 1e-18. Outside that
+ * range the answer is finite and wrong (pow would give NaN for a NaN): a non-finite U still
+ * makes the right-hand side non-finite through U itself, which CVODE answers with a shorter step. */
 #ifndef DRUMFMU_DRUM_ROOT5_H
 #define DRUMFMU_DRUM_ROOT5_H
 

@@ -5,8 +5,9 @@
  *  - it is mirror-exact: with P the signed reversal (drum_mirror_ls.c), the solution of
  *    (P M P) x' = P b is P x bit for bit, the property fact 5 rests on;
  *  - its answers agree with a plain band LU (SUNDIALS' own) to the same round-off;
- *  - a zero column, in either half, is reported by a non-zero set-up flag, not a crash.
- * For N = 4 (the smallest grid: one unknown per side), 8, 200 and 1602, with matrices
+ *  - x and b may be the same vector (CVODE passes them so): the answer is the same bit for bit;
+ *  - a zero column, in either half, is reported by the set-up flag 1 + its index, not a crash.
+ * For N = 4 (the smallest grid: one unknown per side), 6, 8, 200 and 1602, with matrices
  * from diagonally dominant (small gamma) to far from it (gamma G / dx ~ 100). */
 #include "drum_internal.h"
 
@@ -36,7 +37,10 @@ static void fill(SUNMatrix M, double gamma)
     for (sunindextype r = 0; r < n; r++) {
         SM_ELEMENT_B(M, r, r) = 1.0;
         if (r % 2 == 1) { /* a face */
-            SM_ELEMENT_B(M, r, r) += gamma * 1e4 * (0.5 + 0.5 * urand());
+            /* a creeping face (friction stiffness G mu1 sigma' / u_reg) or a flowing one
+             * (sigma' = 0: only advection), which is where partial pivoting has to act */
+            if (urand() > 0.0) SM_ELEMENT_B(M, r, r) += gamma * 1e4 * (0.5 + 0.5 * urand());
+            else SM_ELEMENT_B(M, r, r) += gamma * 20.0 * fabs(urand());
             SM_ELEMENT_B(M, r, r - 1) = gamma * 4e3 * (1.0 + 0.1 * urand());
             SM_ELEMENT_B(M, r, r + 1) = -gamma * 4e3 * (1.0 + 0.1 * urand());
             if (r >= 3) SM_ELEMENT_B(M, r, r - 2) = gamma * 50.0 * urand();
@@ -87,6 +91,15 @@ static int case_run(drum *m, double gamma)
     SUNLinSolSolve(Lm, Mm, xm, bm, 0.0);
     N_VScale(1.0, b, xp);
     SUNLinSolSolve(Lp, Mp, xp, xp, 0.0);
+    N_Vector xa = N_VClone(b);
+    N_VScale(1.0, b, xa);
+    SUNLinSolSolve(L, M, xa, xa, 0.0);
+    const double *xad = N_VGetArrayPointer(xa);
+    long alias_bad = 0;
+    for (sunindextype i = 0; i < n; i++)
+        if (xad[i] != N_VGetArrayPointer(x)[i]) alias_bad++;
+    if (alias_bad) FAIL("%ld entries differ when x and b are one vector at N = %d, gamma = %g", alias_bad, N, gamma);
+    N_VDestroy(xa);
     const double *xd = N_VGetArrayPointer(x), *xmd = N_VGetArrayPointer(xm), *xpd = N_VGetArrayPointer(xp);
     double res = 0.0, scale = 0.0, dplain = 0.0, xmax = 0.0;
     long mirror_bad = 0;
@@ -118,8 +131,11 @@ static int case_run(drum *m, double gamma)
         fill(M, gamma);
         for (sunindextype i = zs[q] - 2; i <= zs[q] + 2; i++)
             if (i >= 0 && i < n) SM_ELEMENT_B(M, i, zs[q]) = 0.0;
-        if (SUNLinSolSetup(L, M) == 0)
-            FAIL("a matrix with column %ld zero was factored without a flag at N = %d", (long)zs[q], N);
+        const int flag = SUNLinSolSetup(L, M);
+        /* SUNDIALS' convention: 1 + the index of the singular column, in y's numbering */
+        if (flag != zs[q] + 1)
+            FAIL("a matrix with column %ld zero gave flag %d, not %ld, at N = %d", (long)zs[q], flag,
+                 (long)zs[q] + 1, N);
     }
 
     SUNLinSolFree(L); SUNLinSolFree(Lm); SUNLinSolFree(Lp);
@@ -130,7 +146,7 @@ static int case_run(drum *m, double gamma)
 
 int main(void)
 {
-    const int grids[] = {4, 8, 200, 1602};
+    const int grids[] = {4, 6, 8, 200, 1602};
     for (size_t g = 0; g < sizeof grids / sizeof grids[0]; g++) {
         double p[DRUM_P_COUNT];
         drum_params_default(p);

@@ -26,11 +26,20 @@
  * avalanches, ~450 after 100), a bias of ~4.5 u R^2 per avalanche: CVODE's update
  * g += correction drops, whole, the corrections below half an ulp of the large g_i on the
  * deposit side, and those are one-signed. The model now takes that defect out of h at
- * every stop, so what is left is the excursion inside one avalanche (measured: up to
- * 6.8 u R^2 here). The tolerance, 100 u R^2, is about 15 times that and 20 avalanches'
- * worth of the bias: an accumulation across the 100 avalanches fails it. The moment gets
- * 100 u R^3 (measured ~5 u R^3, no growth, since theta is recomputed from g as the
- * least-squares slope at every output).
+ * every stop (a uniform shift), so the samples at rest see the invariant restored and the
+ * samples inside the avalanches (about 10 of each) see what conservation is left while the
+ * pile flows. Hence two tolerances:
+ *  - flowing: 100 u R^2. One avalanche is K = 1700 steps, whose random walk bound is
+ *    sqrt(K) 2 u |theta| R^2 ~ 40 u R^2; 100 u R^2 is 2.5 times that and 15 times the
+ *    measured excursion (6.8 u R^2). A leak inside an avalanche above it fails here; a
+ *    systematic one below it per avalanche would be taken out at the stop unseen, the price
+ *    of the restoring shift.
+ *  - at rest: 1 u R^2. After the shift, mass = dx sum(h_i - shift) rounds each term by
+ *    u |h_i| (h ~ 10 mm), at most dx N u max|h| = 2 R u max|h| ~ 0.14 u R^2, and the sum
+ *    itself as much again (measured: 0.03 u R^2 or less). Without the shift the samples at
+ *    rest carry the accumulated defect (442 u R^2 after 100 avalanches) and fail.
+ * The moment gets 100 u R^3 throughout (measured ~5 u R^3, no growth, since theta is
+ * recomputed from g as the least-squares slope at every output).
  * Both are far below what a non-conservative discretisation gives: an O(dx^2) defect, e.g.
  * using 2R^3/3 for the discrete second moment M2 (relative difference 1/N^2 = 1e-4), puts
  * the moment off by 1e-4 |theta| M2 ~ 3e-5 R^3, and a wall flux Q_0 != 0 of one creeping
@@ -52,9 +61,9 @@ int main(int argc, char **argv)
     phys_inst s;
     if (phys_open(&s, &api, "invariants", "Omega", OMEGA, "N", 100.0, NULL)) return test_done("test_phys_invariants");
     const double R = phys_param(&s, "R");
-    const double tol_mass = 100.0 * U * R * R, tol_moment = 100.0 * U * R * R * R;
+    const double tol_flow = 100.0 * U * R * R, tol_rest = 1.0 * U * R * R, tol_moment = 100.0 * U * R * R * R;
     phys_out y;
-    double max_mass = 0.0, max_moment = 0.0, max_mass_flow = 0.0, max_mass_25 = -1.0;
+    double max_mass = 0.0, max_moment = 0.0, max_mass_flow = 0.0, max_mass_rest = 0.0, max_mass_25 = -1.0;
     int bad = 0;
     phys_read(&s, &y);
     CHECK(y.mass == 0.0 && y.moment == 0.0);
@@ -66,6 +75,8 @@ int main(int argc, char **argv)
         if (amo > max_moment) max_moment = amo;
         if (y.flowing && am > max_mass_flow) max_mass_flow = am;
         if (y.avalanches == 26 && max_mass_25 < 0.0) max_mass_25 = max_mass;
+        const double tol_mass = y.flowing ? tol_flow : tol_rest;
+        if (!y.flowing && am > max_mass_rest) max_mass_rest = am;
         if ((am > tol_mass || amo > tol_moment) && bad++ < 5)
             fprintf(stderr, "t = %.2f (avalanche %ld, %s): mass = %.3g m2 (tol %.2g), moment = %.3g m3 (tol %.2g)\n",
                     s.t, y.avalanches, y.flowing ? "flowing" : "at rest", y.mass, tol_mass, y.moment, tol_moment);
@@ -80,10 +91,12 @@ int main(int argc, char **argv)
     CHECK_MSG(h_rms > 1e-4, "the surface is flat (rms h = %.3g m): the invariants were not put to the test", h_rms);
     printf("max |mass| over the first 25 avalanches: %.1f u R^2; final mass %+.3g m2 = %+.1f u R^2\n",
            max_mass_25 / (U * R * R), y.mass, y.mass / (U * R * R));
-    printf("%ld avalanches by t = %.2f s, %ld CVODE steps; max |mass| = %.3g m2 = %.1f u R^2 (tolerance %.2g m2 = "
-           "%.0f u R^2; max while flowing %.3g m2), max |moment| = %.3g m3 = %.1f u R^3 (tolerance %.2g m3)\n",
-           y.avalanches, s.t, y.steps, max_mass, max_mass / (U * R * R), tol_mass, tol_mass / (U * R * R),
-           max_mass_flow, max_moment, max_moment / (U * R * R * R), tol_moment);
+    printf("%ld avalanches by t = %.2f s, %ld CVODE steps; max |mass| while flowing %.3g m2 = %.2f u R^2 "
+           "(tolerance %.0f u R^2), at rest %.3g m2 = %.3f u R^2 (tolerance %.0f u R^2); max |moment| = %.3g m3 = "
+           "%.1f u R^3 (tolerance %.2g m3)\n",
+           y.avalanches, s.t, y.steps, max_mass_flow, max_mass_flow / (U * R * R), tol_flow / (U * R * R),
+           max_mass_rest, max_mass_rest / (U * R * R), tol_rest / (U * R * R), max_moment,
+           max_moment / (U * R * R * R), tol_moment);
     phys_close(&s);
     fmu_api_unload(&api);
     printf("wall time %.2f s\n", phys_wall() - w0);
