@@ -225,7 +225,6 @@ drum_status drum_solver_advance(drum *m, double t_end, double *t_reached, int *s
         return DRUM_OK;
     }
     if (flag == CV_ROOT_RETURN) {
-        drum_remove_mass_defect(m);
         *stopped = 1;
         return DRUM_OK;
     }
