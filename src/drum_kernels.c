@@ -270,45 +270,113 @@ static inline __attribute__((always_inline)) void back_row(const SUNMatrixConten
     for (sunindextype i = 1; i <= cnt; i++) x[k - i] -= xk * ck[-i];
 }
 
-void drum_band_solve(const SUNMatrixContent_Band a, const sunindextype *piv, double *xd)
+/* The body of the band, rows ML .. n-1-SMU away from the ends, with the few entries a row
+ * touches held in registers: in memory each row waited for the store of the row before it
+ * (store-to-load forwarding on the substitution's chain). The same operations in the same
+ * order as fwd_row and back_row, so the same results to the bit. */
+typedef struct {
+    const SUNMatrixContent_Band a;
+    const sunindextype *piv;
+    double *x;
+    double w[SOLVE_SMU + 1]; /* forward: x[k .. k+2]; backward: x[k], x[k-1] .. x[k-4] */
+} chain;
+
+static inline __attribute__((always_inline)) void fwd_load(chain *c)
 {
-    const sunindextype n = a->N, ML = SOLVE_ML, SMU = SOLVE_SMU;
-    if (a->ml != ML || a->s_mu != SMU) return; /* no other shape is factored (drum_band_lu) */
-    for (sunindextype k = 0; k < n - ML; k++) fwd_row(a, piv, xd, k, ML);
-    for (sunindextype k = (n - ML > 0 ? n - ML : 0); k < n - 1; k++) fwd_row(a, piv, xd, k, n - 1 - k);
-    for (sunindextype k = n - 1; k >= SMU; k--) back_row(a, xd, k, SMU);
-    for (sunindextype k = (n - 1 < SMU - 1 ? n - 1 : SMU - 1); k >= 0; k--) back_row(a, xd, k, k);
+    for (int i = 0; i <= SOLVE_ML; i++) c->w[i] = c->x[i];
 }
 
-/* Two solves with factors of the same size in one pass: the substitutions are chains of
- * dependent rows, latency-bound, and two independent chains interleaved run in about the
- * time of one (drum_mirror_ls.c solves its two halves so). Each system sees exactly the
+/* row k of the forward substitution, k + ML + 1 < n */
+static inline __attribute__((always_inline)) void fwd_reg(chain *c, sunindextype k)
+{
+    const double *ck = c->a->cols[k] + SOLVE_SMU;
+    const sunindextype l = c->piv[k] - k; /* 0 .. ML */
+    /* constant indices only, so that the window stays in registers */
+    const double v0 = c->w[0], v1 = c->w[1], v2 = c->w[2];
+    const double mult = l == 0 ? v0 : (l == 1 ? v1 : v2);
+    const double u1 = l == 1 ? v0 : v1, u2 = l == 2 ? v0 : v2;
+    c->x[k] = mult;
+    const double w1 = u1 + mult * ck[1], w2 = u2 + mult * ck[2];
+    c->w[0] = w1;
+    c->w[1] = w2;
+    c->w[2] = c->x[k + 3];
+}
+
+static inline __attribute__((always_inline)) void fwd_store(chain *c, sunindextype k) /* k: next row */
+{
+    for (int i = 0; i < SOLVE_ML; i++) c->x[k + i] = c->w[i];
+}
+
+static inline __attribute__((always_inline)) void back_load(chain *c, sunindextype k)
+{
+    for (int i = 0; i <= SOLVE_SMU; i++) c->w[i] = c->x[k - i];
+}
+
+/* row k of the backward substitution, k > SMU */
+static inline __attribute__((always_inline)) void back_reg(chain *c, sunindextype k)
+{
+    const double *ck = c->a->cols[k] + SOLVE_SMU;
+    const double xk = c->w[0] * ck[0];
+    c->x[k] = xk;
+    const double w1 = c->w[1] - xk * ck[-1], w2 = c->w[2] - xk * ck[-2];
+    const double w3 = c->w[3] - xk * ck[-3], w4 = c->w[4] - xk * ck[-4];
+    c->w[0] = w1;
+    c->w[1] = w2;
+    c->w[2] = w3;
+    c->w[3] = w4;
+    c->w[4] = c->x[k - 5];
+}
+
+static inline __attribute__((always_inline)) void back_store(chain *c, sunindextype k) /* k: next row */
+{
+    for (int i = 0; i < SOLVE_SMU; i++) c->x[k - i] = c->w[i];
+}
+
+/* Solves nc systems of one size together (nc = 1 or 2), interleaved row by row: the
+ * substitutions are latency-bound chains, and two independent chains run in about the time
+ * of one (drum_mirror_ls.c solves its two halves so). */
+static inline __attribute__((always_inline)) void solve_chains(chain *c, int nc, sunindextype n)
+{
+    const sunindextype ML = SOLVE_ML, SMU = SOLVE_SMU;
+    sunindextype k = 0;
+    if (n > 2 * SMU) {
+        for (int q = 0; q < nc; q++) fwd_load(&c[q]);
+        for (; k + ML + 1 < n; k++)
+            for (int q = 0; q < nc; q++) fwd_reg(&c[q], k);
+        for (int q = 0; q < nc; q++) fwd_store(&c[q], k);
+    }
+    for (; k < n - 1; k++)
+        for (int q = 0; q < nc; q++) fwd_row(c[q].a, c[q].piv, c[q].x, k, k + ML < n - 1 ? ML : n - 1 - k);
+    k = n - 1;
+    if (n > 2 * SMU) {
+        for (int q = 0; q < nc; q++) back_load(&c[q], k);
+        for (; k > SMU; k--)
+            for (int q = 0; q < nc; q++) back_reg(&c[q], k);
+        for (int q = 0; q < nc; q++) back_store(&c[q], k);
+    }
+    for (; k >= 0; k--)
+        for (int q = 0; q < nc; q++) back_row(c[q].a, c[q].x, k, k < SMU ? k : SMU);
+}
+
+void drum_band_solve(const SUNMatrixContent_Band a, const sunindextype *piv, double *xd)
+{
+    if (a->ml != SOLVE_ML || a->s_mu != SOLVE_SMU) return; /* no other shape is factored (drum_band_lu) */
+    chain c = {.a = a, .piv = piv, .x = xd};
+    solve_chains(&c, 1, a->N);
+}
+
+/* Two solves with factors of the same size in one pass; each system sees exactly the
  * operations of drum_band_solve, in the same order. */
 void drum_band_solve2(const SUNMatrixContent_Band a, const sunindextype *pa, double *xa,
                       const SUNMatrixContent_Band b, const sunindextype *pb, double *xb)
 {
-    const sunindextype n = a->N, ML = SOLVE_ML, SMU = SOLVE_SMU;
-    if (b->N != n || a->ml != ML || a->s_mu != SMU || b->ml != ML || b->s_mu != SMU) {
+    if (b->N != a->N || a->ml != SOLVE_ML || a->s_mu != SOLVE_SMU || b->ml != SOLVE_ML || b->s_mu != SOLVE_SMU) {
         drum_band_solve(a, pa, xa);
         drum_band_solve(b, pb, xb);
         return;
     }
-    for (sunindextype k = 0; k < n - ML; k++) {
-        fwd_row(a, pa, xa, k, ML);
-        fwd_row(b, pb, xb, k, ML);
-    }
-    for (sunindextype k = (n - ML > 0 ? n - ML : 0); k < n - 1; k++) {
-        fwd_row(a, pa, xa, k, n - 1 - k);
-        fwd_row(b, pb, xb, k, n - 1 - k);
-    }
-    for (sunindextype k = n - 1; k >= SMU; k--) {
-        back_row(a, xa, k, SMU);
-        back_row(b, xb, k, SMU);
-    }
-    for (sunindextype k = (n - 1 < SMU - 1 ? n - 1 : SMU - 1); k >= 0; k--) {
-        back_row(a, xa, k, k);
-        back_row(b, xb, k, k);
-    }
+    chain c[2] = {{.a = a, .piv = pa, .x = xa}, {.a = b, .piv = pb, .x = xb}};
+    solve_chains(c, 2, a->N);
 }
 
 static int ls_solve(SUNLinearSolver S, SUNMatrix A, N_Vector x, N_Vector b, sunrealtype tol)
