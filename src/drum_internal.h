@@ -89,8 +89,9 @@ struct drum {
 /* The regularised sign of the Coulomb term (drum_rhs.c explains the choice). */
 static inline double sigma_reg(double u, double *dsigma)
 {
-    if (u >= 1.0) { *dsigma = 0.0; return 1.0; }
-    if (u <= -1.0) { *dsigma = 0.0; return -1.0; }
+    /* clamped rather than branched (faces near rest flip between the cases unpredictably);
+     * the polynomial gives exactly +-1 and 0 at u = +-1 */
+    u = u > 1.0 ? 1.0 : (u < -1.0 ? -1.0 : u);
     const double u2 = u * u;
     const double w = 1.0 - u2;
     *dsigma = 1.875 * w * w;

@@ -109,18 +109,24 @@ int drum_rhs(sunrealtype t, N_Vector y, N_Vector ydot, void *user)
     const double adv = 2.75 * inv_dx;
     double *Q = m->Qw;
 
+    /* The depths first, in a loop of their own: the fifth roots are long, independent
+     * chains that overlap there; the momentum loop then reads them. */
+    double *D = m->Dw;
     Q[0] = Q[N] = 0.0;
     for (int j = 1; j < N; j++) {
         const double U = Y[IDX_U(j)];
-        const double D = dcoef * drum_root5(U * U + eps2);
+        D[j] = dcoef * drum_root5(U * U + eps2);
+        Q[j] = U * D[j];
+    }
+    for (int j = 1; j < N; j++) {
+        const double U = Y[IDX_U(j)];
         double ds;
         const double s = sigma_reg(U * inv_eps, &ds);
         const double Ul = (j > 1) ? Y[IDX_U(j - 1)] : 0.0;
         const double Ur = (j < N - 1) ? Y[IDX_U(j + 1)] : 0.0;
         const double dU = (U > 0.0) ? (U - Ul) : (Ur - U); /* upwind difference, times dx */
         const double slope = (Y[IDX_G(j)] - Y[IDX_G(j - 1)]) * inv_dx;
-        Q[j] = U * D;
-        Yd[IDX_U(j)] = G * (drive - slope - s * (c->mu1 + c->delta * D)) - adv * U * dU;
+        Yd[IDX_U(j)] = G * (drive - slope - s * (c->mu1 + c->delta * D[j])) - adv * U * dU;
     }
     for (int i = 0; i < N; i++) Yd[IDX_G(i)] = -(Q[i + 1] - Q[i]) * inv_dx - m->x[i] * m->omega;
     return 0;
