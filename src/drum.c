@@ -187,19 +187,19 @@ drum_status drum_set_omega(drum *m, double omega)
     }
     const int warned = check_validity(m, omega);
     m->out_valid = 0;
+    if (m->regime == REGIME_REST && omega != m->omega) {
+        m->rest_t = m->t;
+        m->rest_theta = m->theta;
+    }
     /* A jump in the input is a jump in the right-hand side. A large one restarts the BDF
      * history; a small one is left to BDF's error control, which absorbs it with a shorter
      * step. Measured (docs/benchmarks.md, "Input changes"): for changes of 0.1 to 1 percent
      * every communication step, as a motor controller's output makes them, a restart each
      * step cost 12 percent more steps at 0.01 s and 2.2 times at 1 ms, and it was the less
      * accurate (theta_stop off by 7e-5 deg at 0.01 s, 6e-4 deg at 1 ms, against 1e-5 and
-     * 1e-5 without); at 10 percent both err alike, and at 50 percent and more (0 <-> 0.1
+     * 7e-6 without); at 10 percent both err alike, and at 50 percent and more (0 <-> 0.1
      * rad/s) only the restart agrees with tighter tolerances. So: a restart for changes
      * above 5 percent of the larger rate. */
-    if (m->regime == REGIME_REST && omega != m->omega) {
-        m->rest_t = m->t;
-        m->rest_theta = m->theta;
-    }
     const double jump = fabs(omega - m->omega);
     if (jump > DRUM_OMEGA_JUMP * fmax(fabs(omega), fabs(m->omega)) && m->regime == REGIME_FLOWING)
         m->need_reinit = 1;
