@@ -10,3 +10,8 @@ target_link_libraries(narrow_decay PRIVATE drum_model)
 add_executable(restart_cost restart_cost.c)
 target_include_directories(restart_cost PRIVATE ${PROJECT_SOURCE_DIR}/src ${SUNDIALS_INCLUDE_DIR})
 target_link_libraries(restart_cost PRIVATE drum_model)
+# phase_steps splits each avalanche's steps into its main and stop phases (docs/benchmarks.md,
+# "The ceiling of this method"); it reads the model's internals too.
+add_executable(phase_steps phase_steps.c)
+target_include_directories(phase_steps PRIVATE ${PROJECT_SOURCE_DIR}/src ${SUNDIALS_INCLUDE_DIR})
+target_link_libraries(phase_steps PRIVATE drum_model)
