@@ -118,6 +118,11 @@ drum_status drum_state_load(drum *m, const unsigned char *buf, size_t len)
         drum_logf(m, DRUM_LOG_ERROR, "drum state is inconsistent: N = %u, regime %u, %zu bytes", N, regime, len);
         return DRUM_ERROR;
     }
+    /* The length only says the buffer is self-consistent; the arrays are this instance's. */
+    if ((int)N != m->c.N) {
+        drum_logf(m, DRUM_LOG_ERROR, "drum state holds N = %u cells, this instance has N = %d", N, m->c.N);
+        return DRUM_ERROR;
+    }
     double p[DRUM_P_COUNT];
     for (int i = 0; i < DRUM_P_COUNT; i++) p[i] = get_f64(&b);
     for (int i = 0; i < DRUM_P_COUNT; i++)

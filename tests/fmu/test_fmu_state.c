@@ -152,6 +152,56 @@ static unsigned char *truncated_model(const unsigned char *good, size_t n, size_
     return b;
 }
 
+/* A well-formed, resealed buffer whose model part claims a grid of n_forged cells (and has
+ * the length that grid needs, zeros past the real data) while its parameters keep this
+ * instance's N: the model must refuse it before writing a single cell. */
+static unsigned char *forged_grid(const unsigned char *good, size_t n, uint32_t n_forged, size_t *out_n)
+{
+    size_t g = (size_t)get_le(good + 20, 4);
+    size_t at = 24 + g + 4 + 4 + 8 * DRUM_P_COUNT + 4 + 8 * FMU_IN_COUNT + 3 * 8 + 1; /* model length */
+    size_t m_old = (size_t)get_le(good + at, 8);
+    size_t m_new = 16 + 8 * (DRUM_P_COUNT + 3 + 4 + 2 * (size_t)n_forged); /* src/drum_state.c */
+    size_t total = at + 8 + m_new + 8;
+    unsigned char *b = calloc(1, total);
+    CHECK(b && at + 8 + m_old + 8 == n);
+    memcpy(b, good, at + 8 + (m_old < m_new ? m_old : m_new));
+    put_le(b + at, m_new, 8);
+    put_le(b + at + 8 + 8, n_forged, 4);
+    reseal(b, total);
+    *out_n = total;
+    return b;
+}
+
+static void forged_grids(const fmi2CallbackFunctions *cb)
+{
+    fmi2Component c = started(cb);
+    advance_to(c, 1.0);
+    fmi2FMUstate s = NULL;
+    CHECK(api.GetFMUstate(c, &s) == fmi2OK);
+    size_t n = 0;
+    unsigned char *good = serialize(c, s, &n);
+    const uint32_t forged[] = {100, 400};
+    for (int k = 0; k < 2; k++) {
+        size_t bad_n = 0;
+        unsigned char *bad = forged_grid(good, n, forged[k], &bad_n);
+        fmi2FMUstate f = NULL;
+        CHECK(api.DeSerializeFMUstate(c, (const fmi2Byte *)bad, bad_n, &f) == fmi2OK);
+        int errors = lg.errors;
+        CHECK(api.SetFMUstate(c, f) == fmi2Error);
+        CHECK_MSG(lg.errors > errors && strstr(lg.all, forged[k] == 100 ? "holds N = 100 cells" : "holds N = 400 cells"),
+                  "forged N = %u: \"%s\"", forged[k], lg.last);
+        CHECK(api.FreeFMUstate(c, &f) == fmi2OK);
+        /* the good state still restores and steps */
+        CHECK(api.SetFMUstate(c, s) == fmi2OK);
+        CHECK(api.DoStep(c, 1.0, H, fmi2True) == fmi2OK);
+        CHECK(api.SetFMUstate(c, s) == fmi2OK);
+        free(bad);
+    }
+    CHECK(api.FreeFMUstate(c, &s) == fmi2OK);
+    free(good);
+    api.FreeInstance(c);
+}
+
 static void round_trips(const fmi2CallbackFunctions *cb)
 {
     fmi2Component c = started(cb);
@@ -280,6 +330,7 @@ int main(int argc, char **argv)
         round_trips(&cb);
         early_state(&cb);
         error_state(&cb);
+        forged_grids(&cb);
     }
     CHECK(lg.bad_calls == 0);
     fmu_api_unload(&api);
