@@ -48,13 +48,13 @@ fmu *fmu_begin(fmi2Component c, unsigned allowed, const char *function, int trac
         return NULL;
     }
     if (trace && fmu_log_wanted(s->log_mask, FMU_LOG_FMI_CALLS)) fmu_log(s, fmi2OK, FMU_LOG_FMI_CALLS, "%s", function);
-    if (s->c_locale) s->host_locale = uselocale(s->c_locale);
+    if (s->call_depth++ == 0 && s->c_locale) s->host_locale = uselocale(s->c_locale);
     return s;
 }
 
 fmi2Status fmu_finish(fmu *s, fmi2Status status)
 {
-    if (s && s->c_locale && s->host_locale) uselocale(s->host_locale);
+    if (s && --s->call_depth == 0 && s->c_locale && s->host_locale) uselocale(s->host_locale);
     return status;
 }
 

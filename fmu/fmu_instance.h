@@ -43,6 +43,9 @@ typedef struct fmu {
      * numbers, so that messages do not depend on the host's LC_NUMERIC. */
     locale_t c_locale;
     locale_t host_locale;
+    /* fmi2 calls in progress on this instance: more than one when the host's logger calls
+     * back into the FMU; only the outermost call saves and restores the host's locale. */
+    int call_depth;
 
     double p[DRUM_P_COUNT];   /* parameter values as set by the host */
     double in[FMU_IN_COUNT];  /* inputs */

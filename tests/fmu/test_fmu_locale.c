@@ -52,6 +52,44 @@ static void scenario(outcome *o)
     CHECK(o->log.bad_calls == 0);
 }
 
+/* A logger that reads an output back from inside the FMU's event message, as a host that
+ * records the state at each event does: the nested call must not leave the host on the
+ * FMU's "C" locale when the outer one returns. */
+static fmi2Component reentrant_c;
+static int reentered;
+static void reentrant_logger(fmi2ComponentEnvironment env, fmi2String name, fmi2Status status, fmi2String category,
+                             fmi2String message, ...)
+{
+    test_logger(env, name, status, category, "%s", message);
+    if (reentrant_c && strstr(message, "release")) {
+        reentered++;
+        CHECK(fabs(test_get(&api, reentrant_c, "theta")) < 1.6);
+    }
+}
+
+static void reentrant(void)
+{
+    static test_log log;
+    test_log_init(&log, "reentrant");
+    const fmi2CallbackFunctions cb = {reentrant_logger, NULL, NULL, NULL, &log};
+    fmi2Component c = api.Instantiate("reentrant", fmi2CoSimulation, fmu_guid, NULL, &cb, fmi2False, fmi2True);
+    CHECK(c != NULL);
+    CHECK(api.SetupExperiment(c, fmi2False, 0.0, 0.0, fmi2False, 0.0) == fmi2OK);
+    CHECK(api.EnterInitializationMode(c) == fmi2OK);
+    CHECK(test_set(&api, c, "theta_0", 0.6105) == fmi2OK); /* 35 deg less 0.02 deg */
+    CHECK(test_set(&api, c, "Omega", 0.02) == fmi2OK);
+    CHECK(api.ExitInitializationMode(c) == fmi2OK);
+    reentrant_c = c;
+    reentered = 0;
+    for (int k = 0; k < 10; k++) CHECK(api.DoStep(c, 0.01 * k, 0.01, fmi2True) == fmi2OK);
+    CHECK(reentered == 1);
+    CHECK(host_uses_comma());
+    reentrant_c = NULL;
+    api.FreeInstance(c);
+    CHECK(host_uses_comma());
+    CHECK(log.bad_calls == 0);
+}
+
 static int has_decimal_comma(const char *s)
 {
     for (const char *p = s; *p; p++)
@@ -87,6 +125,7 @@ int main(int argc, char **argv)
     static outcome in_comma, in_c, in_thread_locale;
     scenario(&in_comma);
     CHECK(host_uses_comma()); /* the FMU gave the host its locale back */
+    reentrant();
 
     /* Kept for the per-thread case below; duplocale, because glibc's newlocale leaks its
      * LOCPATH search list. */
