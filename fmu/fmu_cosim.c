@@ -22,6 +22,13 @@ fmi2Status fmi2DoStep(fmi2Component c, fmi2Real t, fmi2Real h, fmi2Boolean noSet
             fmu_log(s, fmi2Error, FMU_LOG_STATUS_ERROR,
                     "fmi2DoStep: currentCommunicationPoint = %s is not the FMU's time %s", fmu_num(a, t),
                     fmu_num(b, now));
+        } else if (s->stop_defined && t + h > s->t_stop + 1e-9 * fmax(1.0, fabs(s->t_stop))) {
+            /* FMI 2.0, fmi2SetupExperiment: computing past a defined stopTime is an error.
+             * The margin is for a master's summed communication points, not for a step. */
+            fmu_log(s, fmi2Error, FMU_LOG_STATUS_ERROR,
+                    "fmi2DoStep: currentCommunicationPoint + communicationStepSize = %s is past stopTime = %s "
+                    "given to fmi2SetupExperiment",
+                    fmu_num(a, t + h), fmu_num(b, s->t_stop));
         } else {
             /* t may lie a rounding error below now; the model only moves forward. */
             const double end = fmax(t + h, now);
@@ -58,13 +65,15 @@ static const char *kind_name(fmi2StatusKind kind)
     return "an unknown status kind";
 }
 
+/* FMI 2.0, 4.2.3: a status the slave cannot give is answered with fmi2Discard, which leaves
+ * the instance usable (fmi2Error would end the simulation). */
 static fmi2Status no_such_status(fmu *s, const char *fn, fmi2StatusKind kind)
 {
-    fmu_log(s, fmi2Error, FMU_LOG_STATUS_ERROR,
+    fmu_log(s, fmi2Discard, FMU_LOG_STATUS_ERROR,
             "%s(%s): not available; fmi2DoStep never returns fmi2Pending, so only "
             "fmi2GetRealStatus(fmi2LastSuccessfulTime) and fmi2GetBooleanStatus(fmi2Terminated) answer",
             fn, kind_name(kind));
-    return fmi2Error;
+    return fmi2Discard;
 }
 
 static int out_ok(fmu *s, const char *fn, const void *value)

@@ -131,10 +131,8 @@ fmi2Status fmi2FreeFMUstate(fmi2Component c, fmi2FMUstate *FMUstate)
 {
     fmu *s = FMU_BEGIN(c, fmi2FreeFMUstate);
     fmi2Status status = fmi2Error;
-    if (s && !FMUstate) {
-        fmu_log(s, fmi2Error, FMU_LOG_STATUS_ERROR, "fmi2FreeFMUstate: FMUstate is NULL");
-    } else if (s && !*FMUstate) {
-        status = fmi2OK; /* nothing to free */
+    if (s && (!FMUstate || !*FMUstate)) {
+        status = fmi2OK; /* FMI 2.0, 2.1.8: given a null pointer, the call is ignored */
     } else if (s && fmu_snapshot_check(s, *FMUstate, "fmi2FreeFMUstate")) {
         fmu_snapshot_free(*FMUstate);
         *FMUstate = NULL;

@@ -20,6 +20,18 @@ static test_log lg;
                   needle);                                                                           \
     } while (0)
 
+/* A status the FMU cannot give: fmi2Discard (FMI 2.0, 4.2.3), logged, the instance usable. */
+#define DISCARDED(call, needle)                                                                      \
+    do {                                                                                             \
+        int errors_before_ = lg.errors;                                                              \
+        fmi2Status st_ = (call);                                                                     \
+        CHECK_MSG(st_ == fmi2Discard, "%s returned %d", #call, (int)st_);                            \
+        CHECK_MSG(lg.errors == errors_before_ + 1, "%s logged %d errors", #call,                     \
+                  lg.errors - errors_before_);                                                       \
+        CHECK_MSG(strstr(lg.last, needle) != NULL, "%s logged \"%s\", expected \"%s\"", #call, lg.last, \
+                  needle);                                                                           \
+    } while (0)
+
 static void instantiation(fmu_api *api, const fmi2CallbackFunctions *cb)
 {
     /* Model Exchange is not offered. */
@@ -117,14 +129,18 @@ static void sequence(fmu_api *api, const fmi2CallbackFunctions *cb)
     fmi2Boolean terminated = fmi2True;
     CHECK(api->GetBooleanStatus(c, fmi2Terminated, &terminated) == fmi2OK && terminated == fmi2False);
     fmi2Status pending = fmi2OK;
-    REFUSED(api->GetStatus(c, fmi2DoStepStatus, &pending), "fmi2DoStepStatus");
-    REFUSED(api->GetStatus(c, fmi2PendingStatus, &pending), "fmi2PendingStatus");
+    DISCARDED(api->GetStatus(c, fmi2DoStepStatus, &pending), "fmi2DoStepStatus");
+    DISCARDED(api->GetStatus(c, fmi2PendingStatus, &pending), "fmi2PendingStatus");
     fmi2String pending_text = NULL;
-    REFUSED(api->GetStringStatus(c, fmi2PendingStatus, &pending_text), "not available");
+    DISCARDED(api->GetStringStatus(c, fmi2PendingStatus, &pending_text), "not available");
     fmi2Integer istatus = 0;
-    REFUSED(api->GetIntegerStatus(c, fmi2LastSuccessfulTime, &istatus), "not available");
-    REFUSED(api->GetRealStatus(c, fmi2DoStepStatus, &status_time), "not available");
-    REFUSED(api->GetBooleanStatus(c, fmi2DoStepStatus, &terminated), "not available");
+    DISCARDED(api->GetIntegerStatus(c, fmi2LastSuccessfulTime, &istatus), "not available");
+    DISCARDED(api->GetRealStatus(c, fmi2DoStepStatus, &status_time), "not available");
+    DISCARDED(api->GetBooleanStatus(c, fmi2DoStepStatus, &terminated), "not available");
+    CHECK(api->DoStep(c, 0.02, 0.01, fmi2True) == fmi2OK); /* a discarded query ends nothing */
+    fmi2FMUstate none = NULL;
+    CHECK(api->FreeFMUstate(c, NULL) == fmi2OK);  /* FMI 2.0, 2.1.8: a null pointer is ignored */
+    CHECK(api->FreeFMUstate(c, &none) == fmi2OK);
     REFUSED(api->ExitInitializationMode(c), "not allowed in state stepComplete");
     REFUSED(api->EnterInitializationMode(c), "not allowed in state stepComplete");
 
@@ -149,11 +165,11 @@ static void sequence(fmu_api *api, const fmi2CallbackFunctions *cb)
     REFUSED(api->GetEventIndicators(c, xs, 0), "Co-Simulation only");
     REFUSED(api->GetContinuousStates(c, xs, 4), "Co-Simulation only");
     REFUSED(api->GetNominalsOfContinuousStates(c, xs, 4), "Co-Simulation only");
-    CHECK(api->DoStep(c, 0.02, 0.01, fmi2True) == fmi2OK); /* still alive */
+    CHECK(api->DoStep(c, 0.03, 0.01, fmi2True) == fmi2OK); /* still alive */
 
     /* terminated */
     CHECK(api->Terminate(c) == fmi2OK);
-    REFUSED(api->DoStep(c, 0.03, 0.01, fmi2True), "not allowed in state terminated");
+    REFUSED(api->DoStep(c, 0.04, 0.01, fmi2True), "not allowed in state terminated");
     REFUSED(api->Terminate(c), "not allowed in state terminated");
     fmi2Real omega_value = 0.1;
     REFUSED(api->SetReal(c, &omega, 1, &omega_value), "not allowed in state terminated");
@@ -187,6 +203,33 @@ static void sequence(fmu_api *api, const fmi2CallbackFunctions *cb)
     api->FreeInstance(c);
 }
 
+/* FMI 2.0, fmi2SetupExperiment: computing past a defined stopTime is fmi2Error; the refused
+ * step changes nothing. */
+static void stop_time(fmu_api *api, const fmi2CallbackFunctions *cb)
+{
+    fmi2Component c = test_instantiate(api, "seq", cb, 0);
+    CHECK(api->SetupExperiment(c, fmi2False, 0.0, 0.0, fmi2True, 0.05) == fmi2OK);
+    CHECK(api->EnterInitializationMode(c) == fmi2OK && api->ExitInitializationMode(c) == fmi2OK);
+    double t = 0.0;
+    for (int k = 0; k < 4; k++, t += 0.01) CHECK(api->DoStep(c, t, 0.01, fmi2True) == fmi2OK);
+    fmi2Real now = -1.0;
+    CHECK(api->GetRealStatus(c, fmi2LastSuccessfulTime, &now) == fmi2OK);
+    /* the summed communication points land a rounding error past 0.05: accepted */
+    CHECK(api->DoStep(c, now, 0.05 - now + 1e-15, fmi2True) == fmi2OK);
+    CHECK(api->GetRealStatus(c, fmi2LastSuccessfulTime, &now) == fmi2OK && fabs(now - 0.05) < 1e-14);
+    REFUSED(api->DoStep(c, now, 0.01, fmi2True), "past stopTime = 0.05");
+    fmi2Real after = -1.0;
+    CHECK(api->GetRealStatus(c, fmi2LastSuccessfulTime, &after) == fmi2OK && after == now);
+    CHECK(api->Terminate(c) == fmi2OK);
+    api->FreeInstance(c);
+
+    c = test_instantiate(api, "seq", cb, 0);
+    CHECK(api->SetupExperiment(c, fmi2False, 0.0, 5.0, fmi2True, 5.0) == fmi2OK);
+    CHECK(api->EnterInitializationMode(c) == fmi2OK && api->ExitInitializationMode(c) == fmi2OK);
+    REFUSED(api->DoStep(c, 5.0, 0.1, fmi2True), "past stopTime = 5");
+    api->FreeInstance(c);
+}
+
 static void platform(fmu_api *api)
 {
     CHECK(strcmp(api->GetTypesPlatform(), "default") == 0);
@@ -203,6 +246,7 @@ int main(int argc, char **argv)
     instantiation(&api, &cb);
     lg.expect_name = "seq";
     sequence(&api, &cb);
+    stop_time(&api, &cb);
     CHECK(lg.bad_calls == 0);
     fmu_api_unload(&api);
     return test_done("test_fmu_sequence");
