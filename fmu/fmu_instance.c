@@ -1,6 +1,7 @@
 /* Instance life: fmi2Instantiate, fmi2FreeInstance, fmi2Reset, the platform queries and the
  * entry/exit check every other function goes through. */
 #include "fmu_instance.h"
+#include "fmu_snapshot.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -75,6 +76,7 @@ static char *copy_string(const char *src)
 static void destroy(fmu *s)
 {
     if (!s) return;
+    fmu_snapshot_free_all(s);
     fmu_model_drop(s);
     if (s->c_locale) freelocale(s->c_locale);
     free(s->name);

@@ -52,6 +52,8 @@ typedef struct fmu {
     double t_start, t_stop;
     int stop_defined;
 
+    struct fmu_snapshot *snapshots; /* the FMU states this instance made and nobody freed */
+
     drum *m;                  /* NULL until first needed */
     double m_p[DRUM_P_COUNT]; /* the parameters m was created with */
 } fmu;

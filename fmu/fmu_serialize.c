@@ -195,7 +195,7 @@ fmu_snapshot *fmu_snapshot_read(fmu *s, const unsigned char *buf, size_t len)
     fmu_snapshot *snap = NULL;
     if (header_ok(s, buf, len)) {
         fmu_reader body = {buf, len - CHECKSUM_LEN, HEADER_LEN, 0};
-        snap = fmu_snapshot_new();
+        snap = fmu_snapshot_new(s);
         if (!snap) fmu_log(s, fmi2Error, FMU_LOG_STATUS_ERROR, "fmi2DeSerializeFMUstate: out of memory");
         if (snap && !body_ok(s, &body, snap)) {
             fmu_snapshot_free(snap);

@@ -4,19 +4,34 @@
 #include <stdlib.h>
 #include <string.h>
 
-fmu_snapshot *fmu_snapshot_new(void)
+fmu_snapshot *fmu_snapshot_new(fmu *owner)
 {
     fmu_snapshot *snap = calloc(1, sizeof *snap);
-    if (snap) snap->magic = FMU_SNAPSHOT_MAGIC;
+    if (!snap) return NULL;
+    snap->magic = FMU_SNAPSHOT_MAGIC;
+    snap->owner = owner;
+    snap->next = owner->snapshots;
+    if (snap->next) snap->next->prev = snap;
+    owner->snapshots = snap;
     return snap;
 }
 
+/* A snapshot may be freed through another instance than its owner; it leaves its owner's
+ * list either way. */
 void fmu_snapshot_free(fmu_snapshot *snap)
 {
     if (!snap) return;
+    if (snap->prev) snap->prev->next = snap->next;
+    else snap->owner->snapshots = snap->next;
+    if (snap->next) snap->next->prev = snap->prev;
     free(snap->model);
     snap->magic = 0;
     free(snap);
+}
+
+void fmu_snapshot_free_all(fmu *s)
+{
+    while (s->snapshots) fmu_snapshot_free(s->snapshots);
 }
 
 fmu_snapshot *fmu_snapshot_check(fmu *s, fmi2FMUstate st, const char *function)
@@ -64,7 +79,7 @@ fmi2Status fmi2GetFMUstate(fmi2Component c, fmi2FMUstate *FMUstate)
     if (s && !FMUstate) {
         fmu_log(s, fmi2Error, FMU_LOG_STATUS_ERROR, "fmi2GetFMUstate: FMUstate is NULL");
     } else if (s && (!*FMUstate || fmu_snapshot_check(s, *FMUstate, "fmi2GetFMUstate"))) {
-        fmu_snapshot *snap = fmu_snapshot_new();
+        fmu_snapshot *snap = fmu_snapshot_new(s);
         if (!snap) {
             fmu_log(s, fmi2Error, FMU_LOG_STATUS_ERROR, "fmi2GetFMUstate: out of memory");
         } else if (!capture(s, snap)) {

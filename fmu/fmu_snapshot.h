@@ -10,8 +10,13 @@
 
 #define FMU_SNAPSHOT_MAGIC 0x53724d46u
 
-typedef struct {
+/* Each snapshot is on the list of the instance that made it (fmi2GetFMUstate or
+ * fmi2DeSerializeFMUstate), so that fmi2FreeInstance frees the ones the host did not
+ * (FMI 2.0, 2.1.5: it frees all memory the interface's functions allocated). */
+typedef struct fmu_snapshot {
     uint32_t magic;
+    fmu *owner;
+    struct fmu_snapshot *prev, *next;
     fmu_state state;
     double p[DRUM_P_COUNT];
     double in[FMU_IN_COUNT];
@@ -21,8 +26,10 @@ typedef struct {
     size_t model_len;
 } fmu_snapshot;
 
-fmu_snapshot *fmu_snapshot_new(void);
+fmu_snapshot *fmu_snapshot_new(fmu *owner);
 void fmu_snapshot_free(fmu_snapshot *snap);
+/* Frees every snapshot s made that the host has not freed. */
+void fmu_snapshot_free_all(fmu *s);
 /* NULL, after logging, when st is not a live snapshot. */
 fmu_snapshot *fmu_snapshot_check(fmu *s, fmi2FMUstate st, const char *function);
 

@@ -308,13 +308,39 @@ static void error_state(const fmi2CallbackFunctions *cb)
     CHECK(api.SetFMUstate(c, broken) == fmi2Error);
     CHECK(api.Reset(c) == fmi2OK);
     CHECK(api.SetupExperiment(c, fmi2False, 0, 0, fmi2False, 0) == fmi2OK);
-    /* error again, then freed from there (with states still allocated: those are the host's) */
+    /* error again, then freed from there */
     CHECK(api.SetFMUstate(c, broken) == fmi2Error);
     CHECK(api.FreeFMUstate(c, &broken) == fmi2OK);
     CHECK(api.FreeFMUstate(c, &s) == fmi2OK);
     api.FreeInstance(c);
     free(b);
     free(bad);
+}
+
+/* States the host never frees go with the instance that made them (FMI 2.0, 2.1.5); the
+ * fmu_valgrind test and the sanitizer pass see a leak otherwise. A state made by one
+ * instance may be freed through another. */
+static void left_to_free_instance(const fmi2CallbackFunctions *cb)
+{
+    fmi2Component c = started(cb), d = started(cb);
+    advance_to(c, 1.0);
+    fmi2FMUstate a = NULL, b = NULL, e = NULL, lent = NULL;
+    CHECK(api.GetFMUstate(c, &a) == fmi2OK);
+    CHECK(api.GetFMUstate(c, &a) == fmi2OK); /* overwritten in place */
+    CHECK(api.GetFMUstate(c, &lent) == fmi2OK);
+    size_t n = 0;
+    unsigned char *bytes = serialize(c, a, &n);
+    CHECK(api.DeSerializeFMUstate(c, (const fmi2Byte *)bytes, n, &b) == fmi2OK);
+    CHECK(api.DeSerializeFMUstate(d, (const fmi2Byte *)bytes, n, &e) == fmi2OK);
+    CHECK(api.SetFMUstate(d, lent) == fmi2OK);
+    CHECK(api.FreeFMUstate(d, &lent) == fmi2OK && lent == NULL); /* c's state, freed through d */
+    CHECK(api.Reset(c) == fmi2OK); /* states outlive a reset */
+    CHECK(api.SetFMUstate(c, b) == fmi2OK);
+    api.FreeInstance(c); /* a and b are still allocated */
+    CHECK(api.SetFMUstate(d, e) == fmi2OK);
+    CHECK(api.DoStep(d, 1.0, H, fmi2True) == fmi2OK);
+    api.FreeInstance(d); /* e too */
+    free(bytes);
 }
 
 int main(int argc, char **argv)
@@ -331,6 +357,7 @@ int main(int argc, char **argv)
         early_state(&cb);
         error_state(&cb);
         forged_grids(&cb);
+        left_to_free_instance(&cb);
     }
     CHECK(lg.bad_calls == 0);
     fmu_api_unload(&api);
