@@ -17,7 +17,8 @@ fmu_snapshot *fmu_snapshot_new(fmu *owner)
 }
 
 /* A snapshot may be freed through another instance than its owner; it leaves its owner's
- * list either way. */
+ * list either way. The list is not locked: an instance and the states it made belong to one
+ * thread at a time, as the instance itself does. */
 void fmu_snapshot_free(fmu_snapshot *snap)
 {
     if (!snap) return;
