@@ -149,6 +149,22 @@ static void test_model_description_and_units(void)
     md_free(&md);
 }
 
+/* A DTD is refused before any attribute is read: xmlGetNoNsProp would expand its entities on
+ * every call (x_quadratic_blowup.fmu hung drumsim info). */
+static void test_md_refuses_dtd(void)
+{
+    model_description md;
+    char err[DS_ERRLEN];
+    const char dtd[] = "<?xml version=\"1.0\"?>\n<!DOCTYPE fmiModelDescription [<!ENTITY a \"AAAA\">]>\n"
+                       "<fmiModelDescription fmiVersion=\"2.0\" modelName=\"M\" guid=\"g\" description=\"&a;&a;\">"
+                       "<ModelVariables/><ModelStructure/></fmiModelDescription>";
+    CHECK(md_parse(dtd, sizeof dtd - 1, &md, err) != 0 && strstr(err, "<!DOCTYPE fmiModelDescription") &&
+          strstr(err, "expected none"));
+    const char ext[] = "<!DOCTYPE fmiModelDescription SYSTEM \"x.dtd\"><fmiModelDescription fmiVersion=\"2.0\" "
+                       "modelName=\"M\" guid=\"g\"><ModelVariables/><ModelStructure/></fmiModelDescription>";
+    CHECK(md_parse(ext, sizeof ext - 1, &md, err) != 0 && strstr(err, "DOCTYPE"));
+}
+
 static void test_scene(void)
 {
     const char text[] = "# a scene\n"
@@ -256,6 +272,7 @@ int main(void)
 {
     test_numbers();
     test_model_description_and_units();
+    test_md_refuses_dtd();
     test_scene();
     test_csv();
     test_signals();

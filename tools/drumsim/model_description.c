@@ -1,5 +1,8 @@
 /* model_description.c: reads modelDescription.xml into a model_description (see the header).
- * Parsing uses libxml2 without network access and without entity substitution. */
+ * Parsing uses libxml2 without network access. A document with a DTD is refused before any
+ * attribute is read: FMI 2.0 model descriptions have none, and xmlGetNoNsProp expands entity
+ * references on every call, so a few internal entities used many times in an attribute would
+ * cost time and memory far beyond the file's size. */
 #include "model_description.h"
 
 #include "numparse.h"
@@ -543,6 +546,15 @@ int md_parse(const char *xml, size_t len, model_description *md, char *err)
         ds_fail(err, "modelDescription.xml line %d: malformed XML: %s (expected a well-formed FMI 2.0 model description)",
                 e ? e->line : 0, msg);
         if (doc) xmlFreeDoc(doc);
+        xmlFreeParserCtxt(ctxt);
+        return -1;
+    }
+    xmlDtdPtr dtd = doc->intSubset ? doc->intSubset : doc->extSubset;
+    if (dtd) {
+        ds_fail(err, "modelDescription.xml has a document type declaration <!DOCTYPE %s ...>: expected none "
+                "(FMI 2.0 model descriptions have no DTD and no entity declarations)",
+                dtd->name ? ds_clip((const char *)dtd->name, 40) : "");
+        xmlFreeDoc(doc);
         xmlFreeParserCtxt(ctxt);
         return -1;
     }
