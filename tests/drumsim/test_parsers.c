@@ -165,6 +165,21 @@ static void test_md_refuses_dtd(void)
     CHECK(md_parse(ext, sizeof ext - 1, &md, err) != 0 && strstr(err, "DOCTYPE"));
 }
 
+/* A second <CoSimulation> replaced the first's modelIdentifier without freeing it. */
+static void test_md_refuses_second_interface(void)
+{
+    model_description md;
+    char err[DS_ERRLEN];
+    const char two[] = "<fmiModelDescription fmiVersion=\"2.0\" modelName=\"M\" guid=\"g\">\n"
+                       "<CoSimulation modelIdentifier=\"A\"/>\n<CoSimulation modelIdentifier=\"B\"/>\n"
+                       "<ModelVariables/><ModelStructure/></fmiModelDescription>";
+    CHECK(md_parse(two, sizeof two - 1, &md, err) != 0 &&
+          strstr(err, "line 3: a second <CoSimulation> (the first is on line 2): expected at most one"));
+    const char vars[] = "<fmiModelDescription fmiVersion=\"2.0\" modelName=\"M\" guid=\"g\">"
+                        "<ModelVariables/><ModelVariables/><ModelStructure/></fmiModelDescription>";
+    CHECK(md_parse(vars, sizeof vars - 1, &md, err) != 0 && strstr(err, "a second <ModelVariables>"));
+}
+
 static void test_scene(void)
 {
     const char text[] = "# a scene\n"
@@ -273,6 +288,7 @@ int main(void)
     test_numbers();
     test_model_description_and_units();
     test_md_refuses_dtd();
+    test_md_refuses_second_interface();
     test_scene();
     test_csv();
     test_signals();

@@ -466,8 +466,20 @@ static int read_root(reader *r, const xmlNode *root)
     if (get_uint(r, root, "numberOfEventIndicators", NULL, &md->number_of_event_indicators)) return -1;
 
     int have_vars = 0;
+    /* The schema allows each of these once; a second one would silently replace (and leak) or
+     * extend the first. */
+    static const char *const single[] = {"CoSimulation", "ModelExchange", "UnitDefinitions", "TypeDefinitions",
+                                         "LogCategories", "DefaultExperiment", "ModelVariables", "ModelStructure"};
+    long first_line[sizeof single / sizeof single[0]] = {0};
     for (const xmlNode *n = root->children; n; n = n->next) {
         if (n->type != XML_ELEMENT_NODE) continue;
+        for (size_t k = 0; k < sizeof single / sizeof single[0]; k++) {
+            if (!is_elem(n, single[k])) continue;
+            if (first_line[k])
+                return ds_fail(r->err, "modelDescription.xml line %ld: a second <%s> (the first is on line %ld): expected at most one",
+                               (long)xmlGetLineNo(n), single[k], first_line[k]);
+            first_line[k] = xmlGetLineNo(n) > 0 ? xmlGetLineNo(n) : 1;
+        }
         if (is_elem(n, "CoSimulation")) {
             if (read_interface(r, n, &md->cs, 1)) return -1;
         } else if (is_elem(n, "ModelExchange")) {
