@@ -10,6 +10,8 @@ find_program(DRUMSIM_PYTHON3 NAMES python3 python)
 # ---- unit tests of the parsers
 add_executable(test_drumsim_parsers test_parsers.c)
 target_link_libraries(test_drumsim_parsers PRIVATE drumsim_core)
+# The test counts the strcmp calls of the code under test, to bound its work without timing it.
+target_link_options(test_drumsim_parsers PRIVATE -Wl,--wrap=strcmp)
 if(DRUMFMU_SANITIZE)
   target_compile_options(test_drumsim_parsers PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer
                                                       -fno-sanitize-recover=undefined)

@@ -180,6 +180,78 @@ static void test_md_refuses_second_interface(void)
     CHECK(md_parse(vars, sizeof vars - 1, &md, err) != 0 && strstr(err, "a second <ModelVariables>"));
 }
 
+/* Every strcmp of the code under test, counted (this test links with -Wl,--wrap=strcmp): a bound
+ * on the work done that does not depend on the machine's speed. */
+static unsigned long strcmp_calls;
+int __real_strcmp(const char *a, const char *b);
+int __wrap_strcmp(const char *a, const char *b)
+{
+    strcmp_calls++;
+    return __real_strcmp(a, b);
+}
+
+static void append(char **buf, size_t *len, size_t *cap, const char *fmt, int i)
+{
+    char piece[300];
+    int n = snprintf(piece, sizeof piece, fmt, i, i);
+    ds_grow((void **)buf, cap, *len + (size_t)n + 1, 1);
+    memcpy(*buf + *len, piece, (size_t)n + 1);
+    *len += (size_t)n;
+}
+
+/* Units, types, display units, enumeration items and variables by the thousand: reading and
+ * checking them compared every name with every other one (x_many_units_120000.fmu took 51 s). */
+static void test_md_many_names(void)
+{
+    enum { N = 5000 };
+    char *x = NULL;
+    size_t len = 0, cap = 0;
+    append(&x, &len, &cap, "<fmiModelDescription fmiVersion=\"2.0\" modelName=\"M\" guid=\"g%d\">"
+           "<CoSimulation modelIdentifier=\"M\"/><UnitDefinitions><Unit name=\"m\">", 0);
+    for (int i = 0; i < N; i++) append(&x, &len, &cap, "<DisplayUnit name=\"d%d\" factor=\"2\"/>", i);
+    append(&x, &len, &cap, "<DisplayUnit name=\"d%d\"/></Unit>", 17);
+    for (int i = 0; i < N; i++) append(&x, &len, &cap, "<Unit name=\"u%d\"/>", i);
+    append(&x, &len, &cap, "<Unit name=\"u%d\"/></UnitDefinitions><TypeDefinitions>", 17);
+    for (int i = 0; i < N; i++) append(&x, &len, &cap, "<SimpleType name=\"t%d\"><Real/></SimpleType>", i);
+    append(&x, &len, &cap, "<SimpleType name=\"t%d\"><Real/></SimpleType><SimpleType name=\"E\"><Enumeration>", 17);
+    for (int i = 0; i < N; i++) append(&x, &len, &cap, "<Item name=\"i%d\" value=\"%d\"/>", i);
+    append(&x, &len, &cap, "<Item name=\"i%d\" value=\"-1\"/></Enumeration></SimpleType></TypeDefinitions><ModelVariables>", 17);
+    for (int i = 0; i < N; i++)
+        append(&x, &len, &cap, "<ScalarVariable name=\"l%d\" valueReference=\"%d\" causality=\"local\" initial=\"exact\">"
+               "<Real declaredType=\"t4999\" unit=\"u4999\" start=\"0\"/></ScalarVariable>", i);
+    append(&x, &len, &cap, "<ScalarVariable name=\"e\" valueReference=\"%d\" causality=\"local\" variability=\"discrete\" "
+           "initial=\"exact\"><Enumeration declaredType=\"E\" start=\"4999\"/></ScalarVariable></ModelVariables>"
+           "<ModelStructure/></fmiModelDescription>", N);
+    model_description md;
+    char err[DS_ERRLEN];
+    strcmp_calls = 0;
+    int rc = md_parse(x, len, &md, err);
+    CHECK(rc == 0);
+    free(x);
+    if (rc) {
+        fprintf(stderr, "%s\n", err);
+        return;
+    }
+    ds_diag d = {0};
+    ds_validate_rules(&md, &d);
+    unsigned long calls = strcmp_calls;
+    const char *want[] = {"unit \"u17\" (line 1) is declared twice", "type \"t17\" (line 1) is defined twice",
+                          "DisplayUnit \"d17\" is declared twice", "item name \"i17\" is used twice",
+                          "item value"};
+    for (size_t k = 0; k < sizeof want / sizeof want[0]; k++) {
+        int found = 0;
+        for (size_t i = 0; i < d.n; i++) found += strstr(d.items[i].msg, want[k]) != NULL;
+        CHECK(found == (k == 4 ? 0 : 1));
+    }
+    CHECK(d.n == 4);
+    /* About 105 * N strcmp calls now (the reader's element names, sorts, binary searches); the
+     * pairwise checks made N * N / 2 for the units alone, and as many for each other list. */
+    printf("many names: %lu strcmp calls for %d of each\n", calls, N);
+    CHECK(calls < 300ul * N);
+    ds_diag_free(&d);
+    md_free(&md);
+}
+
 static void test_scene(void)
 {
     const char text[] = "# a scene\n"
@@ -289,6 +361,7 @@ int main(void)
     test_model_description_and_units();
     test_md_refuses_dtd();
     test_md_refuses_second_interface();
+    test_md_many_names();
     test_scene();
     test_csv();
     test_signals();

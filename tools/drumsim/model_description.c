@@ -10,6 +10,7 @@
 
 #include <libxml/parser.h>
 #include <libxml/tree.h>
+#include <stddef.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -267,9 +268,8 @@ static int read_types(reader *r, const xmlNode *list)
 
 static int find_type_index(const model_description *md, const char *name)
 {
-    for (size_t i = 0; i < md->ntypes; i++)
-        if (strcmp(md->types[i].name, name) == 0) return (int)i;
-    return -1;
+    size_t at = ds_names_find(md->type_refs, md->ntype_refs, name);
+    return at == (size_t)-1 ? -1 : (int)at;
 }
 
 static char *dup_or_null(const char *s) { return s ? ds_strdup(s) : NULL; }
@@ -444,6 +444,29 @@ static int read_interface(reader *r, const xmlNode *n, md_interface *f, int cs)
     return get_bool(r, n, "completedIntegratorStepNotNeeded", &f->completed_integrator_step_not_needed);
 }
 
+static int cmp_long(const void *a, const void *b)
+{
+    long x = *(const long *)a, y = *(const long *)b;
+    return x < y ? -1 : x > y;
+}
+
+static void index_names(model_description *md)
+{
+    md->unit_refs = ds_names_index(md->units, md->nunits, sizeof *md->units, offsetof(md_unit, name));
+    md->var_refs = ds_names_index(md->vars, md->nvars, sizeof *md->vars, offsetof(md_variable, name));
+    for (size_t i = 0; i < md->nunits; i++) {
+        md_unit *u = &md->units[i];
+        u->display_refs = ds_names_index(u->display, u->ndisplay, sizeof *u->display, offsetof(md_display_unit, name));
+    }
+    for (size_t i = 0; i < md->ntypes; i++) {
+        md_simple_type *t = &md->types[i];
+        if (!t->nitems) continue;
+        t->sorted_values = ds_malloc(t->nitems * sizeof *t->sorted_values);
+        for (size_t k = 0; k < t->nitems; k++) t->sorted_values[k] = t->items[k].value;
+        qsort(t->sorted_values, t->nitems, sizeof *t->sorted_values, cmp_long);
+    }
+}
+
 static int read_root(reader *r, const xmlNode *root)
 {
     model_description *md = r->md;
@@ -488,6 +511,8 @@ static int read_root(reader *r, const xmlNode *root)
             if (read_units(r, n)) return -1;
         } else if (is_elem(n, "TypeDefinitions")) {
             if (read_types(r, n)) return -1;
+            md->type_refs = ds_names_index(md->types, md->ntypes, sizeof *md->types, offsetof(md_simple_type, name));
+            md->ntype_refs = md->ntypes;
         } else if (is_elem(n, "LogCategories")) {
             for (const xmlNode *c = n->children; c; c = c->next) {
                 if (!is_elem(c, "Category")) continue;
@@ -521,6 +546,7 @@ static int read_root(reader *r, const xmlNode *root)
             }
         }
     }
+    index_names(md);
     if (!have_vars)
         return ds_fail(r->err, "modelDescription.xml: element <ModelVariables> is missing (FMI 2.0 requires it)");
     if (!md->has_model_structure)
@@ -600,6 +626,7 @@ void md_free(model_description *md)
         md_unit *u = &md->units[i];
         for (size_t k = 0; k < u->ndisplay; k++) free(u->display[k].name);
         free(u->display);
+        free(u->display_refs);
         free(u->name);
     }
     free(md->units);
@@ -607,11 +634,15 @@ void md_free(model_description *md)
         md_simple_type *t = &md->types[i];
         for (size_t k = 0; k < t->nitems; k++) free(t->items[k].name), free(t->items[k].description);
         free(t->items);
+        free(t->sorted_values);
         free(t->name);
         free(t->description);
         free_type_attrs(&t->a);
     }
     free(md->types);
+    free(md->unit_refs);
+    free(md->type_refs);
+    free(md->var_refs);
     for (size_t i = 0; i < md->nlog_categories; i++) free(md->log_categories[i]);
     free(md->log_categories);
     for (size_t i = 0; i < md->nvars; i++) {
@@ -632,8 +663,13 @@ void md_free(model_description *md)
     memset(md, 0, sizeof *md);
 }
 
+/* Without the sorted refs (a model_description not made by md_parse) the look-ups scan. */
 const md_variable *md_find(const model_description *md, const char *name)
 {
+    if (md->var_refs) {
+        size_t at = ds_names_find(md->var_refs, md->nvars, name);
+        return at == (size_t)-1 ? NULL : &md->vars[at];
+    }
     for (size_t i = 0; i < md->nvars; i++)
         if (strcmp(md->vars[i].name, name) == 0) return &md->vars[i];
     return NULL;
@@ -642,9 +678,33 @@ const md_variable *md_find(const model_description *md, const char *name)
 const md_unit *md_find_unit(const model_description *md, const char *name)
 {
     if (!name) return NULL;
+    if (md->unit_refs) {
+        size_t at = ds_names_find(md->unit_refs, md->nunits, name);
+        return at == (size_t)-1 ? NULL : &md->units[at];
+    }
     for (size_t i = 0; i < md->nunits; i++)
         if (strcmp(md->units[i].name, name) == 0) return &md->units[i];
     return NULL;
+}
+
+const md_display_unit *md_find_display_unit(const md_unit *u, const char *name)
+{
+    if (!u || !name) return NULL;
+    if (u->display_refs) {
+        size_t at = ds_names_find(u->display_refs, u->ndisplay, name);
+        return at == (size_t)-1 ? NULL : &u->display[at];
+    }
+    for (size_t i = 0; i < u->ndisplay; i++)
+        if (strcmp(u->display[i].name, name) == 0) return &u->display[i];
+    return NULL;
+}
+
+int md_enum_has_value(const md_simple_type *t, long value)
+{
+    if (t->sorted_values) return bsearch(&value, t->sorted_values, t->nitems, sizeof value, cmp_long) != NULL;
+    for (size_t i = 0; i < t->nitems; i++)
+        if (t->items[i].value == value) return 1;
+    return 0;
 }
 
 const md_simple_type *md_var_type(const model_description *md, const md_variable *v)

@@ -23,6 +23,7 @@ typedef struct {
     double factor, offset;
     md_display_unit *display;
     size_t ndisplay, cap_display;
+    struct ds_name_ref *display_refs; /* sorted, for md_find_display_unit */
     long line;
 } md_unit;
 
@@ -46,6 +47,7 @@ typedef struct {
     md_type_attrs a;
     md_item *items;
     size_t nitems, cap_items;
+    long *sorted_values; /* the items' values in ascending order, for md_enum_has_value */
     long line;
 } md_simple_type;
 
@@ -109,6 +111,10 @@ typedef struct {
     md_unknown *outputs, *derivatives, *initial_unknowns;
     size_t noutputs, nderivatives, ninitial_unknowns, cap_o, cap_d, cap_i;
     long line_model_variables, line_model_structure;
+    /* Sorted names for the look-ups, so that a model with n variables, units or types costs
+     * O(n log n) to read and check, not O(n^2). */
+    struct ds_name_ref *unit_refs, *type_refs, *var_refs;
+    size_t ntype_refs;
 } model_description;
 
 /* Reads a modelDescription.xml held in memory. On error fills err with one line that names the
@@ -120,6 +126,8 @@ void md_free(model_description *md);
 /* Look-ups; NULL when absent. */
 const md_variable *md_find(const model_description *md, const char *name);
 const md_unit *md_find_unit(const model_description *md, const char *name);
+const md_display_unit *md_find_display_unit(const md_unit *u, const char *name);
+int md_enum_has_value(const md_simple_type *t, long value);
 const md_simple_type *md_var_type(const model_description *md, const md_variable *v);
 
 /* The standard's default for initial, or MD_INITIAL_NONE where initial is not allowed. */

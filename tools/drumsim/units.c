@@ -40,14 +40,12 @@ ds_display ds_display_of(const model_description *md, const md_variable *v)
     ds_display d = {v->a.unit, NULL, 1.0, 0.0};
     const md_unit *u = md_find_unit(md, v->a.unit);
     const char *want = v->a.display_unit;
-    if (!u || !want) return d;
-    for (size_t i = 0; i < u->ndisplay; i++)
-        if (strcmp(u->display[i].name, want) == 0) {
-            d.display = u->display[i].name;
-            d.factor = u->display[i].factor;
-            d.offset = u->display[i].offset;
-            break;
-        }
+    const md_display_unit *du = md_find_display_unit(u, want);
+    if (du) {
+        d.display = du->name;
+        d.factor = du->factor;
+        d.offset = du->offset;
+    }
     return d;
 }
 
@@ -61,16 +59,13 @@ int ds_quantity_to_value(const model_description *md, const md_variable *v, cons
         return 0;
     }
     const md_unit *u = md_find_unit(md, v->a.unit);
-    if (u)
-        for (size_t i = 0; i < u->ndisplay; i++) {
-            const md_display_unit *du = &u->display[i];
-            if (strcmp(du->name, q->unit) != 0) continue;
-            if (du->factor == 0)
-                return ds_fail(err, "display unit '%s' of '%s' has factor 0, expected a non-zero factor", du->name,
-                               v->name);
-            *value = (q->num - du->offset) / du->factor;
-            return 0;
-        }
+    const md_display_unit *du = md_find_display_unit(u, q->unit);
+    if (du) {
+        if (du->factor == 0)
+            return ds_fail(err, "display unit '%s' of '%s' has factor 0, expected a non-zero factor", du->name, v->name);
+        *value = (q->num - du->offset) / du->factor;
+        return 0;
+    }
     char known[256] = "";
     size_t k = 0;
     if (v->a.unit) k += (size_t)snprintf(known + k, sizeof known - k, "%s", v->a.unit);

@@ -150,3 +150,34 @@ const char *ds_clip(const char *s, size_t max)
     else b[n] = '\0';
     return b;
 }
+
+static int cmp_name_ref(const void *a, const void *b)
+{
+    const ds_name_ref *x = a, *y = b;
+    int c = strcmp(x->name, y->name);
+    if (c) return c;
+    return x->at < y->at ? -1 : x->at > y->at;
+}
+
+ds_name_ref *ds_names_index(const void *base, size_t n, size_t stride, size_t name_offset)
+{
+    if (!n) return NULL;
+    ds_name_ref *refs = ds_malloc(n * sizeof *refs);
+    for (size_t i = 0; i < n; i++) {
+        refs[i].name = *(char *const *)((const char *)base + i * stride + name_offset);
+        refs[i].at = i;
+    }
+    qsort(refs, n, sizeof *refs, cmp_name_ref);
+    return refs;
+}
+
+size_t ds_names_find(const ds_name_ref *refs, size_t n, const char *name)
+{
+    size_t lo = 0, hi = n; /* the first ref whose name is not below name */
+    while (lo < hi) {
+        size_t mid = lo + (hi - lo) / 2;
+        if (strcmp(refs[mid].name, name) < 0) lo = mid + 1;
+        else hi = mid;
+    }
+    return lo < n && strcmp(refs[lo].name, name) == 0 ? refs[lo].at : (size_t)-1;
+}

@@ -31,6 +31,18 @@ int ds_read_file(const char *path, size_t limit, char **data, size_t *len, char 
 char *ds_trim_dup(const char *s, size_t n);
 int ds_is_blank(int c);
 
+/* A name and its position in its array. Sorted by name, then position, such refs give look-ups
+ * and duplicate checks in O(n log n), however many names an input declares. */
+typedef struct ds_name_ref {
+    const char *name;
+    size_t at;
+} ds_name_ref;
+/* Refs to the char * at name_offset in each of the n elements (stride bytes apart) of base,
+ * sorted; NULL when n is 0. The caller frees the array. */
+ds_name_ref *ds_names_index(const void *base, size_t n, size_t stride, size_t name_offset);
+/* The position of the first element named name, or (size_t)-1. */
+size_t ds_names_find(const ds_name_ref *refs, size_t n, const char *name);
+
 /* Shortens s for messages: at most max bytes, "..." marks a cut. Returns a static buffer. */
 const char *ds_clip(const char *s, size_t max);
 

@@ -6,6 +6,7 @@
 #include <glob.h>
 #include <libxml/parser.h>
 #include <libxml/xmlschemas.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -158,9 +159,7 @@ static void check_variable(const model_description *md, const md_variable *v, ds
             ERR(1, v->line, "variable '%s' (line %ld) is %s but its declaredType \"%s\" is %s: expected the same type", nm,
                 v->line, md_type_name(v->type), t->name, md_type_name(t->type));
         else if (v->type == MD_ENUMERATION && v->start) {
-            int found = 0;
-            for (size_t i = 0; i < t->nitems; i++) found |= (double)t->items[i].value == v->start_num;
-            if (!found)
+            if (!md_enum_has_value(t, (long)v->start_num)) /* read_start checked the 32-bit range */
                 ERR(0, v->line, "variable '%s' (line %ld): start=%s is not a value of enumeration \"%s\"", nm, v->line,
                     ds_clip(v->start, 30), t->name);
         }
@@ -175,9 +174,7 @@ static void check_variable(const model_description *md, const md_variable *v, ds
             ERR(0, v->line, "variable '%s' (line %ld): unit \"%s\" is not declared in <UnitDefinitions>", nm, v->line,
                 ds_clip(v->a.unit, 40));
         else if (v->a.display_unit) {
-            int found = 0;
-            for (size_t i = 0; i < u->ndisplay; i++) found |= strcmp(u->display[i].name, v->a.display_unit) == 0;
-            if (!found)
+            if (!md_find_display_unit(u, v->a.display_unit))
                 ERR(0, v->line, "variable '%s' (line %ld): displayUnit \"%s\" is not a <DisplayUnit> of unit \"%s\"", nm,
                     v->line, ds_clip(v->a.display_unit, 40), u->name);
         }
@@ -196,46 +193,102 @@ static void check_variable(const model_description *md, const md_variable *v, ds
     }
 }
 
+/* The later of two neighbours in refs (sorted by name, then position) with the same name: the
+ * duplicates, each found once, in O(n log n). Returns how many refs the caller got back in dup. */
+static size_t duplicates(const ds_name_ref *refs, size_t n, size_t *dup)
+{
+    size_t k = 0;
+    for (size_t i = 1; i < n; i++)
+        if (strcmp(refs[i - 1].name, refs[i].name) == 0) dup[k++] = refs[i].at;
+    return k;
+}
+
+static int cmp_size(const void *a, const void *b)
+{
+    size_t x = *(const size_t *)a, y = *(const size_t *)b;
+    return x < y ? -1 : x > y;
+}
+
+/* Positions of the elements whose name an earlier one has, ascending (document order). */
+static size_t find_duplicates(const void *base, size_t n, size_t stride, size_t name_offset, size_t **out)
+{
+    *out = NULL;
+    if (n < 2) return 0;
+    ds_name_ref *refs = ds_names_index(base, n, stride, name_offset);
+    *out = ds_malloc(n * sizeof **out);
+    size_t k = duplicates(refs, n, *out);
+    free(refs);
+    qsort(*out, k, sizeof **out, cmp_size);
+    return k;
+}
+
+typedef struct {
+    long value;
+    size_t at;
+} value_ref;
+
+static int cmp_value_ref(const void *a, const void *b)
+{
+    const value_ref *x = a, *y = b;
+    if (x->value != y->value) return x->value < y->value ? -1 : 1;
+    return x->at < y->at ? -1 : x->at > y->at;
+}
+
+static void check_items(const md_simple_type *t, ds_diag *d)
+{
+    if (!t->nitems) {
+        ERR(0, t->line, "enumeration type \"%s\" (line %ld) has no <Item>: expected at least one", ds_clip(t->name, 40), t->line);
+        return;
+    }
+    size_t *dup, k = find_duplicates(t->items, t->nitems, sizeof *t->items, offsetof(md_item, name), &dup);
+    for (size_t i = 0; i < k; i++)
+        ERR(0, t->line, "enumeration type \"%s\" (line %ld): item name \"%s\" is used twice", ds_clip(t->name, 40), t->line,
+            ds_clip(t->items[dup[i]].name, 40));
+    free(dup);
+    value_ref *vals = ds_malloc(t->nitems * sizeof *vals);
+    for (size_t i = 0; i < t->nitems; i++) vals[i].value = t->items[i].value, vals[i].at = i;
+    qsort(vals, t->nitems, sizeof *vals, cmp_value_ref);
+    for (size_t i = 1; i < t->nitems; i++)
+        if (vals[i - 1].value == vals[i].value)
+            ERR(0, t->line, "enumeration type \"%s\" (line %ld): item value %ld is used twice", ds_clip(t->name, 40),
+                t->line, vals[i].value);
+    free(vals);
+}
+
 static void check_units_and_types(const model_description *md, ds_diag *d)
 {
+    size_t *dup, k = find_duplicates(md->units, md->nunits, sizeof *md->units, offsetof(md_unit, name), &dup);
+    for (size_t i = 0; i < k; i++) {
+        const md_unit *u = &md->units[dup[i]];
+        ERR(0, u->line, "unit \"%s\" (line %ld) is declared twice: expected unique unit names", ds_clip(u->name, 40), u->line);
+    }
+    free(dup);
     for (size_t i = 0; i < md->nunits; i++) {
         const md_unit *u = &md->units[i];
-        for (size_t j = 0; j < i; j++)
-            if (strcmp(md->units[j].name, u->name) == 0)
-                ERR(0, u->line, "unit \"%s\" (line %ld) is declared twice: expected unique unit names", ds_clip(u->name, 40), u->line);
         if (u->has_base && u->factor == 0)
             ERR(0, u->line, "unit \"%s\" (line %ld): BaseUnit factor=0, expected a non-zero factor", ds_clip(u->name, 40), u->line);
-        for (size_t k = 0; k < u->ndisplay; k++) {
-            if (u->display[k].factor == 0)
+        for (size_t j = 0; j < u->ndisplay; j++)
+            if (u->display[j].factor == 0)
                 ERR(0, u->line, "unit \"%s\" (line %ld): DisplayUnit \"%s\" has factor=0, expected a non-zero factor",
-                    ds_clip(u->name, 40), u->line, ds_clip(u->display[k].name, 40));
-            for (size_t j = 0; j < k; j++)
-                if (strcmp(u->display[j].name, u->display[k].name) == 0)
-                    ERR(0, u->line, "unit \"%s\" (line %ld): DisplayUnit \"%s\" is declared twice", ds_clip(u->name, 40),
-                        u->line, ds_clip(u->display[k].name, 40));
-        }
+                    ds_clip(u->name, 40), u->line, ds_clip(u->display[j].name, 40));
+        k = find_duplicates(u->display, u->ndisplay, sizeof *u->display, offsetof(md_display_unit, name), &dup);
+        for (size_t j = 0; j < k; j++)
+            ERR(0, u->line, "unit \"%s\" (line %ld): DisplayUnit \"%s\" is declared twice", ds_clip(u->name, 40), u->line,
+                ds_clip(u->display[dup[j]].name, 40));
+        free(dup);
     }
+    k = find_duplicates(md->types, md->ntypes, sizeof *md->types, offsetof(md_simple_type, name), &dup);
+    for (size_t i = 0; i < k; i++) {
+        const md_simple_type *t = &md->types[dup[i]];
+        ERR(1, t->line, "type \"%s\" (line %ld) is defined twice: expected unique type names", ds_clip(t->name, 40), t->line);
+    }
+    free(dup);
     for (size_t i = 0; i < md->ntypes; i++) {
         const md_simple_type *t = &md->types[i];
-        for (size_t j = 0; j < i; j++)
-            if (strcmp(md->types[j].name, t->name) == 0)
-                ERR(1, t->line, "type \"%s\" (line %ld) is defined twice: expected unique type names", ds_clip(t->name, 40), t->line);
         if (t->type == MD_REAL && t->a.unit && !md_find_unit(md, t->a.unit))
             ERR(0, t->line, "type \"%s\" (line %ld): unit \"%s\" is not declared in <UnitDefinitions>", ds_clip(t->name, 40),
                 t->line, ds_clip(t->a.unit, 40));
-        if (t->type == MD_ENUMERATION) {
-            if (!t->nitems)
-                ERR(0, t->line, "enumeration type \"%s\" (line %ld) has no <Item>: expected at least one", ds_clip(t->name, 40), t->line);
-            for (size_t k = 0; k < t->nitems; k++)
-                for (size_t j = 0; j < k; j++) {
-                    if (strcmp(t->items[j].name, t->items[k].name) == 0)
-                        ERR(0, t->line, "enumeration type \"%s\" (line %ld): item name \"%s\" is used twice",
-                            ds_clip(t->name, 40), t->line, ds_clip(t->items[k].name, 40));
-                    if (t->items[j].value == t->items[k].value)
-                        ERR(0, t->line, "enumeration type \"%s\" (line %ld): item value %ld is used twice", ds_clip(t->name, 40),
-                            t->line, t->items[k].value);
-                }
-        }
+        if (t->type == MD_ENUMERATION) check_items(t, d);
     }
 }
 
