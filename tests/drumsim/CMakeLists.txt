@@ -113,6 +113,10 @@ drumsim_broken(missing_fmu "cannot open FMU 'nothere.fmu'"
   run nothere.fmu)
 drumsim_broken(do_step_discard "fmi2DoStep[(]t=0.5 s, h=0.1.*last successful time 0.5 s.*fmi2Discard.*would pass fail_at = 0.55"
   run ${_tiny} --set fail_at=0.55 --output-file ${CMAKE_CURRENT_BINARY_DIR}/discard.csv)
+drumsim_broken(step_overflow "--step: time '1e308h' is too large to hold in seconds: expected a finite time"
+  run ${_tiny} --step 1e308h --stop-time 1)
+drumsim_broken(run_overflow "the run from -1e[+]?308 s to 1e[+]?308 s is longer than a double holds"
+  run ${_tiny} --start-time -1e308 --stop-time 1e308)
 drumsim_broken(grid_mismatch "output interval 0.25 s is not a whole multiple of the communication step 0.1"
   run ${_tiny} --output-interval 0.25)
 drumsim_broken(unknown_option "unknown option '--frobnicate'"

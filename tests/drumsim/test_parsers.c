@@ -340,6 +340,15 @@ static void test_signals(void)
     double tm;
     CHECK(ds_parse_time("1.5h", &tm, NULL) == 0 && tm == 5400);
     CHECK(ds_parse_time("3 days", &tm, NULL) != 0);
+    /* Finite hours, infinite seconds: refused, not passed on as inf (then NaN in fmi2DoStep). */
+    char err[DS_ERRLEN];
+    CHECK(ds_parse_time("1e308h", &tm, err) != 0 && strstr(err, "'1e308h'") && strstr(err, "expected a finite time"));
+    CHECK(ds_parse_time("-1e307min", &tm, err) != 0);
+    CHECK(ds_parse_time("1e300h", &tm, err) == 0 && tm == 1e300 * 3600);
+    ds_sigspec sp;
+    CHECK(ds_sigspec_parse("sine amplitude=1, period=1e308h", &sp, err) != 0 && strstr(err, "1e308h"));
+    CHECK(ds_sigspec_parse("ramp 0: 0, 1e308h: 1", &sp, err) != 0 && strstr(err, "1e308h"));
+    CHECK(ds_sigspec_parse("sine amplitude=1, period=1e-320", &sp, err) != 0 && strstr(err, "too short"));
 }
 
 static void test_entry_names(void)

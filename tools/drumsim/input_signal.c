@@ -4,6 +4,7 @@
 #include "numparse.h"
 #include "util.h"
 
+#include <float.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -19,6 +20,11 @@ int ds_parse_time(const char *text, double *seconds, char *err)
     else if (strcmp(q.unit, "min") == 0) f = 60;
     else if (strcmp(q.unit, "h") == 0) f = 3600;
     else return ds_fail(err, "time '%s' has unit '%s', expected s, min or h (or none: seconds)", ds_clip(text, 40), q.unit);
+    /* 1e308h is a finite number of hours but no double number of seconds: refused here, it
+     * reached fmi2DoStep as NaN. */
+    if (!isfinite(q.num * f))
+        return ds_fail(err, "time '%s' is too large to hold in seconds: expected a finite time, at most %.6g s in magnitude",
+                       ds_clip(text, 40), DBL_MAX);
     *seconds = q.num * f;
     return 0;
 }
@@ -116,6 +122,9 @@ static int parse_sine(ds_sigspec *s, char **parts, size_t n, char *err)
     }
     if (!have[1] || !have[2]) return ds_fail(err, "sine needs amplitude= and period= (mean= and phase= default to 0)");
     if (!(s->period > 0)) return ds_fail(err, "sine period=%g s, expected a positive time", s->period);
+    /* 2 pi t / period must stay finite, or sin() gives NaN. */
+    if (!isfinite(2 * M_PI / s->period))
+        return ds_fail(err, "sine period=%g s is too short: expected at least %g s", s->period, 2 * M_PI / DBL_MAX * 2);
     return 0;
 }
 

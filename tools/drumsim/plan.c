@@ -6,6 +6,7 @@
 #include "units.h"
 #include "util.h"
 
+#include <float.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -174,11 +175,19 @@ static int set_grid(const model_description *md, const ds_scene *sc, ds_plan *p,
     const char *src = sc->path ? sc->path : "the options";
     p->t0 = sc->has_start ? sc->start_time : md->de.has_start ? md->de.start : 0.0;
     p->tstop = sc->has_stop ? sc->stop_time : md->de.has_stop ? md->de.stop : p->t0 + 1.0;
-    if (!(p->tstop > p->t0) || !isfinite(p->tstop) || !isfinite(p->t0))
+    /* Each its own message: "not after start time -inf s" read as if the order were the problem. */
+    if (!isfinite(p->t0) || !isfinite(p->tstop))
+        return ds_fail(err, "%s time %.17g s (from %s or the DefaultExperiment) is not finite: expected a finite time",
+                       isfinite(p->t0) ? "stop" : "start", isfinite(p->t0) ? p->tstop : p->t0, src);
+    if (!(p->tstop > p->t0))
         return ds_fail(err, "stop time %.17g s is not after start time %.17g s (from %s and the DefaultExperiment)", p->tstop,
                        p->t0, src);
+    if (!isfinite(p->tstop - p->t0))
+        return ds_fail(err, "the run from %.17g s to %.17g s is longer than a double holds: expected at most %.6g s",
+                       p->t0, p->tstop, DBL_MAX);
     p->h = sc->has_step ? sc->step : md->de.has_step ? md->de.step : (p->tstop - p->t0) / 500;
-    if (!(p->h > 0)) return ds_fail(err, "communication step %.17g s: expected a positive time", p->h);
+    if (!(p->h > 0) || !isfinite(p->h))
+        return ds_fail(err, "communication step %.17g s: expected a positive finite time", p->h);
     double r = (p->tstop - p->t0) / p->h;
     if (!(r < (double)MAX_STEPS))
         return ds_fail(err, "%.3g communication steps of %.17g s from %.17g s to %.17g s: expected at most %ld", r, p->h,
