@@ -121,6 +121,9 @@ drumsim_broken(grid_mismatch "output interval 0.25 s is not a whole multiple of 
   run ${_tiny} --output-interval 0.25)
 drumsim_broken(unknown_option "unknown option '--frobnicate'"
   run ${_tiny} --frobnicate)
+# The reference table was not freed when its times were bad: LeakSanitizer (the sanitize suite) caught it.
+drumsim_broken(verify_bad_reference_time "non_monotonic.csv line 4: time 1 is before the previous row's 2"
+  verify ${_tiny} --reference ${_fix}/non_monotonic.csv)
 drumsim_broken(verify_no_scene "verify runs the scene stored beside the reference"
   verify ${_tiny} --reference ${_fix}/orphan_ref.csv)
 

@@ -273,6 +273,7 @@ int ds_cmd_verify(const ds_options *o, FILE *out)
     ds_scene sc;
     if (ds_csv_read(o->reference, &ref, err) || ds_csv_check_time(&ref, o->reference, err)) {
         fprintf(stderr, "drumsim: %s\n", err);
+        ds_table_free(&ref); /* read, but its times are bad; a failed read left it empty */
         free(scene);
         return 2;
     }
