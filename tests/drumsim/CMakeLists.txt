@@ -65,6 +65,10 @@ add_test(NAME drumsim_validate_tiny COMMAND ${_expect} ok "0 errors, 0 warnings"
 add_test(NAME drumsim_info_tiny COMMAND ${_expect} ok "angle +30 deg" ${_drumsim} info ${_tiny})
 add_test(NAME drumsim_run_log_calls COMMAND ${_expect} ok "fmi2SetReal[(]vr=[[]4[]], value=[[]0.5[]][)]"
          ${_drumsim} run ${_tiny} --set u=0.5 --stop-time 0.2 --log-fmi-calls)
+# A Real far beyond an int's range: set_one cast every value to int (undefined; the sanitize suite
+# builds with float-cast-overflow).
+add_test(NAME drumsim_run_huge_real COMMAND ${_expect} ok "fmi2SetReal[(]vr=[[]3[]], value=[[]1[.]0*1e[+]300[]][)]"
+         ${_drumsim} run ${_tiny} --set fail_at=1e300 --stop-time 0.2 --log-fmi-calls)
 add_test(NAME drumsim_validate_findings COMMAND ${_expect} findings "valueReference 0 of Real variable 'x0'.*already used by 'T'"
          ${_drumsim} validate ${_fx}/md_dup_vr.fmu)
 

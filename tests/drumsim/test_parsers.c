@@ -6,6 +6,7 @@
 #include "input_signal.h"
 #include "model_description.h"
 #include "numparse.h"
+#include "plan.h"
 #include "scene.h"
 #include "units.h"
 #include "util.h"
@@ -16,6 +17,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 static int failures;
 
@@ -252,6 +254,56 @@ static void test_md_many_names(void)
     md_free(&md);
 }
 
+static const char plan_xml[] =
+    "<fmiModelDescription fmiVersion=\"2.0\" modelName=\"P\" guid=\"g\">"
+    "<CoSimulation modelIdentifier=\"P\" canHandleVariableCommunicationStepSize=\"true\"/>"
+    "<TypeDefinitions><SimpleType name=\"Mode\"><Enumeration><Item name=\"a\" value=\"1\"/></Enumeration></SimpleType>"
+    "</TypeDefinitions><ModelVariables>"
+    "<ScalarVariable name=\"mode\" valueReference=\"1\" causality=\"parameter\" variability=\"fixed\">"
+    "<Enumeration declaredType=\"Mode\" start=\"1\"/></ScalarVariable>"
+    "<ScalarVariable name=\"n\" valueReference=\"2\" causality=\"input\" variability=\"discrete\"><Integer start=\"0\"/>"
+    "</ScalarVariable><ScalarVariable name=\"u\" valueReference=\"3\" causality=\"input\"><Real start=\"0\" min=\"-1\" max=\"1\"/>"
+    "</ScalarVariable></ModelVariables><ModelStructure/></fmiModelDescription>";
+
+/* Builds a plan from scene text; 0 when it builds. */
+static int plan_from(const model_description *md, const char *scene, char *err)
+{
+    ds_scene sc;
+    ds_plan p;
+    if (ds_scene_parse(scene, strlen(scene), "p.scene", &sc, err)) return -1;
+    int rc = ds_plan_build(md, &sc, &p, err);
+    if (!rc) ds_plan_free(&p);
+    ds_scene_free(&sc);
+    return rc;
+}
+
+/* Values that become a C int, and step counts that become a long, are range-checked first: the
+ * casts of larger doubles were undefined (--set mode=99999999999, --output-interval 1e30). */
+static void test_plan_int_ranges(void)
+{
+    model_description md;
+    char err[DS_ERRLEN];
+    CHECK(md_parse(plan_xml, sizeof plan_xml - 1, &md, err) == 0);
+    ds_setting st;
+    CHECK(ds_resolve_setting(&md, "mode", "99999999999", "--set", &st, err) != 0 && strstr(err, "outside the 32-bit range"));
+    CHECK(ds_resolve_setting(&md, "mode", "a", "--set", &st, err) == 0 && st.num == 1);
+    CHECK(plan_from(&md, "[run]\nstep = 0.1\noutput_interval = 1e30\n", err) != 0 &&
+          strstr(err, "output interval") && strstr(err, "expected at most 1000000000 steps"));
+    char path[] = "/tmp/drumsim-test-XXXXXX";
+    int fd = mkstemp(path);
+    CHECK(fd >= 0);
+    if (fd >= 0) {
+        const char csv[] = "time,n\n0,0\n1,1e12\n";
+        CHECK(write(fd, csv, sizeof csv - 1) == (ssize_t)(sizeof csv - 1));
+        close(fd);
+        char scene[200];
+        snprintf(scene, sizeof scene, "[run]\ninput_file = %s\n", path);
+        CHECK(plan_from(&md, scene, err) != 0 && strstr(err, "line 3: n = 1000000000000 is outside the 32-bit range"));
+        unlink(path);
+    }
+    md_free(&md);
+}
+
 static void test_scene(void)
 {
     const char text[] = "# a scene\n"
@@ -371,6 +423,7 @@ int main(void)
     test_md_refuses_dtd();
     test_md_refuses_second_interface();
     test_md_many_names();
+    test_plan_int_ranges();
     test_scene();
     test_csv();
     test_signals();

@@ -26,8 +26,10 @@ target_link_libraries(drumsim PRIVATE drumsim_core)
 
 if(DRUMFMU_SANITIZE)
   foreach(_t drumsim_core drumsim)
-    target_compile_options(${_t} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+    # float-cast-overflow is not part of "undefined": an out-of-range double to int cast must fail the suite too.
+    target_compile_options(${_t} PRIVATE -fsanitize=address,undefined,float-cast-overflow -fno-omit-frame-pointer
+                                         -fno-sanitize-recover=undefined,float-cast-overflow)
   endforeach()
-  target_link_options(drumsim_core INTERFACE -fsanitize=address,undefined)
-  target_link_options(drumsim PRIVATE -fsanitize=address,undefined)
+  target_link_options(drumsim_core INTERFACE -fsanitize=address,undefined,float-cast-overflow)
+  target_link_options(drumsim PRIVATE -fsanitize=address,undefined,float-cast-overflow)
 endif()

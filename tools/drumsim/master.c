@@ -4,6 +4,7 @@
 #include "progress.h"
 #include "util.h"
 
+#include <limits.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -24,11 +25,18 @@ static int set_one(ds_sim *s, const md_variable *v, double num, const char *str,
 {
     fmi2ValueReference vr = v->vr;
     fmi2Status st;
-    int iv = (int)num;
+    int iv;
     switch (v->type) {
     case MD_REAL: st = ds_set_real(s->in, &vr, 1, &num); break;
     case MD_INTEGER:
-    case MD_ENUMERATION: st = ds_set_integer(s->in, &vr, 1, &iv); break;
+    case MD_ENUMERATION:
+        /* The plan checked the range; a cast of a value beyond it would be undefined. */
+        if (!(num >= INT_MIN && num <= INT_MAX))
+            return ds_fail(err, "%s '%s' = %.17g is outside the 32-bit range: expected %d <= %s <= %d", what, v->name, num,
+                           INT_MIN, v->name, INT_MAX);
+        iv = (int)num;
+        st = ds_set_integer(s->in, &vr, 1, &iv);
+        break;
     case MD_BOOLEAN:
         iv = num != 0;
         st = ds_set_boolean(s->in, &vr, 1, &iv);

@@ -14,6 +14,10 @@
 
 #define MAX_STEPS 1000000000L
 
+/* Integer and Enumeration values go to the FMU as a C int: a double beyond its range would make
+ * the cast undefined. */
+static int fits_int32(double x) { return x >= -2147483648.0 && x <= 2147483647.0; }
+
 static void list_names(const model_description *md, int (*want)(const md_variable *), char *buf, size_t n)
 {
     size_t k = 0;
@@ -82,7 +86,12 @@ int ds_resolve_setting(const model_description *md, const char *name, const char
         int found = 0;
         for (size_t i = 0; t && i < t->nitems; i++)
             if (strcmp(t->items[i].name, value) == 0) out->num = (double)t->items[i].value, found = 1;
-        if (!found && ds_parse_long(value, &l) == 0) out->num = (double)l, found = 1;
+        if (!found && ds_parse_long(value, &l) == 0) {
+            if (!fits_int32((double)l))
+                return ds_fail(err, "%s: %s = '%s' is outside the 32-bit range: expected an item name of enumeration %s "
+                               "or a value -2147483648..2147483647", origin, v->name, ds_clip(value, 40), t ? t->name : "?");
+            out->num = (double)l, found = 1;
+        }
         if (!found) return ds_fail(err, "%s: %s = '%s': expected an item name or value of enumeration %s", origin, v->name,
                                    ds_clip(value, 40), t ? t->name : "?");
         break;
@@ -158,6 +167,9 @@ static int read_input_file(const model_description *md, ds_plan *p, const char *
                 rc = ds_fail(err, "%s line %ld: %s = %.17g, expected 0 or 1 for a Boolean input", path, t.lines[r], v->name, x);
             else if (v->type != MD_REAL && x != floor(x))
                 rc = ds_fail(err, "%s line %ld: %s = %.17g, expected an integer", path, t.lines[r], v->name, x);
+            else if (v->type != MD_REAL && !fits_int32(x))
+                rc = ds_fail(err, "%s line %ld: %s = %.17g is outside the 32-bit range: expected -2147483648 <= %s <= 2147483647",
+                             path, t.lines[r], v->name, x, v->name);
             else if ((v->a.has_min && x < v->a.min) || (v->a.has_max && x > v->a.max)) {
                 char range[200];
                 range_text(md, v, range, sizeof range);
@@ -214,6 +226,9 @@ static int set_grid(const model_description *md, const ds_scene *sc, ds_plan *p,
     if (k < 1 || fabs(k * p->h - oi) > 1e-9 * oi)
         return ds_fail(err, "output interval %.17g s is not a whole multiple of the communication step %.17g s: expected "
                        "k * step", oi, p->h);
+    if (k > (double)MAX_STEPS)
+        return ds_fail(err, "output interval %.17g s is %.3g communication steps of %.17g s: expected at most %ld steps",
+                       oi, k, p->h, MAX_STEPS);
     p->out_every = (long)k;
     p->fixed_step = !md->cs.can_handle_variable_step;
     if (sc->has_tolerance) p->tol_defined = 1, p->tol = sc->tolerance;
