@@ -265,6 +265,49 @@ static const char plan_xml[] =
     "</ScalarVariable><ScalarVariable name=\"u\" valueReference=\"3\" causality=\"input\"><Real start=\"0\" min=\"-1\" max=\"1\"/>"
     "</ScalarVariable></ModelVariables><ModelStructure/></fmiModelDescription>";
 
+/* Whether validating xml gives an error containing want, essential as asked. */
+static int has_finding(const char *xml, const char *want, int essential)
+{
+    model_description md;
+    char err[DS_ERRLEN];
+    if (md_parse(xml, strlen(xml), &md, err)) {
+        fprintf(stderr, "%s\n", err);
+        return 0;
+    }
+    ds_diag d = {0};
+    ds_validate_rules(&md, &d);
+    int found = 0;
+    for (size_t i = 0; i < d.n; i++)
+        found |= d.items[i].sev == DS_ERROR && d.items[i].essential == essential && strstr(d.items[i].msg, want) != NULL;
+    ds_diag_free(&d);
+    md_free(&md);
+    return found;
+}
+
+/* NaN and infinite factors, offsets and bounds passed every check, and --set x0=5mm became NaN. */
+static void test_md_nonfinite(void)
+{
+    static const char head[] = "<fmiModelDescription fmiVersion=\"2.0\" modelName=\"M\" guid=\"g\"><CoSimulation modelIdentifier=\"M\"/>"
+                               "<UnitDefinitions><Unit name=\"m\"><DisplayUnit name=\"mm\" %s/></Unit></UnitDefinitions><ModelVariables>"
+                               "<ScalarVariable name=\"x\" valueReference=\"1\" causality=\"parameter\" variability=\"fixed\">"
+                               "<Real unit=\"m\" %s/></ScalarVariable></ModelVariables><ModelStructure/></fmiModelDescription>";
+    char xml[1000];
+    snprintf(xml, sizeof xml, head, "factor=\"NaN\"", "start=\"1\"");
+    CHECK(has_finding(xml, "DisplayUnit \"mm\": factor=nan, expected a finite number", 1));
+    snprintf(xml, sizeof xml, head, "offset=\"-INF\"", "start=\"1\"");
+    CHECK(has_finding(xml, "DisplayUnit \"mm\": offset=-inf, expected a finite number", 1));
+    snprintf(xml, sizeof xml, head, "factor=\"2\"", "start=\"1\" min=\"NaN\"");
+    CHECK(has_finding(xml, "variable 'x' (line 1): min=nan, expected a finite number", 1));
+    snprintf(xml, sizeof xml, head, "factor=\"2\"", "start=\"1\" max=\"INF\"");
+    CHECK(has_finding(xml, "max=inf, expected a finite number", 1));
+    snprintf(xml, sizeof xml, head, "factor=\"2\"", "start=\"NaN\" min=\"0\" max=\"1\"");
+    CHECK(has_finding(xml, "start=NaN, expected a number (not NaN)", 0));
+    snprintf(xml, sizeof xml, head, "factor=\"2\"", "start=\"1\" derivative=\"0\"");
+    model_description md;
+    char err[DS_ERRLEN];
+    CHECK(md_parse(xml, strlen(xml), &md, err) != 0 && strstr(err, "derivative=\"0\""));
+}
+
 /* Builds a plan from scene text; 0 when it builds. */
 static int plan_from(const model_description *md, const char *scene, char *err)
 {
@@ -424,6 +467,7 @@ int main(void)
     test_md_refuses_second_interface();
     test_md_many_names();
     test_plan_int_ranges();
+    test_md_nonfinite();
     test_scene();
     test_csv();
     test_signals();

@@ -369,7 +369,11 @@ static int read_variable(reader *r, const xmlNode *n)
     if (rc) return -1;
     if (read_start(r, te, v)) return -1;
     if (v->type == MD_REAL) {
-        if (get_uint(r, te, "derivative", NULL, &v->derivative) || get_bool(r, te, "reinit", &v->reinit)) return -1;
+        int has_der = 0;
+        if (get_uint(r, te, "derivative", &has_der, &v->derivative) || get_bool(r, te, "reinit", &v->reinit)) return -1;
+        /* 0 stands for "no derivative" here, so a written 0 would pass unseen. */
+        if (has_der && v->derivative == 0)
+            return fail_attr(r, te, "derivative", "0", "a 1-based variable index (1 or more)");
     }
     return 0;
 }

@@ -6,6 +6,7 @@
 #include <glob.h>
 #include <libxml/parser.h>
 #include <libxml/xmlschemas.h>
+#include <math.h>
 #include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -68,6 +69,20 @@ static void check_unique(const model_description *md, ds_diag *d)
                 b->vr, vr_space_name(b->type), ds_clip(b->name, 60), b->line, ds_clip(a->name, 60), a->line);
     }
     free(ix);
+}
+
+/* A NaN or infinite factor, offset or bound makes every conversion and range check that uses it
+ * meaningless (a NaN factor turned --set x0=5mm into NaN): essential, so that run refuses too. */
+static void check_finite(ds_diag *d, long line, const char *what, const char *attr, double x)
+{
+    if (!isfinite(x)) ERR(1, line, "%s: %s=%g, expected a finite number", what, attr, x);
+}
+
+static void check_finite_bounds(ds_diag *d, long line, const char *what, const md_type_attrs *a)
+{
+    if (a->has_min) check_finite(d, line, what, "min", a->min);
+    if (a->has_max) check_finite(d, line, what, "max", a->max);
+    if (a->has_nominal) check_finite(d, line, what, "nominal", a->nominal);
 }
 
 /* Whether causality c with variability v is one of the standard's legal combinations. */
@@ -141,6 +156,11 @@ static void check_variable(const model_description *md, const md_variable *v, ds
         ERR(0, v->line, "independent variable '%s' (line %ld) has a start value: expected none", nm, v->line);
 
     const md_type_attrs *a = &v->a;
+    char what[120];
+    snprintf(what, sizeof what, "variable '%s' (line %ld)", nm, v->line);
+    check_finite_bounds(d, v->line, what, a);
+    if (v->start && v->type == MD_REAL && isnan(v->start_num))
+        ERR(0, v->line, "variable '%s' (line %ld): start=%s, expected a number (not NaN)", nm, v->line, ds_clip(v->start, 30));
     if (a->has_min && a->has_max && a->min > a->max)
         ERR(0, v->line, "variable '%s' (line %ld): min=%.17g exceeds max=%.17g, expected min <= max", nm, v->line, a->min, a->max);
     if (v->start && v->type != MD_STRING && v->type != MD_BOOLEAN) {
@@ -265,12 +285,22 @@ static void check_units_and_types(const model_description *md, ds_diag *d)
     free(dup);
     for (size_t i = 0; i < md->nunits; i++) {
         const md_unit *u = &md->units[i];
+        char what[200];
+        snprintf(what, sizeof what, "unit \"%s\" (line %ld): BaseUnit", ds_clip(u->name, 40), u->line);
+        check_finite(d, u->line, what, "factor", u->factor);
+        check_finite(d, u->line, what, "offset", u->offset);
         if (u->has_base && u->factor == 0)
             ERR(0, u->line, "unit \"%s\" (line %ld): BaseUnit factor=0, expected a non-zero factor", ds_clip(u->name, 40), u->line);
-        for (size_t j = 0; j < u->ndisplay; j++)
-            if (u->display[j].factor == 0)
+        for (size_t j = 0; j < u->ndisplay; j++) {
+            const md_display_unit *du = &u->display[j];
+            snprintf(what, sizeof what, "unit \"%s\" (line %ld): DisplayUnit \"%s\"", ds_clip(u->name, 40), u->line,
+                     ds_clip(du->name, 40));
+            check_finite(d, u->line, what, "factor", du->factor);
+            check_finite(d, u->line, what, "offset", du->offset);
+            if (du->factor == 0)
                 ERR(0, u->line, "unit \"%s\" (line %ld): DisplayUnit \"%s\" has factor=0, expected a non-zero factor",
-                    ds_clip(u->name, 40), u->line, ds_clip(u->display[j].name, 40));
+                    ds_clip(u->name, 40), u->line, ds_clip(du->name, 40));
+        }
         k = find_duplicates(u->display, u->ndisplay, sizeof *u->display, offsetof(md_display_unit, name), &dup);
         for (size_t j = 0; j < k; j++)
             ERR(0, u->line, "unit \"%s\" (line %ld): DisplayUnit \"%s\" is declared twice", ds_clip(u->name, 40), u->line,
@@ -285,6 +315,9 @@ static void check_units_and_types(const model_description *md, ds_diag *d)
     free(dup);
     for (size_t i = 0; i < md->ntypes; i++) {
         const md_simple_type *t = &md->types[i];
+        char what[120];
+        snprintf(what, sizeof what, "type \"%s\" (line %ld)", ds_clip(t->name, 40), t->line);
+        check_finite_bounds(d, t->line, what, &t->a);
         if (t->type == MD_REAL && t->a.unit && !md_find_unit(md, t->a.unit))
             ERR(0, t->line, "type \"%s\" (line %ld): unit \"%s\" is not declared in <UnitDefinitions>", ds_clip(t->name, 40),
                 t->line, ds_clip(t->a.unit, 40));
@@ -400,10 +433,10 @@ void ds_validate_rules(const model_description *md, ds_diag *d)
     check_structure(md, d);
     if (md->de.has_start && md->de.has_stop && !(md->de.stop > md->de.start))
         ERR(0, 0, "DefaultExperiment: stopTime=%.17g is not after startTime=%.17g", md->de.stop, md->de.start);
-    if (md->de.has_tolerance && !(md->de.tolerance > 0))
-        ERR(0, 0, "DefaultExperiment: tolerance=%.17g, expected a positive number", md->de.tolerance);
-    if (md->de.has_step && !(md->de.step > 0))
-        ERR(0, 0, "DefaultExperiment: stepSize=%.17g, expected a positive number", md->de.step);
+    if (md->de.has_tolerance && !(md->de.tolerance > 0 && isfinite(md->de.tolerance)))
+        ERR(0, 0, "DefaultExperiment: tolerance=%.17g, expected a positive finite number", md->de.tolerance);
+    if (md->de.has_step && !(md->de.step > 0 && isfinite(md->de.step)))
+        ERR(0, 0, "DefaultExperiment: stepSize=%.17g, expected a positive finite number", md->de.step);
 }
 
 /* ---- XSD ---- */
