@@ -347,6 +347,22 @@ static void test_plan_int_ranges(void)
     md_free(&md);
 }
 
+/* A scene's [input] signals get the range checks of --set and input files (they had none). */
+static void test_plan_scene_input_ranges(void)
+{
+    model_description md;
+    char err[DS_ERRLEN];
+    CHECK(md_parse(plan_xml, sizeof plan_xml - 1, &md, err) == 0);
+    CHECK(plan_from(&md, "[input]\nu = table 0: 0, 1: 0.5\n", err) == 0);
+    CHECK(plan_from(&md, "[input]\nu = table 0: 0, 1: 5\n", err) != 0 &&
+          strstr(err, "p.scene line 2: input 'u' point 2: u = 5 is out of range: expected -1 <= u <= 1"));
+    CHECK(plan_from(&md, "[input]\nu = constant 100\n", err) != 0 && strstr(err, "u = 100 is out of range"));
+    CHECK(plan_from(&md, "[input]\nu = sine amplitude=2, period=1\n", err) != 0 && strstr(err, "sine maximum"));
+    CHECK(plan_from(&md, "[input]\nu = sine mean=1e308, amplitude=1e308, period=1\n", err) != 0 && strstr(err, "finite"));
+    CHECK(plan_from(&md, "[input]\nn = steps 0, 1: 1e12\n", err) != 0 && strstr(err, "outside the 32-bit range"));
+    md_free(&md);
+}
+
 static void test_scene(void)
 {
     const char text[] = "# a scene\n"
@@ -468,6 +484,7 @@ int main(void)
     test_md_many_names();
     test_plan_int_ranges();
     test_md_nonfinite();
+    test_plan_scene_input_ranges();
     test_scene();
     test_csv();
     test_signals();

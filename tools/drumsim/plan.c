@@ -119,6 +119,43 @@ int ds_resolve_setting(const model_description *md, const char *name, const char
     return 0;
 }
 
+/* One value an input will take, checked as --set checks a value; where names its source. */
+static int check_input_value(const model_description *md, const md_variable *v, double x, const char *where, char *err)
+{
+    if (!isfinite(x)) return ds_fail(err, "%s: %s = %.17g, expected a finite number", where, v->name, x);
+    if (v->type == MD_BOOLEAN && x != 0 && x != 1)
+        return ds_fail(err, "%s: %s = %.17g, expected 0 or 1 for a Boolean input", where, v->name, x);
+    if (v->type != MD_REAL && x != floor(x)) return ds_fail(err, "%s: %s = %.17g, expected an integer", where, v->name, x);
+    if (v->type != MD_REAL && !fits_int32(x))
+        return ds_fail(err, "%s: %s = %.17g is outside the 32-bit range: expected -2147483648 <= %s <= 2147483647", where,
+                       v->name, x, v->name);
+    if ((v->a.has_min && x < v->a.min) || (v->a.has_max && x > v->a.max)) {
+        char range[200];
+        range_text(md, v, range, sizeof range);
+        return ds_fail(err, "%s: %s = %.17g is out of range: expected %s", where, v->name, x, range);
+    }
+    return 0;
+}
+
+/* A scene's signal: its points, or a sine's extremes (mean +- amplitude, reached within a period). */
+static int check_signal(const model_description *md, const ds_input *in, char *err)
+{
+    const ds_signal *g = &in->sig;
+    char where[DS_ERRLEN];
+    if (g->kind == DS_SIG_SINE) {
+        double a = fabs(g->amplitude);
+        snprintf(where, sizeof where, "%s: input '%s' sine maximum (mean + amplitude)", in->origin, in->v->name);
+        if (check_input_value(md, in->v, g->mean + a, where, err)) return -1;
+        snprintf(where, sizeof where, "%s: input '%s' sine minimum (mean - amplitude)", in->origin, in->v->name);
+        return check_input_value(md, in->v, g->mean - a, where, err);
+    }
+    for (size_t i = 0; i < g->n; i++) {
+        snprintf(where, sizeof where, "%s: input '%s' point %zu", in->origin, in->v->name, i + 1);
+        if (check_input_value(md, in->v, g->v[i], where, err)) return -1;
+    }
+    return 0;
+}
+
 static int add_input(const model_description *md, ds_plan *p, const char *name, const char *origin, size_t *cap,
                      const md_variable **var, char *err)
 {
@@ -162,19 +199,9 @@ static int read_input_file(const model_description *md, ds_plan *p, const char *
         if (rc) break;
         int hold = v->type != MD_REAL || v->variability == MD_DISCRETE;
         for (size_t r = 0; r < t.nrow && !rc; r++) {
-            double x = DS_CELL(&t, r, c);
-            if (v->type == MD_BOOLEAN && x != 0 && x != 1)
-                rc = ds_fail(err, "%s line %ld: %s = %.17g, expected 0 or 1 for a Boolean input", path, t.lines[r], v->name, x);
-            else if (v->type != MD_REAL && x != floor(x))
-                rc = ds_fail(err, "%s line %ld: %s = %.17g, expected an integer", path, t.lines[r], v->name, x);
-            else if (v->type != MD_REAL && !fits_int32(x))
-                rc = ds_fail(err, "%s line %ld: %s = %.17g is outside the 32-bit range: expected -2147483648 <= %s <= 2147483647",
-                             path, t.lines[r], v->name, x, v->name);
-            else if ((v->a.has_min && x < v->a.min) || (v->a.has_max && x > v->a.max)) {
-                char range[200];
-                range_text(md, v, range, sizeof range);
-                rc = ds_fail(err, "%s line %ld: %s = %.17g is out of range: expected %s", path, t.lines[r], v->name, x, range);
-            }
+            char where[DS_ERRLEN];
+            snprintf(where, sizeof where, "%s line %ld", path, t.lines[r]);
+            rc = check_input_value(md, v, DS_CELL(&t, r, c), where, err);
         }
         if (!rc) ds_signal_from_table(&DS_CELL(&t, 0, 0), &DS_CELL(&t, 0, c), t.nrow, t.ncol, hold, &p->inputs[p->ninputs - 1].sig);
     }
@@ -256,6 +283,8 @@ int ds_plan_build(const model_description *md, const ds_scene *sc, ds_plan *p, c
         const md_variable *v;
         if (add_input(md, p, sc->inputs[i].name, sc->inputs[i].origin, &cap, &v, err)) goto fail;
         if (ds_signal_from_spec(md, v, &sc->inputs[i].sig, &p->inputs[p->ninputs - 1].sig, err)) goto fail;
+        /* The checks --set and input files get; a scene's [input] skipped them. */
+        if (check_signal(md, &p->inputs[p->ninputs - 1], err)) goto fail;
     }
     if (sc->input_file) {
         char *path = ds_scene_path(sc, sc->input_file);
