@@ -415,6 +415,33 @@ static void test_scene(void)
     }
 }
 
+/* Thousands of parameters and inputs: each line was compared with every earlier one. */
+static void test_scene_many_names(void)
+{
+    enum { N = 5000 };
+    char *x = NULL;
+    size_t len = 0, cap = 0;
+    append(&x, &len, &cap, "[parameters%.0d]\n", 0);
+    for (int i = 0; i < N; i++) append(&x, &len, &cap, "p%d = %d\n", i);
+    append(&x, &len, &cap, "[input%.0d]\n", 0);
+    for (int i = 0; i < N; i++) append(&x, &len, &cap, "i%d = constant %d\n", i);
+    ds_scene sc;
+    char err[DS_ERRLEN];
+    strcmp_calls = 0;
+    CHECK(ds_scene_parse(x, len, "many.scene", &sc, err) == 0);
+    unsigned long calls = strcmp_calls;
+    printf("many scene names: %lu strcmp calls for %d of each\n", calls, N);
+    CHECK(calls < 300ul * N); /* about 60 * N now; N * N / 2 for each list before */
+    ds_scene_free(&sc);
+    append(&x, &len, &cap, "i%d = constant 1\n", 17);
+    CHECK(ds_scene_parse(x, len, "many.scene", &sc, err) != 0 &&
+          strstr(err, "many.scene line 10003: input 'i17' is given twice (first at many.scene line 5020), expected once"));
+    free(x);
+    const char twice[] = "[parameters]\nb = 1\na = 1\nb = 2\na = 2\n";
+    CHECK(ds_scene_parse(twice, sizeof twice - 1, "t.scene", &sc, err) != 0 &&
+          strstr(err, "t.scene line 4: parameter 'b' is set twice (first at t.scene line 2), expected once"));
+}
+
 static void test_csv(void)
 {
     const char text[] = "\xEF\xBB\xBF\"time\",\"a, b\",c\r\n# comment\n0,1,2\n\n1, 3 ,\"4\"\n";
@@ -486,6 +513,7 @@ int main(void)
     test_md_nonfinite();
     test_plan_scene_input_ranges();
     test_scene();
+    test_scene_many_names();
     test_csv();
     test_signals();
     test_entry_names();

@@ -4,6 +4,7 @@
 #include "numparse.h"
 #include "util.h"
 
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -128,11 +129,8 @@ static int parse_line(ds_scene *sc, int *section, const char *s, size_t n, const
     else if (*section == SEC_RUN)
         rc = run_key(sc, key, val, where, err);
     else if (*section == SEC_PARAMETERS) {
-        for (size_t i = 0; i < sc->nparams && !rc; i++)
-            if (strcmp(sc->params[i].name, key) == 0)
-                rc = ds_fail(err, "%s: parameter '%s' is set twice (first at %s), expected once", where, ds_clip(key, 40), sc->params[i].origin);
         char *v = NULL;
-        if (!rc) rc = unquote(val, &v, where, err);
+        rc = unquote(val, &v, where, err);
         if (!rc) {
             ds_assign *a = DS_PUSH(sc->params, sc->nparams, sc->cap_params);
             a->name = key;
@@ -141,12 +139,9 @@ static int parse_line(ds_scene *sc, int *section, const char *s, size_t n, const
             key = NULL;
         }
     } else {
-        for (size_t i = 0; i < sc->ninputs && !rc; i++)
-            if (strcmp(sc->inputs[i].name, key) == 0)
-                rc = ds_fail(err, "%s: input '%s' is given twice (first at %s), expected once", where, ds_clip(key, 40), sc->inputs[i].origin);
         ds_sigspec sig;
         char e2[DS_ERRLEN];
-        if (!rc && ds_sigspec_parse(val, &sig, e2)) rc = ds_fail(err, "%s: input '%s': %s", where, ds_clip(key, 40), e2);
+        if (ds_sigspec_parse(val, &sig, e2)) rc = ds_fail(err, "%s: input '%s': %s", where, ds_clip(key, 40), e2);
         if (!rc) {
             ds_input_spec *in = DS_PUSH(sc->inputs, sc->ninputs, sc->cap_inputs);
             in->name = key;
@@ -158,6 +153,32 @@ static int parse_line(ds_scene *sc, int *section, const char *s, size_t n, const
     free(key);
     free(val);
     return rc;
+}
+
+/* The first name given twice, in file order: (size_t)-1 when none, else its second position and,
+ * in *first, its first. Sorted names make it O(n log n); comparing each new line with all the
+ * earlier ones was quadratic (120000 parameters took 108 s). */
+static size_t first_repeat(const void *base, size_t n, size_t stride, size_t name_offset, size_t *first)
+{
+    ds_name_ref *refs = ds_names_index(base, n, stride, name_offset);
+    size_t best = (size_t)-1;
+    for (size_t i = 1; i < n; i++)
+        if (strcmp(refs[i - 1].name, refs[i].name) == 0 && refs[i].at < best) best = refs[i].at, *first = refs[i - 1].at;
+    free(refs);
+    return best;
+}
+
+static int check_repeats(const ds_scene *sc, char *err)
+{
+    size_t a, b = first_repeat(sc->params, sc->nparams, sizeof *sc->params, offsetof(ds_assign, name), &a);
+    if (b != (size_t)-1)
+        return ds_fail(err, "%s: parameter '%s' is set twice (first at %s), expected once", sc->params[b].origin,
+                       ds_clip(sc->params[b].name, 40), sc->params[a].origin);
+    b = first_repeat(sc->inputs, sc->ninputs, sizeof *sc->inputs, offsetof(ds_input_spec, name), &a);
+    if (b != (size_t)-1)
+        return ds_fail(err, "%s: input '%s' is given twice (first at %s), expected once", sc->inputs[b].origin,
+                       ds_clip(sc->inputs[b].name, 40), sc->inputs[a].origin);
+    return 0;
 }
 
 int ds_scene_parse(const char *text, size_t len, const char *what, ds_scene *sc, char *err)
@@ -183,6 +204,7 @@ int ds_scene_parse(const char *text, size_t len, const char *what, ds_scene *sc,
         rc = parse_line(sc, &section, copy, n, what, line, err);
         free(copy);
     }
+    if (!rc) rc = check_repeats(sc, err);
     if (!rc && sc->has_start && sc->has_stop && !(sc->stop_time > sc->start_time))
         rc = ds_fail(err, "%s: stop_time = %g s is not after start_time = %g s", what, sc->stop_time, sc->start_time);
     if (!rc && sc->has_step && !(sc->step > 0)) rc = ds_fail(err, "%s: step = %g s, expected a positive time", what, sc->step);
