@@ -85,6 +85,8 @@ drumsim_broken(absolute_path "'/tmp/drumsim-abs-path.txt' has an absolute path"
   run ${_fix}/abs_path.fmu)
 drumsim_broken(absurd_size "declares 3758096384 bytes, an absurd size"
   run ${_fix}/absurd_size.fmu)
+drumsim_broken(csize_beyond "entry 'resources/data.bin' declares 4294967280 compressed bytes, more than the archive's [0-9]+ bytes"
+  run ${_fix}/csize_beyond.fmu)
 drumsim_broken(symlink "'resources/link' is a symbolic link"
   run ${_fix}/symlink.fmu)
 drumsim_broken(md_malformed "modelDescription.xml line [0-9]+: malformed XML"

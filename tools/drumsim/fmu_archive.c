@@ -186,8 +186,9 @@ done:
     return rc;
 }
 
-static int check_entries(zip_t *za, zip_int64_t n, char *err)
+static int check_entries(zip_t *za, zip_int64_t n, unsigned long long file_size, char *err)
 {
+    unsigned long long packed = 0;
     if (n > DS_ZIP_MAX_ENTRIES)
         return ds_fail(err, "%lld entries, expected at most %d", (long long)n, DS_ZIP_MAX_ENTRIES);
     unsigned long long total = 0;
@@ -203,6 +204,15 @@ static int check_entries(zip_t *za, zip_int64_t n, char *err)
         if (st.size > DS_ZIP_MAX_ENTRY_SIZE)
             return ds_fail(err, "entry '%s' declares %llu bytes, an absurd size: expected at most %llu",
                            ds_clip(st.name, 80), (unsigned long long)st.size, (unsigned long long)DS_ZIP_MAX_ENTRY_SIZE);
+        /* The consistency checks we cannot ask libzip for (see fmu_archive_open): compressed data
+         * never overlaps, so all of it fits in the file. A size past the end was accepted. */
+        if (st.valid & ZIP_STAT_COMP_SIZE) {
+            packed += st.comp_size;
+            if (packed > file_size)
+                return ds_fail(err, "entry '%s' declares %llu compressed bytes, %s the archive's %llu bytes: expected an "
+                               "intact archive", ds_clip(st.name, 80), (unsigned long long)st.comp_size,
+                               st.comp_size > file_size ? "more than" : "with the entries before it more than", file_size);
+        }
         total += st.size;
         if (total > DS_ZIP_MAX_TOTAL_SIZE)
             return ds_fail(err, "the entries declare more than %llu bytes in all, an absurd size for an FMU",
@@ -235,7 +245,8 @@ int fmu_archive_open(const char *path, fmu_archive *a, char *err)
     int code = 0;
     /* No ZIP_CHECKCONS: common writers (libarchive, as in cmake -E tar) emit data descriptors that
      * it calls inconsistent. A truncated archive still fails here (no end record), damaged data
-     * fails its CRC when read, and the names we trust come from the central directory. */
+     * fails its CRC when read, the names we trust come from the central directory, and
+     * check_entries refuses compressed sizes the file cannot hold. */
     zip_t *za = zip_open(path, ZIP_RDONLY, &code);
     if (!za) {
         char buf[200];
@@ -244,7 +255,7 @@ int fmu_archive_open(const char *path, fmu_archive *a, char *err)
     }
     zip_int64_t n = zip_get_num_entries(za, 0);
     char e2[DS_ERRLEN];
-    if (n < 0 || check_entries(za, n, e2) != 0) {
+    if (n < 0 || check_entries(za, n, (unsigned long long)st.st_size, e2) != 0) {
         if (n < 0) ds_fail(err, "'%s': cannot count the archive's entries", path);
         else ds_fail(err, "%s: %s", path, e2);
         zip_discard(za);
