@@ -139,6 +139,12 @@ if(NOT DRUMFMU_SANITIZE)
            COMMAND sh -c "d='${CMAKE_CURRENT_BINARY_DIR}/crash-tmp'; rm -rf \"$d\" && mkdir -p \"$d\" && TMPDIR=\"$d\" '${_drumsim}' run '${_tiny}' --set fail_at=-1 --output-file /dev/null; rc=$?; left=$(ls -A \"$d\"); echo \"exit $rc, left in TMPDIR: [$left]\"; [ $rc -gt 128 ] && [ -z \"$left\" ]")
 endif()
 
+# SIGTERM outside the simulation loop: the handler only set a flag the loop checks, so drumsim
+# ignored it while unpacking, parsing and validating.
+add_test(NAME drumsim_signal_while_loading
+         COMMAND sh ${_src}/signal_while_loading.sh ${_drumsim} ${_tiny} ${CMAKE_CURRENT_BINARY_DIR}/signal-loading)
+set_tests_properties(drumsim_signal_while_loading PROPERTIES TIMEOUT 60) # before the fix it could block on the FIFO
+
 # ---- the master's arithmetic against exact predictions (standard-library Python)
 if(DRUMSIM_PYTHON3)
   foreach(_case grid output_interval partial_step scene verify locale)

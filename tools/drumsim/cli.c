@@ -76,10 +76,19 @@ static const struct option long_opts[] = {
     {0, 0, 0, 0},
 };
 
+/* In the simulation loop a signal ends the run cleanly through the flag. Elsewhere (unpacking,
+ * parsing, validating) nothing checks the flag, so the signal takes its default action, after the
+ * temporary folders are removed with system calls only. A closed pipe always just sets the flag:
+ * the write that follows fails and says so. */
 static void on_signal(int sig)
 {
-    (void)sig;
-    ds_interrupted = 1;
+    if (ds_stepping || sig == SIGPIPE) {
+        ds_interrupted = 1;
+        return;
+    }
+    fmu_archive_remove_all_now();
+    signal(sig, SIG_DFL);
+    raise(sig);
 }
 
 static int time_opt(const char *name, const char *arg, double *dst, int *has)

@@ -12,6 +12,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <sys/syscall.h>
 #include <unistd.h>
 #include <zip.h>
 
@@ -62,10 +63,52 @@ static void remember(char *dir, int on)
         }
 }
 
+/* The layout getdents64 fills in (glibc's readdir would allocate). */
+struct dirent64_raw {
+    unsigned long long d_ino;
+    long long d_off;
+    unsigned short d_reclen;
+    unsigned char d_type;
+    char d_name[];
+};
+
+/* Empties the open folder fd. Folders nested deeper than 32 stay: the stack is the limit here. */
+static void remove_tree_at(int fd, int depth)
+{
+    char buf[1024] __attribute__((aligned(8)));
+    long n;
+    while ((n = syscall(SYS_getdents64, fd, buf, sizeof buf)) > 0) {
+        for (long off = 0; off < n;) {
+            const struct dirent64_raw *e = (const struct dirent64_raw *)(buf + off);
+            off += e->d_reclen;
+            const char *nm = e->d_name;
+            if (nm[0] == '.' && (nm[1] == '\0' || (nm[1] == '.' && nm[2] == '\0'))) continue;
+            if (unlinkat(fd, nm, 0) == 0 || depth >= 32) continue;
+            int sub = openat(fd, nm, O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
+            if (sub < 0) continue;
+            remove_tree_at(sub, depth + 1);
+            close(sub);
+            unlinkat(fd, nm, AT_REMOVEDIR);
+        }
+    }
+}
+
+void fmu_archive_remove_all_now(void)
+{
+    for (int i = 0; i < MAX_OWNED; i++) {
+        const char *dir = owned_dirs[i];
+        if (!dir) continue;
+        int fd = open(dir, O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
+        if (fd < 0) continue;
+        remove_tree_at(fd, 0);
+        close(fd);
+        rmdir(dir);
+    }
+}
+
 static void on_fatal(int sig)
 {
-    for (int i = 0; i < MAX_OWNED; i++)
-        if (owned_dirs[i]) nftw(owned_dirs[i], remove_entry, 16, FTW_DEPTH | FTW_PHYS);
+    fmu_archive_remove_all_now();
     raise(sig); /* the handler was reset: the default action follows */
 }
 

@@ -25,6 +25,10 @@ void fmu_archive_remove(fmu_archive *a);
  * leaves nothing behind in /tmp. */
 void fmu_archive_cleanup_on_crash(void);
 
+/* Removes the temporary folders still open with system calls only (no allocation, no stdio): safe
+ * in a signal handler, whatever the interrupted code was doing. */
+void fmu_archive_remove_all_now(void);
+
 /* Checks an entry name: 0 when it stays inside the folder, -1 with err saying why not. */
 int fmu_archive_check_name(const char *name, char *err);
 

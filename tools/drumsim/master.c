@@ -11,6 +11,7 @@
 #include <string.h>
 
 volatile sig_atomic_t ds_interrupted;
+volatile sig_atomic_t ds_stepping;
 
 void ds_sim_table(const ds_plan *p, ds_table *out)
 {
@@ -148,6 +149,7 @@ int ds_sim_run(ds_sim *s, long until, char *err)
     ds_progress bar;
     ds_progress_begin(&bar, s->progress);
     int rc = 0;
+    ds_stepping = 1;
     while (s->n < until) {
         if (ds_interrupted) {
             rc = ds_fail(err, "interrupted at t=%.17g s", ds_plan_time(s->p, s->n));
@@ -156,6 +158,7 @@ int ds_sim_run(ds_sim *s, long until, char *err)
         if ((rc = ds_sim_step(s, err))) break;
         ds_progress_update(&bar, (double)s->n / (double)total, ds_plan_time(s->p, s->n), s->p->tstop);
     }
+    ds_stepping = 0;
     ds_progress_end(&bar);
     return rc;
 }

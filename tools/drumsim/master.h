@@ -22,6 +22,9 @@ typedef struct {
 
 /* Set by SIGINT/SIGTERM handlers; the loop stops cleanly when it is set. */
 extern volatile sig_atomic_t ds_interrupted;
+/* 1 while ds_sim_run steps: only then does a termination signal just set ds_interrupted (the loop
+ * checks it and the run ends cleanly); anywhere else nothing would look at the flag. */
+extern volatile sig_atomic_t ds_stepping;
 
 /* An empty results table with the plan's columns. */
 void ds_sim_table(const ds_plan *p, ds_table *out);
