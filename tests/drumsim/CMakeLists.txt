@@ -69,6 +69,9 @@ add_test(NAME drumsim_run_log_calls COMMAND ${_expect} ok "fmi2SetReal[(]vr=[[]4
 # builds with float-cast-overflow).
 add_test(NAME drumsim_run_huge_real COMMAND ${_expect} ok "fmi2SetReal[(]vr=[[]3[]], value=[[]1[.]0*1e[+]300[]][)]"
          ${_drumsim} run ${_tiny} --set fail_at=1e300 --stop-time 0.2 --log-fmi-calls)
+# A reference with no column besides time compared nothing, and verify said PASSED.
+add_test(NAME drumsim_verify_nothing_compared COMMAND ${_expect} findings "FAIL  the reference has only a time column: nothing to compare"
+         ${_drumsim} verify ${_tiny} --reference ${_src}/fixtures/only_time.csv)
 add_test(NAME drumsim_validate_findings COMMAND ${_expect} findings "valueReference 0 of Real variable 'x0'.*already used by 'T'"
          ${_drumsim} validate ${_fx}/md_dup_vr.fmu)
 

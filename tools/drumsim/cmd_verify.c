@@ -92,6 +92,9 @@ static int sample_at(const ds_table *sim, size_t c, double t, double *v, int *ex
 static void compare_reference(tally *ty, const ds_table *ref, const ds_table *sim, double atol, double rtol)
 {
     size_t inexact = 0;
+    /* Without this a time-only reference compared nothing and verify said PASSED. */
+    if (ref->ncol < 2)
+        say(ty, 0, "the reference has only a time column: nothing to compare, expected time and at least one output column");
     for (size_t c = 1; c < ref->ncol; c++) {
         int sc = ds_table_column(sim, ref->names[c]);
         if (sc < 0) {
