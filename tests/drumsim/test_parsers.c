@@ -459,6 +459,8 @@ static void test_csv(void)
     CHECK(ds_csv_parse(back, sizeof back - 1, "x.csv", &t, err) == 0);
     CHECK(ds_csv_check_time(&t, "x.csv", err) != 0 && strstr(err, "line 4: time 1 is before"));
     ds_table_free(&t);
+    const char cr[] = "time,u\r0,0\r1,1\r";
+    CHECK(ds_csv_parse(cr, sizeof cr - 1, "cr.csv", &t, err) != 0 && strstr(err, "cr.csv line 1: a carriage return inside"));
 }
 
 static void test_signals(void)

@@ -117,6 +117,12 @@ int ds_csv_parse(const char *text, size_t len, const char *what, ds_table *t, ch
         pos = end + 1;
         line++;
         if (n && s[n - 1] == '\r') n--;
+        /* A file with CR alone as its line end is one long line: say so rather than "no rows". */
+        if (memchr(s, '\r', n)) {
+            rc = ds_fail(err, "%s line %ld: a carriage return inside the line (CR line ends?): expected lines ending in LF "
+                         "or CRLF", what, line);
+            break;
+        }
         if (memchr(s, '\0', n)) {
             rc = ds_fail(err, "%s line %ld: a NUL byte, expected text", what, line);
             break;
