@@ -10,6 +10,8 @@ find_program(DRUMSIM_PYTHON3 NAMES python3 python)
 # ---- unit tests of the parsers
 add_executable(test_drumsim_parsers test_parsers.c)
 target_link_libraries(test_drumsim_parsers PRIVATE drumsim_core)
+# The test counts the strcmp calls of the code under test, to bound its work without timing it.
+target_link_options(test_drumsim_parsers PRIVATE -Wl,--wrap=strcmp)
 if(DRUMFMU_SANITIZE)
   target_compile_options(test_drumsim_parsers PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer
                                                       -fno-sanitize-recover=undefined)
@@ -63,6 +65,13 @@ add_test(NAME drumsim_validate_tiny COMMAND ${_expect} ok "0 errors, 0 warnings"
 add_test(NAME drumsim_info_tiny COMMAND ${_expect} ok "angle +30 deg" ${_drumsim} info ${_tiny})
 add_test(NAME drumsim_run_log_calls COMMAND ${_expect} ok "fmi2SetReal[(]vr=[[]4[]], value=[[]0.5[]][)]"
          ${_drumsim} run ${_tiny} --set u=0.5 --stop-time 0.2 --log-fmi-calls)
+# A Real far beyond an int's range: set_one cast every value to int (undefined; the sanitize suite
+# builds with float-cast-overflow).
+add_test(NAME drumsim_run_huge_real COMMAND ${_expect} ok "fmi2SetReal[(]vr=[[]3[]], value=[[]1[.]0*1e[+]300[]][)]"
+         ${_drumsim} run ${_tiny} --set fail_at=1e300 --stop-time 0.2 --log-fmi-calls)
+# A reference with no column besides time compared nothing, and verify said PASSED.
+add_test(NAME drumsim_verify_nothing_compared COMMAND ${_expect} findings "FAIL  the reference has only a time column: nothing to compare"
+         ${_drumsim} verify ${_tiny} --reference ${_src}/fixtures/only_time.csv)
 add_test(NAME drumsim_validate_findings COMMAND ${_expect} findings "valueReference 0 of Real variable 'x0'.*already used by 'T'"
          ${_drumsim} validate ${_fx}/md_dup_vr.fmu)
 
@@ -79,6 +88,8 @@ drumsim_broken(absolute_path "'/tmp/drumsim-abs-path.txt' has an absolute path"
   run ${_fix}/abs_path.fmu)
 drumsim_broken(absurd_size "declares 3758096384 bytes, an absurd size"
   run ${_fix}/absurd_size.fmu)
+drumsim_broken(csize_beyond "entry 'resources/data.bin' declares 4294967280 compressed bytes, more than the archive's [0-9]+ bytes"
+  run ${_fix}/csize_beyond.fmu)
 drumsim_broken(symlink "'resources/link' is a symbolic link"
   run ${_fix}/symlink.fmu)
 drumsim_broken(md_malformed "modelDescription.xml line [0-9]+: malformed XML"
@@ -111,10 +122,17 @@ drumsim_broken(missing_fmu "cannot open FMU 'nothere.fmu'"
   run nothere.fmu)
 drumsim_broken(do_step_discard "fmi2DoStep[(]t=0.5 s, h=0.1.*last successful time 0.5 s.*fmi2Discard.*would pass fail_at = 0.55"
   run ${_tiny} --set fail_at=0.55 --output-file ${CMAKE_CURRENT_BINARY_DIR}/discard.csv)
+drumsim_broken(step_overflow "--step: time '1e308h' is too large to hold in seconds: expected a finite time"
+  run ${_tiny} --step 1e308h --stop-time 1)
+drumsim_broken(run_overflow "the run from -1e[+]?308 s to 1e[+]?308 s is longer than a double holds"
+  run ${_tiny} --start-time -1e308 --stop-time 1e308)
 drumsim_broken(grid_mismatch "output interval 0.25 s is not a whole multiple of the communication step 0.1"
   run ${_tiny} --output-interval 0.25)
 drumsim_broken(unknown_option "unknown option '--frobnicate'"
   run ${_tiny} --frobnicate)
+# The reference table was not freed when its times were bad: LeakSanitizer (the sanitize suite) caught it.
+drumsim_broken(verify_bad_reference_time "non_monotonic.csv line 4: time 1 is before the previous row's 2"
+  verify ${_tiny} --reference ${_fix}/non_monotonic.csv)
 drumsim_broken(verify_no_scene "verify runs the scene stored beside the reference"
   verify ${_tiny} --reference ${_fix}/orphan_ref.csv)
 
@@ -123,6 +141,12 @@ if(NOT DRUMFMU_SANITIZE)
   add_test(NAME drumsim_crash_cleanup
            COMMAND sh -c "d='${CMAKE_CURRENT_BINARY_DIR}/crash-tmp'; rm -rf \"$d\" && mkdir -p \"$d\" && TMPDIR=\"$d\" '${_drumsim}' run '${_tiny}' --set fail_at=-1 --output-file /dev/null; rc=$?; left=$(ls -A \"$d\"); echo \"exit $rc, left in TMPDIR: [$left]\"; [ $rc -gt 128 ] && [ -z \"$left\" ]")
 endif()
+
+# SIGTERM outside the simulation loop: the handler only set a flag the loop checks, so drumsim
+# ignored it while unpacking, parsing and validating.
+add_test(NAME drumsim_signal_while_loading
+         COMMAND sh ${_src}/signal_while_loading.sh ${_drumsim} ${_tiny} ${CMAKE_CURRENT_BINARY_DIR}/signal-loading)
+set_tests_properties(drumsim_signal_while_loading PROPERTIES TIMEOUT 60) # before the fix it could block on the FIFO
 
 # ---- the master's arithmetic against exact predictions (standard-library Python)
 if(DRUMSIM_PYTHON3)

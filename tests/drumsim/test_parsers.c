@@ -6,6 +6,7 @@
 #include "input_signal.h"
 #include "model_description.h"
 #include "numparse.h"
+#include "plan.h"
 #include "scene.h"
 #include "units.h"
 #include "util.h"
@@ -16,6 +17,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 static int failures;
 
@@ -149,6 +151,218 @@ static void test_model_description_and_units(void)
     md_free(&md);
 }
 
+/* A DTD is refused before any attribute is read: xmlGetNoNsProp would expand its entities on
+ * every call (x_quadratic_blowup.fmu hung drumsim info). */
+static void test_md_refuses_dtd(void)
+{
+    model_description md;
+    char err[DS_ERRLEN];
+    const char dtd[] = "<?xml version=\"1.0\"?>\n<!DOCTYPE fmiModelDescription [<!ENTITY a \"AAAA\">]>\n"
+                       "<fmiModelDescription fmiVersion=\"2.0\" modelName=\"M\" guid=\"g\" description=\"&a;&a;\">"
+                       "<ModelVariables/><ModelStructure/></fmiModelDescription>";
+    CHECK(md_parse(dtd, sizeof dtd - 1, &md, err) != 0 && strstr(err, "<!DOCTYPE fmiModelDescription") &&
+          strstr(err, "expected none"));
+    const char ext[] = "<!DOCTYPE fmiModelDescription SYSTEM \"x.dtd\"><fmiModelDescription fmiVersion=\"2.0\" "
+                       "modelName=\"M\" guid=\"g\"><ModelVariables/><ModelStructure/></fmiModelDescription>";
+    CHECK(md_parse(ext, sizeof ext - 1, &md, err) != 0 && strstr(err, "DOCTYPE"));
+}
+
+/* A second <CoSimulation> replaced the first's modelIdentifier without freeing it. */
+static void test_md_refuses_second_interface(void)
+{
+    model_description md;
+    char err[DS_ERRLEN];
+    const char two[] = "<fmiModelDescription fmiVersion=\"2.0\" modelName=\"M\" guid=\"g\">\n"
+                       "<CoSimulation modelIdentifier=\"A\"/>\n<CoSimulation modelIdentifier=\"B\"/>\n"
+                       "<ModelVariables/><ModelStructure/></fmiModelDescription>";
+    CHECK(md_parse(two, sizeof two - 1, &md, err) != 0 &&
+          strstr(err, "line 3: a second <CoSimulation> (the first is on line 2): expected at most one"));
+    const char vars[] = "<fmiModelDescription fmiVersion=\"2.0\" modelName=\"M\" guid=\"g\">"
+                        "<ModelVariables/><ModelVariables/><ModelStructure/></fmiModelDescription>";
+    CHECK(md_parse(vars, sizeof vars - 1, &md, err) != 0 && strstr(err, "a second <ModelVariables>"));
+}
+
+/* Every strcmp of the code under test, counted (this test links with -Wl,--wrap=strcmp): a bound
+ * on the work done that does not depend on the machine's speed. */
+static unsigned long strcmp_calls;
+int __real_strcmp(const char *a, const char *b);
+int __wrap_strcmp(const char *a, const char *b)
+{
+    strcmp_calls++;
+    return __real_strcmp(a, b);
+}
+
+static void append(char **buf, size_t *len, size_t *cap, const char *fmt, int i)
+{
+    char piece[300];
+    int n = snprintf(piece, sizeof piece, fmt, i, i);
+    ds_grow((void **)buf, cap, *len + (size_t)n + 1, 1);
+    memcpy(*buf + *len, piece, (size_t)n + 1);
+    *len += (size_t)n;
+}
+
+/* Units, types, display units, enumeration items and variables by the thousand: reading and
+ * checking them compared every name with every other one (x_many_units_120000.fmu took 51 s). */
+static void test_md_many_names(void)
+{
+    enum { N = 5000 };
+    char *x = NULL;
+    size_t len = 0, cap = 0;
+    append(&x, &len, &cap, "<fmiModelDescription fmiVersion=\"2.0\" modelName=\"M\" guid=\"g%d\">"
+           "<CoSimulation modelIdentifier=\"M\"/><UnitDefinitions><Unit name=\"m\">", 0);
+    for (int i = 0; i < N; i++) append(&x, &len, &cap, "<DisplayUnit name=\"d%d\" factor=\"2\"/>", i);
+    append(&x, &len, &cap, "<DisplayUnit name=\"d%d\"/></Unit>", 17);
+    for (int i = 0; i < N; i++) append(&x, &len, &cap, "<Unit name=\"u%d\"/>", i);
+    append(&x, &len, &cap, "<Unit name=\"u%d\"/></UnitDefinitions><TypeDefinitions>", 17);
+    for (int i = 0; i < N; i++) append(&x, &len, &cap, "<SimpleType name=\"t%d\"><Real/></SimpleType>", i);
+    append(&x, &len, &cap, "<SimpleType name=\"t%d\"><Real/></SimpleType><SimpleType name=\"E\"><Enumeration>", 17);
+    for (int i = 0; i < N; i++) append(&x, &len, &cap, "<Item name=\"i%d\" value=\"%d\"/>", i);
+    append(&x, &len, &cap, "<Item name=\"i%d\" value=\"-1\"/></Enumeration></SimpleType></TypeDefinitions><ModelVariables>", 17);
+    for (int i = 0; i < N; i++)
+        append(&x, &len, &cap, "<ScalarVariable name=\"l%d\" valueReference=\"%d\" causality=\"local\" initial=\"exact\">"
+               "<Real declaredType=\"t4999\" unit=\"u4999\" start=\"0\"/></ScalarVariable>", i);
+    append(&x, &len, &cap, "<ScalarVariable name=\"e\" valueReference=\"%d\" causality=\"local\" variability=\"discrete\" "
+           "initial=\"exact\"><Enumeration declaredType=\"E\" start=\"4999\"/></ScalarVariable></ModelVariables>"
+           "<ModelStructure/></fmiModelDescription>", N);
+    model_description md;
+    char err[DS_ERRLEN];
+    strcmp_calls = 0;
+    int rc = md_parse(x, len, &md, err);
+    CHECK(rc == 0);
+    free(x);
+    if (rc) {
+        fprintf(stderr, "%s\n", err);
+        return;
+    }
+    ds_diag d = {0};
+    ds_validate_rules(&md, &d);
+    unsigned long calls = strcmp_calls;
+    const char *want[] = {"unit \"u17\" (line 1) is declared twice", "type \"t17\" (line 1) is defined twice",
+                          "DisplayUnit \"d17\" is declared twice", "item name \"i17\" is used twice",
+                          "item value"};
+    for (size_t k = 0; k < sizeof want / sizeof want[0]; k++) {
+        int found = 0;
+        for (size_t i = 0; i < d.n; i++) found += strstr(d.items[i].msg, want[k]) != NULL;
+        CHECK(found == (k == 4 ? 0 : 1));
+    }
+    CHECK(d.n == 4);
+    /* About 105 * N strcmp calls now (the reader's element names, sorts, binary searches); the
+     * pairwise checks made N * N / 2 for the units alone, and as many for each other list. */
+    printf("many names: %lu strcmp calls for %d of each\n", calls, N);
+    CHECK(calls < 300ul * N);
+    ds_diag_free(&d);
+    md_free(&md);
+}
+
+static const char plan_xml[] =
+    "<fmiModelDescription fmiVersion=\"2.0\" modelName=\"P\" guid=\"g\">"
+    "<CoSimulation modelIdentifier=\"P\" canHandleVariableCommunicationStepSize=\"true\"/>"
+    "<TypeDefinitions><SimpleType name=\"Mode\"><Enumeration><Item name=\"a\" value=\"1\"/></Enumeration></SimpleType>"
+    "</TypeDefinitions><ModelVariables>"
+    "<ScalarVariable name=\"mode\" valueReference=\"1\" causality=\"parameter\" variability=\"fixed\">"
+    "<Enumeration declaredType=\"Mode\" start=\"1\"/></ScalarVariable>"
+    "<ScalarVariable name=\"n\" valueReference=\"2\" causality=\"input\" variability=\"discrete\"><Integer start=\"0\"/>"
+    "</ScalarVariable><ScalarVariable name=\"u\" valueReference=\"3\" causality=\"input\"><Real start=\"0\" min=\"-1\" max=\"1\"/>"
+    "</ScalarVariable></ModelVariables><ModelStructure/></fmiModelDescription>";
+
+/* Whether validating xml gives an error containing want, essential as asked. */
+static int has_finding(const char *xml, const char *want, int essential)
+{
+    model_description md;
+    char err[DS_ERRLEN];
+    if (md_parse(xml, strlen(xml), &md, err)) {
+        fprintf(stderr, "%s\n", err);
+        return 0;
+    }
+    ds_diag d = {0};
+    ds_validate_rules(&md, &d);
+    int found = 0;
+    for (size_t i = 0; i < d.n; i++)
+        found |= d.items[i].sev == DS_ERROR && d.items[i].essential == essential && strstr(d.items[i].msg, want) != NULL;
+    ds_diag_free(&d);
+    md_free(&md);
+    return found;
+}
+
+/* NaN and infinite factors, offsets and bounds passed every check, and --set x0=5mm became NaN. */
+static void test_md_nonfinite(void)
+{
+    static const char head[] = "<fmiModelDescription fmiVersion=\"2.0\" modelName=\"M\" guid=\"g\"><CoSimulation modelIdentifier=\"M\"/>"
+                               "<UnitDefinitions><Unit name=\"m\"><DisplayUnit name=\"mm\" %s/></Unit></UnitDefinitions><ModelVariables>"
+                               "<ScalarVariable name=\"x\" valueReference=\"1\" causality=\"parameter\" variability=\"fixed\">"
+                               "<Real unit=\"m\" %s/></ScalarVariable></ModelVariables><ModelStructure/></fmiModelDescription>";
+    char xml[1000];
+    snprintf(xml, sizeof xml, head, "factor=\"NaN\"", "start=\"1\"");
+    CHECK(has_finding(xml, "DisplayUnit \"mm\": factor=nan, expected a finite number", 1));
+    snprintf(xml, sizeof xml, head, "offset=\"-INF\"", "start=\"1\"");
+    CHECK(has_finding(xml, "DisplayUnit \"mm\": offset=-inf, expected a finite number", 1));
+    snprintf(xml, sizeof xml, head, "factor=\"2\"", "start=\"1\" min=\"NaN\"");
+    CHECK(has_finding(xml, "variable 'x' (line 1): min=nan, expected a finite number", 1));
+    snprintf(xml, sizeof xml, head, "factor=\"2\"", "start=\"1\" max=\"INF\"");
+    CHECK(has_finding(xml, "max=inf, expected a finite number", 1));
+    snprintf(xml, sizeof xml, head, "factor=\"2\"", "start=\"NaN\" min=\"0\" max=\"1\"");
+    CHECK(has_finding(xml, "start=NaN, expected a number (not NaN)", 0));
+    snprintf(xml, sizeof xml, head, "factor=\"2\"", "start=\"1\" derivative=\"0\"");
+    model_description md;
+    char err[DS_ERRLEN];
+    CHECK(md_parse(xml, strlen(xml), &md, err) != 0 && strstr(err, "derivative=\"0\""));
+}
+
+/* Builds a plan from scene text; 0 when it builds. */
+static int plan_from(const model_description *md, const char *scene, char *err)
+{
+    ds_scene sc;
+    ds_plan p;
+    if (ds_scene_parse(scene, strlen(scene), "p.scene", &sc, err)) return -1;
+    int rc = ds_plan_build(md, &sc, &p, err);
+    if (!rc) ds_plan_free(&p);
+    ds_scene_free(&sc);
+    return rc;
+}
+
+/* Values that become a C int, and step counts that become a long, are range-checked first: the
+ * casts of larger doubles were undefined (--set mode=99999999999, --output-interval 1e30). */
+static void test_plan_int_ranges(void)
+{
+    model_description md;
+    char err[DS_ERRLEN];
+    CHECK(md_parse(plan_xml, sizeof plan_xml - 1, &md, err) == 0);
+    ds_setting st;
+    CHECK(ds_resolve_setting(&md, "mode", "99999999999", "--set", &st, err) != 0 && strstr(err, "outside the 32-bit range"));
+    CHECK(ds_resolve_setting(&md, "mode", "a", "--set", &st, err) == 0 && st.num == 1);
+    CHECK(plan_from(&md, "[run]\nstep = 0.1\noutput_interval = 1e30\n", err) != 0 &&
+          strstr(err, "output interval") && strstr(err, "expected at most 1000000000 steps"));
+    char path[] = "/tmp/drumsim-test-XXXXXX";
+    int fd = mkstemp(path);
+    CHECK(fd >= 0);
+    if (fd >= 0) {
+        const char csv[] = "time,n\n0,0\n1,1e12\n";
+        CHECK(write(fd, csv, sizeof csv - 1) == (ssize_t)(sizeof csv - 1));
+        close(fd);
+        char scene[200];
+        snprintf(scene, sizeof scene, "[run]\ninput_file = %s\n", path);
+        CHECK(plan_from(&md, scene, err) != 0 && strstr(err, "line 3: n = 1000000000000 is outside the 32-bit range"));
+        unlink(path);
+    }
+    md_free(&md);
+}
+
+/* A scene's [input] signals get the range checks of --set and input files (they had none). */
+static void test_plan_scene_input_ranges(void)
+{
+    model_description md;
+    char err[DS_ERRLEN];
+    CHECK(md_parse(plan_xml, sizeof plan_xml - 1, &md, err) == 0);
+    CHECK(plan_from(&md, "[input]\nu = table 0: 0, 1: 0.5\n", err) == 0);
+    CHECK(plan_from(&md, "[input]\nu = table 0: 0, 1: 5\n", err) != 0 &&
+          strstr(err, "p.scene line 2: input 'u' point 2: u = 5 is out of range: expected -1 <= u <= 1"));
+    CHECK(plan_from(&md, "[input]\nu = constant 100\n", err) != 0 && strstr(err, "u = 100 is out of range"));
+    CHECK(plan_from(&md, "[input]\nu = sine amplitude=2, period=1\n", err) != 0 && strstr(err, "sine maximum"));
+    CHECK(plan_from(&md, "[input]\nu = sine mean=1e308, amplitude=1e308, period=1\n", err) != 0 && strstr(err, "finite"));
+    CHECK(plan_from(&md, "[input]\nn = steps 0, 1: 1e12\n", err) != 0 && strstr(err, "outside the 32-bit range"));
+    md_free(&md);
+}
+
 static void test_scene(void)
 {
     const char text[] = "# a scene\n"
@@ -201,6 +415,33 @@ static void test_scene(void)
     }
 }
 
+/* Thousands of parameters and inputs: each line was compared with every earlier one. */
+static void test_scene_many_names(void)
+{
+    enum { N = 5000 };
+    char *x = NULL;
+    size_t len = 0, cap = 0;
+    append(&x, &len, &cap, "[parameters%.0d]\n", 0);
+    for (int i = 0; i < N; i++) append(&x, &len, &cap, "p%d = %d\n", i);
+    append(&x, &len, &cap, "[input%.0d]\n", 0);
+    for (int i = 0; i < N; i++) append(&x, &len, &cap, "i%d = constant %d\n", i);
+    ds_scene sc;
+    char err[DS_ERRLEN];
+    strcmp_calls = 0;
+    CHECK(ds_scene_parse(x, len, "many.scene", &sc, err) == 0);
+    unsigned long calls = strcmp_calls;
+    printf("many scene names: %lu strcmp calls for %d of each\n", calls, N);
+    CHECK(calls < 300ul * N); /* about 60 * N now; N * N / 2 for each list before */
+    ds_scene_free(&sc);
+    append(&x, &len, &cap, "i%d = constant 1\n", 17);
+    CHECK(ds_scene_parse(x, len, "many.scene", &sc, err) != 0 &&
+          strstr(err, "many.scene line 10003: input 'i17' is given twice (first at many.scene line 5020), expected once"));
+    free(x);
+    const char twice[] = "[parameters]\nb = 1\na = 1\nb = 2\na = 2\n";
+    CHECK(ds_scene_parse(twice, sizeof twice - 1, "t.scene", &sc, err) != 0 &&
+          strstr(err, "t.scene line 4: parameter 'b' is set twice (first at t.scene line 2), expected once"));
+}
+
 static void test_csv(void)
 {
     const char text[] = "\xEF\xBB\xBF\"time\",\"a, b\",c\r\n# comment\n0,1,2\n\n1, 3 ,\"4\"\n";
@@ -218,6 +459,8 @@ static void test_csv(void)
     CHECK(ds_csv_parse(back, sizeof back - 1, "x.csv", &t, err) == 0);
     CHECK(ds_csv_check_time(&t, "x.csv", err) != 0 && strstr(err, "line 4: time 1 is before"));
     ds_table_free(&t);
+    const char cr[] = "time,u\r0,0\r1,1\r";
+    CHECK(ds_csv_parse(cr, sizeof cr - 1, "cr.csv", &t, err) != 0 && strstr(err, "cr.csv line 1: a carriage return inside"));
 }
 
 static void test_signals(void)
@@ -237,6 +480,15 @@ static void test_signals(void)
     double tm;
     CHECK(ds_parse_time("1.5h", &tm, NULL) == 0 && tm == 5400);
     CHECK(ds_parse_time("3 days", &tm, NULL) != 0);
+    /* Finite hours, infinite seconds: refused, not passed on as inf (then NaN in fmi2DoStep). */
+    char err[DS_ERRLEN];
+    CHECK(ds_parse_time("1e308h", &tm, err) != 0 && strstr(err, "'1e308h'") && strstr(err, "expected a finite time"));
+    CHECK(ds_parse_time("-1e307min", &tm, err) != 0);
+    CHECK(ds_parse_time("1e300h", &tm, err) == 0 && tm == 1e300 * 3600);
+    ds_sigspec sp;
+    CHECK(ds_sigspec_parse("sine amplitude=1, period=1e308h", &sp, err) != 0 && strstr(err, "1e308h"));
+    CHECK(ds_sigspec_parse("ramp 0: 0, 1e308h: 1", &sp, err) != 0 && strstr(err, "1e308h"));
+    CHECK(ds_sigspec_parse("sine amplitude=1, period=1e-320", &sp, err) != 0 && strstr(err, "too short"));
 }
 
 static void test_entry_names(void)
@@ -250,13 +502,22 @@ static void test_entry_names(void)
     CHECK(fmu_archive_check_name("/etc/passwd", err) != 0 && strstr(err, "absolute"));
     CHECK(fmu_archive_check_name("C:/x", err) != 0);
     CHECK(fmu_archive_check_name("", err) != 0);
+    CHECK(fmu_archive_check_name(".", err) != 0 && strstr(err, "names the FMU's top folder itself"));
+    CHECK(fmu_archive_check_name("./a", err) == 0);
 }
 
 int main(void)
 {
     test_numbers();
     test_model_description_and_units();
+    test_md_refuses_dtd();
+    test_md_refuses_second_interface();
+    test_md_many_names();
+    test_plan_int_ranges();
+    test_md_nonfinite();
+    test_plan_scene_input_ranges();
     test_scene();
+    test_scene_many_names();
     test_csv();
     test_signals();
     test_entry_names();

@@ -12,6 +12,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <sys/syscall.h>
 #include <unistd.h>
 #include <zip.h>
 
@@ -25,6 +26,9 @@ int fmu_archive_check_name(const char *name, char *err)
     if (n >= 2 && name[1] == ':')
         return ds_fail(err, "entry '%s' has a drive letter: expected a path relative to the FMU's top folder",
                        ds_clip(name, 80));
+    /* '.' is the top folder itself: it was reported as "appears twice". */
+    if (strcmp(name, ".") == 0 || strcmp(name, "./") == 0)
+        return ds_fail(err, "entry '%s' names the FMU's top folder itself: expected a file or folder inside it", name);
     const char *p = name;
     while (*p) {
         size_t k = strcspn(p, "/\\");
@@ -62,10 +66,52 @@ static void remember(char *dir, int on)
         }
 }
 
+/* The layout getdents64 fills in (glibc's readdir would allocate). */
+struct dirent64_raw {
+    unsigned long long d_ino;
+    long long d_off;
+    unsigned short d_reclen;
+    unsigned char d_type;
+    char d_name[];
+};
+
+/* Empties the open folder fd. Folders nested deeper than 32 stay: the stack is the limit here. */
+static void remove_tree_at(int fd, int depth)
+{
+    char buf[1024] __attribute__((aligned(8)));
+    long n;
+    while ((n = syscall(SYS_getdents64, fd, buf, sizeof buf)) > 0) {
+        for (long off = 0; off < n;) {
+            const struct dirent64_raw *e = (const struct dirent64_raw *)(buf + off);
+            off += e->d_reclen;
+            const char *nm = e->d_name;
+            if (nm[0] == '.' && (nm[1] == '\0' || (nm[1] == '.' && nm[2] == '\0'))) continue;
+            if (unlinkat(fd, nm, 0) == 0 || depth >= 32) continue;
+            int sub = openat(fd, nm, O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
+            if (sub < 0) continue;
+            remove_tree_at(sub, depth + 1);
+            close(sub);
+            unlinkat(fd, nm, AT_REMOVEDIR);
+        }
+    }
+}
+
+void fmu_archive_remove_all_now(void)
+{
+    for (int i = 0; i < MAX_OWNED; i++) {
+        const char *dir = owned_dirs[i];
+        if (!dir) continue;
+        int fd = open(dir, O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
+        if (fd < 0) continue;
+        remove_tree_at(fd, 0);
+        close(fd);
+        rmdir(dir);
+    }
+}
+
 static void on_fatal(int sig)
 {
-    for (int i = 0; i < MAX_OWNED; i++)
-        if (owned_dirs[i]) nftw(owned_dirs[i], remove_entry, 16, FTW_DEPTH | FTW_PHYS);
+    fmu_archive_remove_all_now();
     raise(sig); /* the handler was reset: the default action follows */
 }
 
@@ -186,8 +232,9 @@ done:
     return rc;
 }
 
-static int check_entries(zip_t *za, zip_int64_t n, char *err)
+static int check_entries(zip_t *za, zip_int64_t n, unsigned long long file_size, char *err)
 {
+    unsigned long long packed = 0;
     if (n > DS_ZIP_MAX_ENTRIES)
         return ds_fail(err, "%lld entries, expected at most %d", (long long)n, DS_ZIP_MAX_ENTRIES);
     unsigned long long total = 0;
@@ -203,6 +250,15 @@ static int check_entries(zip_t *za, zip_int64_t n, char *err)
         if (st.size > DS_ZIP_MAX_ENTRY_SIZE)
             return ds_fail(err, "entry '%s' declares %llu bytes, an absurd size: expected at most %llu",
                            ds_clip(st.name, 80), (unsigned long long)st.size, (unsigned long long)DS_ZIP_MAX_ENTRY_SIZE);
+        /* The consistency checks we cannot ask libzip for (see fmu_archive_open): compressed data
+         * never overlaps, so all of it fits in the file. A size past the end was accepted. */
+        if (st.valid & ZIP_STAT_COMP_SIZE) {
+            packed += st.comp_size;
+            if (packed > file_size)
+                return ds_fail(err, "entry '%s' declares %llu compressed bytes, %s the archive's %llu bytes: expected an "
+                               "intact archive", ds_clip(st.name, 80), (unsigned long long)st.comp_size,
+                               st.comp_size > file_size ? "more than" : "with the entries before it more than", file_size);
+        }
         total += st.size;
         if (total > DS_ZIP_MAX_TOTAL_SIZE)
             return ds_fail(err, "the entries declare more than %llu bytes in all, an absurd size for an FMU",
@@ -235,7 +291,8 @@ int fmu_archive_open(const char *path, fmu_archive *a, char *err)
     int code = 0;
     /* No ZIP_CHECKCONS: common writers (libarchive, as in cmake -E tar) emit data descriptors that
      * it calls inconsistent. A truncated archive still fails here (no end record), damaged data
-     * fails its CRC when read, and the names we trust come from the central directory. */
+     * fails its CRC when read, the names we trust come from the central directory, and
+     * check_entries refuses compressed sizes the file cannot hold. */
     zip_t *za = zip_open(path, ZIP_RDONLY, &code);
     if (!za) {
         char buf[200];
@@ -244,7 +301,7 @@ int fmu_archive_open(const char *path, fmu_archive *a, char *err)
     }
     zip_int64_t n = zip_get_num_entries(za, 0);
     char e2[DS_ERRLEN];
-    if (n < 0 || check_entries(za, n, e2) != 0) {
+    if (n < 0 || check_entries(za, n, (unsigned long long)st.st_size, e2) != 0) {
         if (n < 0) ds_fail(err, "'%s': cannot count the archive's entries", path);
         else ds_fail(err, "%s: %s", path, e2);
         zip_discard(za);

@@ -4,12 +4,14 @@
 #include "progress.h"
 #include "util.h"
 
+#include <limits.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 volatile sig_atomic_t ds_interrupted;
+volatile sig_atomic_t ds_stepping;
 
 void ds_sim_table(const ds_plan *p, ds_table *out)
 {
@@ -24,11 +26,18 @@ static int set_one(ds_sim *s, const md_variable *v, double num, const char *str,
 {
     fmi2ValueReference vr = v->vr;
     fmi2Status st;
-    int iv = (int)num;
+    int iv;
     switch (v->type) {
     case MD_REAL: st = ds_set_real(s->in, &vr, 1, &num); break;
     case MD_INTEGER:
-    case MD_ENUMERATION: st = ds_set_integer(s->in, &vr, 1, &iv); break;
+    case MD_ENUMERATION:
+        /* The plan checked the range; a cast of a value beyond it would be undefined. */
+        if (!(num >= INT_MIN && num <= INT_MAX))
+            return ds_fail(err, "%s '%s' = %.17g is outside the 32-bit range: expected %d <= %s <= %d", what, v->name, num,
+                           INT_MIN, v->name, INT_MAX);
+        iv = (int)num;
+        st = ds_set_integer(s->in, &vr, 1, &iv);
+        break;
     case MD_BOOLEAN:
         iv = num != 0;
         st = ds_set_boolean(s->in, &vr, 1, &iv);
@@ -140,6 +149,7 @@ int ds_sim_run(ds_sim *s, long until, char *err)
     ds_progress bar;
     ds_progress_begin(&bar, s->progress);
     int rc = 0;
+    ds_stepping = 1;
     while (s->n < until) {
         if (ds_interrupted) {
             rc = ds_fail(err, "interrupted at t=%.17g s", ds_plan_time(s->p, s->n));
@@ -148,6 +158,7 @@ int ds_sim_run(ds_sim *s, long until, char *err)
         if ((rc = ds_sim_step(s, err))) break;
         ds_progress_update(&bar, (double)s->n / (double)total, ds_plan_time(s->p, s->n), s->p->tstop);
     }
+    ds_stepping = 0;
     ds_progress_end(&bar);
     return rc;
 }

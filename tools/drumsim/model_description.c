@@ -1,5 +1,8 @@
 /* model_description.c: reads modelDescription.xml into a model_description (see the header).
- * Parsing uses libxml2 without network access and without entity substitution. */
+ * Parsing uses libxml2 without network access. A document with a DTD is refused before any
+ * attribute is read: FMI 2.0 model descriptions have none, and xmlGetNoNsProp expands entity
+ * references on every call, so a few internal entities used many times in an attribute would
+ * cost time and memory far beyond the file's size. */
 #include "model_description.h"
 
 #include "numparse.h"
@@ -7,6 +10,7 @@
 
 #include <libxml/parser.h>
 #include <libxml/tree.h>
+#include <stddef.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -264,9 +268,8 @@ static int read_types(reader *r, const xmlNode *list)
 
 static int find_type_index(const model_description *md, const char *name)
 {
-    for (size_t i = 0; i < md->ntypes; i++)
-        if (strcmp(md->types[i].name, name) == 0) return (int)i;
-    return -1;
+    size_t at = ds_names_find(md->type_refs, md->ntype_refs, name);
+    return at == (size_t)-1 ? -1 : (int)at;
 }
 
 static char *dup_or_null(const char *s) { return s ? ds_strdup(s) : NULL; }
@@ -366,7 +369,11 @@ static int read_variable(reader *r, const xmlNode *n)
     if (rc) return -1;
     if (read_start(r, te, v)) return -1;
     if (v->type == MD_REAL) {
-        if (get_uint(r, te, "derivative", NULL, &v->derivative) || get_bool(r, te, "reinit", &v->reinit)) return -1;
+        int has_der = 0;
+        if (get_uint(r, te, "derivative", &has_der, &v->derivative) || get_bool(r, te, "reinit", &v->reinit)) return -1;
+        /* 0 stands for "no derivative" here, so a written 0 would pass unseen. */
+        if (has_der && v->derivative == 0)
+            return fail_attr(r, te, "derivative", "0", "a 1-based variable index (1 or more)");
     }
     return 0;
 }
@@ -441,6 +448,29 @@ static int read_interface(reader *r, const xmlNode *n, md_interface *f, int cs)
     return get_bool(r, n, "completedIntegratorStepNotNeeded", &f->completed_integrator_step_not_needed);
 }
 
+static int cmp_long(const void *a, const void *b)
+{
+    long x = *(const long *)a, y = *(const long *)b;
+    return x < y ? -1 : x > y;
+}
+
+static void index_names(model_description *md)
+{
+    md->unit_refs = ds_names_index(md->units, md->nunits, sizeof *md->units, offsetof(md_unit, name));
+    md->var_refs = ds_names_index(md->vars, md->nvars, sizeof *md->vars, offsetof(md_variable, name));
+    for (size_t i = 0; i < md->nunits; i++) {
+        md_unit *u = &md->units[i];
+        u->display_refs = ds_names_index(u->display, u->ndisplay, sizeof *u->display, offsetof(md_display_unit, name));
+    }
+    for (size_t i = 0; i < md->ntypes; i++) {
+        md_simple_type *t = &md->types[i];
+        if (!t->nitems) continue;
+        t->sorted_values = ds_malloc(t->nitems * sizeof *t->sorted_values);
+        for (size_t k = 0; k < t->nitems; k++) t->sorted_values[k] = t->items[k].value;
+        qsort(t->sorted_values, t->nitems, sizeof *t->sorted_values, cmp_long);
+    }
+}
+
 static int read_root(reader *r, const xmlNode *root)
 {
     model_description *md = r->md;
@@ -463,8 +493,20 @@ static int read_root(reader *r, const xmlNode *root)
     if (get_uint(r, root, "numberOfEventIndicators", NULL, &md->number_of_event_indicators)) return -1;
 
     int have_vars = 0;
+    /* The schema allows each of these once; a second one would silently replace (and leak) or
+     * extend the first. */
+    static const char *const single[] = {"CoSimulation", "ModelExchange", "UnitDefinitions", "TypeDefinitions",
+                                         "LogCategories", "DefaultExperiment", "ModelVariables", "ModelStructure"};
+    long first_line[sizeof single / sizeof single[0]] = {0};
     for (const xmlNode *n = root->children; n; n = n->next) {
         if (n->type != XML_ELEMENT_NODE) continue;
+        for (size_t k = 0; k < sizeof single / sizeof single[0]; k++) {
+            if (!is_elem(n, single[k])) continue;
+            if (first_line[k])
+                return ds_fail(r->err, "modelDescription.xml line %ld: a second <%s> (the first is on line %ld): expected at most one",
+                               (long)xmlGetLineNo(n), single[k], first_line[k]);
+            first_line[k] = xmlGetLineNo(n) > 0 ? xmlGetLineNo(n) : 1;
+        }
         if (is_elem(n, "CoSimulation")) {
             if (read_interface(r, n, &md->cs, 1)) return -1;
         } else if (is_elem(n, "ModelExchange")) {
@@ -473,6 +515,8 @@ static int read_root(reader *r, const xmlNode *root)
             if (read_units(r, n)) return -1;
         } else if (is_elem(n, "TypeDefinitions")) {
             if (read_types(r, n)) return -1;
+            md->type_refs = ds_names_index(md->types, md->ntypes, sizeof *md->types, offsetof(md_simple_type, name));
+            md->ntype_refs = md->ntypes;
         } else if (is_elem(n, "LogCategories")) {
             for (const xmlNode *c = n->children; c; c = c->next) {
                 if (!is_elem(c, "Category")) continue;
@@ -506,6 +550,7 @@ static int read_root(reader *r, const xmlNode *root)
             }
         }
     }
+    index_names(md);
     if (!have_vars)
         return ds_fail(r->err, "modelDescription.xml: element <ModelVariables> is missing (FMI 2.0 requires it)");
     if (!md->has_model_structure)
@@ -546,6 +591,15 @@ int md_parse(const char *xml, size_t len, model_description *md, char *err)
         xmlFreeParserCtxt(ctxt);
         return -1;
     }
+    xmlDtdPtr dtd = doc->intSubset ? doc->intSubset : doc->extSubset;
+    if (dtd) {
+        ds_fail(err, "modelDescription.xml has a document type declaration <!DOCTYPE %s ...>: expected none "
+                "(FMI 2.0 model descriptions have no DTD and no entity declarations)",
+                dtd->name ? ds_clip((const char *)dtd->name, 40) : "");
+        xmlFreeDoc(doc);
+        xmlFreeParserCtxt(ctxt);
+        return -1;
+    }
     reader r = {md, err};
     int rc = read_root(&r, xmlDocGetRootElement(doc));
     xmlFreeDoc(doc);
@@ -576,6 +630,7 @@ void md_free(model_description *md)
         md_unit *u = &md->units[i];
         for (size_t k = 0; k < u->ndisplay; k++) free(u->display[k].name);
         free(u->display);
+        free(u->display_refs);
         free(u->name);
     }
     free(md->units);
@@ -583,11 +638,15 @@ void md_free(model_description *md)
         md_simple_type *t = &md->types[i];
         for (size_t k = 0; k < t->nitems; k++) free(t->items[k].name), free(t->items[k].description);
         free(t->items);
+        free(t->sorted_values);
         free(t->name);
         free(t->description);
         free_type_attrs(&t->a);
     }
     free(md->types);
+    free(md->unit_refs);
+    free(md->type_refs);
+    free(md->var_refs);
     for (size_t i = 0; i < md->nlog_categories; i++) free(md->log_categories[i]);
     free(md->log_categories);
     for (size_t i = 0; i < md->nvars; i++) {
@@ -608,8 +667,13 @@ void md_free(model_description *md)
     memset(md, 0, sizeof *md);
 }
 
+/* Without the sorted refs (a model_description not made by md_parse) the look-ups scan. */
 const md_variable *md_find(const model_description *md, const char *name)
 {
+    if (md->var_refs) {
+        size_t at = ds_names_find(md->var_refs, md->nvars, name);
+        return at == (size_t)-1 ? NULL : &md->vars[at];
+    }
     for (size_t i = 0; i < md->nvars; i++)
         if (strcmp(md->vars[i].name, name) == 0) return &md->vars[i];
     return NULL;
@@ -618,9 +682,33 @@ const md_variable *md_find(const model_description *md, const char *name)
 const md_unit *md_find_unit(const model_description *md, const char *name)
 {
     if (!name) return NULL;
+    if (md->unit_refs) {
+        size_t at = ds_names_find(md->unit_refs, md->nunits, name);
+        return at == (size_t)-1 ? NULL : &md->units[at];
+    }
     for (size_t i = 0; i < md->nunits; i++)
         if (strcmp(md->units[i].name, name) == 0) return &md->units[i];
     return NULL;
+}
+
+const md_display_unit *md_find_display_unit(const md_unit *u, const char *name)
+{
+    if (!u || !name) return NULL;
+    if (u->display_refs) {
+        size_t at = ds_names_find(u->display_refs, u->ndisplay, name);
+        return at == (size_t)-1 ? NULL : &u->display[at];
+    }
+    for (size_t i = 0; i < u->ndisplay; i++)
+        if (strcmp(u->display[i].name, name) == 0) return &u->display[i];
+    return NULL;
+}
+
+int md_enum_has_value(const md_simple_type *t, long value)
+{
+    if (t->sorted_values) return bsearch(&value, t->sorted_values, t->nitems, sizeof value, cmp_long) != NULL;
+    for (size_t i = 0; i < t->nitems; i++)
+        if (t->items[i].value == value) return 1;
+    return 0;
 }
 
 const md_simple_type *md_var_type(const model_description *md, const md_variable *v)

@@ -6,12 +6,17 @@
 #include "units.h"
 #include "util.h"
 
+#include <float.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #define MAX_STEPS 1000000000L
+
+/* Integer and Enumeration values go to the FMU as a C int: a double beyond its range would make
+ * the cast undefined. */
+static int fits_int32(double x) { return x >= -2147483648.0 && x <= 2147483647.0; }
 
 static void list_names(const model_description *md, int (*want)(const md_variable *), char *buf, size_t n)
 {
@@ -81,7 +86,12 @@ int ds_resolve_setting(const model_description *md, const char *name, const char
         int found = 0;
         for (size_t i = 0; t && i < t->nitems; i++)
             if (strcmp(t->items[i].name, value) == 0) out->num = (double)t->items[i].value, found = 1;
-        if (!found && ds_parse_long(value, &l) == 0) out->num = (double)l, found = 1;
+        if (!found && ds_parse_long(value, &l) == 0) {
+            if (!fits_int32((double)l))
+                return ds_fail(err, "%s: %s = '%s' is outside the 32-bit range: expected an item name of enumeration %s "
+                               "or a value -2147483648..2147483647", origin, v->name, ds_clip(value, 40), t ? t->name : "?");
+            out->num = (double)l, found = 1;
+        }
         if (!found) return ds_fail(err, "%s: %s = '%s': expected an item name or value of enumeration %s", origin, v->name,
                                    ds_clip(value, 40), t ? t->name : "?");
         break;
@@ -105,6 +115,43 @@ int ds_resolve_setting(const model_description *md, const char *name, const char
         ds_format_display(md, v, out->num, shown, sizeof shown);
         range_text(md, v, range, sizeof range);
         return ds_fail(err, "%s: %s = %s is out of range: expected %s", origin, v->name, shown, range);
+    }
+    return 0;
+}
+
+/* One value an input will take, checked as --set checks a value; where names its source. */
+static int check_input_value(const model_description *md, const md_variable *v, double x, const char *where, char *err)
+{
+    if (!isfinite(x)) return ds_fail(err, "%s: %s = %.17g, expected a finite number", where, v->name, x);
+    if (v->type == MD_BOOLEAN && x != 0 && x != 1)
+        return ds_fail(err, "%s: %s = %.17g, expected 0 or 1 for a Boolean input", where, v->name, x);
+    if (v->type != MD_REAL && x != floor(x)) return ds_fail(err, "%s: %s = %.17g, expected an integer", where, v->name, x);
+    if (v->type != MD_REAL && !fits_int32(x))
+        return ds_fail(err, "%s: %s = %.17g is outside the 32-bit range: expected -2147483648 <= %s <= 2147483647", where,
+                       v->name, x, v->name);
+    if ((v->a.has_min && x < v->a.min) || (v->a.has_max && x > v->a.max)) {
+        char range[200];
+        range_text(md, v, range, sizeof range);
+        return ds_fail(err, "%s: %s = %.17g is out of range: expected %s", where, v->name, x, range);
+    }
+    return 0;
+}
+
+/* A scene's signal: its points, or a sine's extremes (mean +- amplitude, reached within a period). */
+static int check_signal(const model_description *md, const ds_input *in, char *err)
+{
+    const ds_signal *g = &in->sig;
+    char where[DS_ERRLEN];
+    if (g->kind == DS_SIG_SINE) {
+        double a = fabs(g->amplitude);
+        snprintf(where, sizeof where, "%s: input '%s' sine maximum (mean + amplitude)", in->origin, in->v->name);
+        if (check_input_value(md, in->v, g->mean + a, where, err)) return -1;
+        snprintf(where, sizeof where, "%s: input '%s' sine minimum (mean - amplitude)", in->origin, in->v->name);
+        return check_input_value(md, in->v, g->mean - a, where, err);
+    }
+    for (size_t i = 0; i < g->n; i++) {
+        snprintf(where, sizeof where, "%s: input '%s' point %zu", in->origin, in->v->name, i + 1);
+        if (check_input_value(md, in->v, g->v[i], where, err)) return -1;
     }
     return 0;
 }
@@ -152,16 +199,9 @@ static int read_input_file(const model_description *md, ds_plan *p, const char *
         if (rc) break;
         int hold = v->type != MD_REAL || v->variability == MD_DISCRETE;
         for (size_t r = 0; r < t.nrow && !rc; r++) {
-            double x = DS_CELL(&t, r, c);
-            if (v->type == MD_BOOLEAN && x != 0 && x != 1)
-                rc = ds_fail(err, "%s line %ld: %s = %.17g, expected 0 or 1 for a Boolean input", path, t.lines[r], v->name, x);
-            else if (v->type != MD_REAL && x != floor(x))
-                rc = ds_fail(err, "%s line %ld: %s = %.17g, expected an integer", path, t.lines[r], v->name, x);
-            else if ((v->a.has_min && x < v->a.min) || (v->a.has_max && x > v->a.max)) {
-                char range[200];
-                range_text(md, v, range, sizeof range);
-                rc = ds_fail(err, "%s line %ld: %s = %.17g is out of range: expected %s", path, t.lines[r], v->name, x, range);
-            }
+            char where[DS_ERRLEN];
+            snprintf(where, sizeof where, "%s line %ld", path, t.lines[r]);
+            rc = check_input_value(md, v, DS_CELL(&t, r, c), where, err);
         }
         if (!rc) ds_signal_from_table(&DS_CELL(&t, 0, 0), &DS_CELL(&t, 0, c), t.nrow, t.ncol, hold, &p->inputs[p->ninputs - 1].sig);
     }
@@ -174,11 +214,19 @@ static int set_grid(const model_description *md, const ds_scene *sc, ds_plan *p,
     const char *src = sc->path ? sc->path : "the options";
     p->t0 = sc->has_start ? sc->start_time : md->de.has_start ? md->de.start : 0.0;
     p->tstop = sc->has_stop ? sc->stop_time : md->de.has_stop ? md->de.stop : p->t0 + 1.0;
-    if (!(p->tstop > p->t0) || !isfinite(p->tstop) || !isfinite(p->t0))
+    /* Each its own message: "not after start time -inf s" read as if the order were the problem. */
+    if (!isfinite(p->t0) || !isfinite(p->tstop))
+        return ds_fail(err, "%s time %.17g s (from %s or the DefaultExperiment) is not finite: expected a finite time",
+                       isfinite(p->t0) ? "stop" : "start", isfinite(p->t0) ? p->tstop : p->t0, src);
+    if (!(p->tstop > p->t0))
         return ds_fail(err, "stop time %.17g s is not after start time %.17g s (from %s and the DefaultExperiment)", p->tstop,
                        p->t0, src);
+    if (!isfinite(p->tstop - p->t0))
+        return ds_fail(err, "the run from %.17g s to %.17g s is longer than a double holds: expected at most %.6g s",
+                       p->t0, p->tstop, DBL_MAX);
     p->h = sc->has_step ? sc->step : md->de.has_step ? md->de.step : (p->tstop - p->t0) / 500;
-    if (!(p->h > 0)) return ds_fail(err, "communication step %.17g s: expected a positive time", p->h);
+    if (!(p->h > 0) || !isfinite(p->h))
+        return ds_fail(err, "communication step %.17g s: expected a positive finite time", p->h);
     double r = (p->tstop - p->t0) / p->h;
     if (!(r < (double)MAX_STEPS))
         return ds_fail(err, "%.3g communication steps of %.17g s from %.17g s to %.17g s: expected at most %ld", r, p->h,
@@ -205,6 +253,9 @@ static int set_grid(const model_description *md, const ds_scene *sc, ds_plan *p,
     if (k < 1 || fabs(k * p->h - oi) > 1e-9 * oi)
         return ds_fail(err, "output interval %.17g s is not a whole multiple of the communication step %.17g s: expected "
                        "k * step", oi, p->h);
+    if (k > (double)MAX_STEPS)
+        return ds_fail(err, "output interval %.17g s is %.3g communication steps of %.17g s: expected at most %ld steps",
+                       oi, k, p->h, MAX_STEPS);
     p->out_every = (long)k;
     p->fixed_step = !md->cs.can_handle_variable_step;
     if (sc->has_tolerance) p->tol_defined = 1, p->tol = sc->tolerance;
@@ -232,6 +283,8 @@ int ds_plan_build(const model_description *md, const ds_scene *sc, ds_plan *p, c
         const md_variable *v;
         if (add_input(md, p, sc->inputs[i].name, sc->inputs[i].origin, &cap, &v, err)) goto fail;
         if (ds_signal_from_spec(md, v, &sc->inputs[i].sig, &p->inputs[p->ninputs - 1].sig, err)) goto fail;
+        /* The checks --set and input files get; a scene's [input] skipped them. */
+        if (check_signal(md, &p->inputs[p->ninputs - 1], err)) goto fail;
     }
     if (sc->input_file) {
         char *path = ds_scene_path(sc, sc->input_file);
