@@ -298,8 +298,13 @@ static void test_md_nonfinite(void)
     CHECK(has_finding(xml, "DisplayUnit \"mm\": offset=-inf, expected a finite number", 1));
     snprintf(xml, sizeof xml, head, "factor=\"2\"", "start=\"1\" min=\"NaN\"");
     CHECK(has_finding(xml, "variable 'x' (line 1): min=nan, expected a finite number", 1));
-    snprintf(xml, sizeof xml, head, "factor=\"2\"", "start=\"1\" max=\"INF\"");
-    CHECK(has_finding(xml, "max=inf, expected a finite number", 1));
+    snprintf(xml, sizeof xml, head, "factor=\"2\"", "start=\"1\" max=\"-INF\"");
+    CHECK(has_finding(xml, "max=-inf, expected a finite number", 1));
+    snprintf(xml, sizeof xml, head, "factor=\"2\"", "start=\"1\" min=\"INF\"");
+    CHECK(has_finding(xml, "min=inf, expected a finite number", 1));
+    /* unbounded on its own side is legal */
+    snprintf(xml, sizeof xml, head, "factor=\"2\"", "start=\"1\" min=\"-INF\" max=\"INF\"");
+    CHECK(!has_finding(xml, "expected a finite number", 1) && !has_finding(xml, "", 1));
     snprintf(xml, sizeof xml, head, "factor=\"2\"", "start=\"NaN\" min=\"0\" max=\"1\"");
     CHECK(has_finding(xml, "start=NaN, expected a number (not NaN)", 0));
     snprintf(xml, sizeof xml, head, "factor=\"2\"", "start=\"1\" derivative=\"0\"");

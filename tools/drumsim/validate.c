@@ -78,10 +78,12 @@ static void check_finite(ds_diag *d, long line, const char *what, const char *at
     if (!isfinite(x)) ERR(1, line, "%s: %s=%g, expected a finite number", what, attr, x);
 }
 
+/* An infinite bound on its own side (min=-INF, max=INF) is a valid xs:double that means "no
+ * bound" and compares correctly; NaN, or infinity on the wrong side, is an error. */
 static void check_finite_bounds(ds_diag *d, long line, const char *what, const md_type_attrs *a)
 {
-    if (a->has_min) check_finite(d, line, what, "min", a->min);
-    if (a->has_max) check_finite(d, line, what, "max", a->max);
+    if (a->has_min && a->min != -INFINITY) check_finite(d, line, what, "min", a->min);
+    if (a->has_max && a->max != INFINITY) check_finite(d, line, what, "max", a->max);
     if (a->has_nominal) check_finite(d, line, what, "nominal", a->nominal);
 }
 
