@@ -8,29 +8,21 @@
 
 static test_log lg;
 
-/* The call must fail with fmi2Error and log an error whose text contains needle. */
-#define REFUSED(call, needle)                                                                        \
+/* The call must return `expected` and log one message (error or discard) containing needle. */
+#define FAILS_WITH(call, expected, needle)                                                           \
     do {                                                                                             \
         int errors_before_ = lg.errors;                                                              \
         fmi2Status st_ = (call);                                                                     \
-        CHECK_MSG(st_ == fmi2Error, "%s returned %d", #call, (int)st_);                              \
+        CHECK_MSG(st_ == (expected), "%s returned %d", #call, (int)st_);                             \
         CHECK_MSG(lg.errors == errors_before_ + 1, "%s logged %d errors", #call,                     \
                   lg.errors - errors_before_);                                                       \
         CHECK_MSG(strstr(lg.last, needle) != NULL, "%s logged \"%s\", expected \"%s\"", #call, lg.last, \
                   needle);                                                                           \
     } while (0)
-
-/* A status the FMU cannot give: fmi2Discard (FMI 2.0, 4.2.3), logged, the instance usable. */
-#define DISCARDED(call, needle)                                                                      \
-    do {                                                                                             \
-        int errors_before_ = lg.errors;                                                              \
-        fmi2Status st_ = (call);                                                                     \
-        CHECK_MSG(st_ == fmi2Discard, "%s returned %d", #call, (int)st_);                            \
-        CHECK_MSG(lg.errors == errors_before_ + 1, "%s logged %d errors", #call,                     \
-                  lg.errors - errors_before_);                                                       \
-        CHECK_MSG(strstr(lg.last, needle) != NULL, "%s logged \"%s\", expected \"%s\"", #call, lg.last, \
-                  needle);                                                                           \
-    } while (0)
+/* Refused: fmi2Error. */
+#define REFUSED(call, needle) FAILS_WITH(call, fmi2Error, needle)
+/* A status the FMU cannot give: fmi2Discard (FMI 2.0, 4.2.3), the instance stays usable. */
+#define DISCARDED(call, needle) FAILS_WITH(call, fmi2Discard, needle)
 
 static void instantiation(fmu_api *api, const fmi2CallbackFunctions *cb)
 {
