@@ -465,7 +465,11 @@ static void test_csv(void)
     CHECK(ds_csv_check_time(&t, "x.csv", err) != 0 && strstr(err, "line 4: time 1 is before"));
     ds_table_free(&t);
     const char cr[] = "time,u\r0,0\r1,1\r";
-    CHECK(ds_csv_parse(cr, sizeof cr - 1, "cr.csv", &t, err) != 0 && strstr(err, "cr.csv line 1: a carriage return inside"));
+    CHECK(ds_csv_parse(cr, sizeof cr - 1, "cr.csv", &t, err) != 0 && strstr(err, "cr.csv: its lines end in CR alone"));
+    /* CR CR LF, a CR inside a comment and a CR before trailing blanks read as before */
+    const char crcrlf[] = "time,u\r\r\n# exported\rby tool\n0,0.5\r\r\n1,0.5\r \n";
+    CHECK(ds_csv_parse(crcrlf, sizeof crcrlf - 1, "crcrlf.csv", &t, err) == 0 && t.nrow == 2 && DS_CELL(&t, 1, 1) == 0.5);
+    ds_table_free(&t);
 }
 
 static void test_signals(void)

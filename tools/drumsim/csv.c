@@ -109,6 +109,10 @@ int ds_csv_parse(const char *text, size_t len, const char *what, ds_table *t, ch
     size_t lines_cap = 0;
     if (len >= 3 && (unsigned char)text[0] == 0xEF && (unsigned char)text[1] == 0xBB && (unsigned char)text[2] == 0xBF)
         pos = 3;
+    /* A file whose lines end in CR alone would read as one long line: say so rather than "no
+     * rows". Only such a file: a stray CR in a file with LF line ends is the fields' business. */
+    if (!memchr(text + pos, '\n', len - pos) && memchr(text + pos, '\r', len - pos))
+        return ds_fail(err, "%s: its lines end in CR alone (CR line ends): expected lines ending in LF or CRLF", what);
     while (pos < len && rc == 0) {
         size_t end = pos;
         while (end < len && text[end] != '\n') end++;
@@ -117,12 +121,6 @@ int ds_csv_parse(const char *text, size_t len, const char *what, ds_table *t, ch
         pos = end + 1;
         line++;
         if (n && s[n - 1] == '\r') n--;
-        /* A file with CR alone as its line end is one long line: say so rather than "no rows". */
-        if (memchr(s, '\r', n)) {
-            rc = ds_fail(err, "%s line %ld: a carriage return inside the line (CR line ends?): expected lines ending in LF "
-                         "or CRLF", what, line);
-            break;
-        }
         if (memchr(s, '\0', n)) {
             rc = ds_fail(err, "%s line %ld: a NUL byte, expected text", what, line);
             break;
