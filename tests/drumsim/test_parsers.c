@@ -498,6 +498,9 @@ static void test_signals(void)
     CHECK(ds_sigspec_parse("sine amplitude=1, period=1e308h", &sp, err) != 0 && strstr(err, "1e308h"));
     CHECK(ds_sigspec_parse("ramp 0: 0, 1e308h: 1", &sp, err) != 0 && strstr(err, "1e308h"));
     CHECK(ds_sigspec_parse("sine amplitude=1, period=1e-320", &sp, err) != 0 && strstr(err, "too short"));
+    /* 2 pi t / period overflows for period 1e-307 at t = 5 s: the value stays finite */
+    const ds_signal sn = {.kind = DS_SIG_SINE, .amplitude = 1.0, .period = 1e-307};
+    CHECK(isfinite(ds_signal_eval(&sn, 5.0)) && fabs(ds_signal_eval(&sn, 5.0)) <= 1.0);
 }
 
 static void test_entry_names(void)

@@ -274,7 +274,12 @@ void ds_signal_from_table(const double *t, const double *v, size_t n, size_t str
 
 double ds_signal_eval(const ds_signal *s, double t)
 {
-    if (s->kind == DS_SIG_SINE) return s->mean + s->amplitude * sin(2 * M_PI * t / s->period + s->phase);
+    if (s->kind == DS_SIG_SINE) {
+        double arg = 2 * M_PI * t / s->period;
+        /* a short period and a late t overflow the product; the fraction of a period is exact */
+        if (!isfinite(arg)) arg = 2 * M_PI * (fmod(t, s->period) / s->period);
+        return s->mean + s->amplitude * sin(arg + s->phase);
+    }
     if (s->n == 0) return 0;
     if (s->n == 1 || t < s->t[0]) return s->v[0];
     /* i: the last point with t_i <= t (after a jump at t, its right-hand value). */
