@@ -75,10 +75,11 @@ struct dirent64_raw {
     char d_name[];
 };
 
-/* Empties the open folder fd. Folders nested deeper than 32 stay: the stack is the limit here. */
+/* Empties the open folder fd. Folders nested deeper than 128 stay: the stack (512 bytes a
+ * level, enough for the longest entry getdents64 returns) is the limit here. */
 static void remove_tree_at(int fd, int depth)
 {
-    char buf[1024] __attribute__((aligned(8)));
+    char buf[512] __attribute__((aligned(8)));
     long n;
     while ((n = syscall(SYS_getdents64, fd, buf, sizeof buf)) > 0) {
         for (long off = 0; off < n;) {
@@ -86,7 +87,7 @@ static void remove_tree_at(int fd, int depth)
             off += e->d_reclen;
             const char *nm = e->d_name;
             if (nm[0] == '.' && (nm[1] == '\0' || (nm[1] == '.' && nm[2] == '\0'))) continue;
-            if (unlinkat(fd, nm, 0) == 0 || depth >= 32) continue;
+            if (unlinkat(fd, nm, 0) == 0 || depth >= 128) continue;
             int sub = openat(fd, nm, O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
             if (sub < 0) continue;
             remove_tree_at(sub, depth + 1);
@@ -127,8 +128,9 @@ void fmu_archive_cleanup_on_crash(void)
 
 void fmu_archive_remove(fmu_archive *a)
 {
-    if (a->dir && a->owned) remember(a->dir, 0);
+    /* forgotten only once removed: a signal meanwhile removes what is left */
     if (a->dir && a->owned) nftw(a->dir, remove_entry, 16, FTW_DEPTH | FTW_PHYS);
+    if (a->dir && a->owned) remember(a->dir, 0);
     free(a->dir);
     a->dir = NULL;
     a->owned = 0;
