@@ -515,6 +515,7 @@ static void test_entry_names(void)
     CHECK(fmu_archive_check_name("C:/x", err) != 0);
     CHECK(fmu_archive_check_name("", err) != 0);
     CHECK(fmu_archive_check_name(".", err) != 0 && strstr(err, "names the FMU's top folder itself"));
+    CHECK(fmu_archive_check_name("./", err) == 0); /* a folder entry for the top folder: harmless */
     CHECK(fmu_archive_check_name("./a", err) == 0);
 }
 

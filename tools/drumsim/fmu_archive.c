@@ -26,8 +26,9 @@ int fmu_archive_check_name(const char *name, char *err)
     if (n >= 2 && name[1] == ':')
         return ds_fail(err, "entry '%s' has a drive letter: expected a path relative to the FMU's top folder",
                        ds_clip(name, 80));
-    /* '.' is the top folder itself: it was reported as "appears twice". */
-    if (strcmp(name, ".") == 0 || strcmp(name, "./") == 0)
+    /* A file named '.' would be the top folder itself (it was reported as "appears twice");
+     * the folder entry './' is harmless and stays accepted. */
+    if (strcmp(name, ".") == 0)
         return ds_fail(err, "entry '%s' names the FMU's top folder itself: expected a file or folder inside it", name);
     const char *p = name;
     while (*p) {
