@@ -304,6 +304,10 @@ static void test_md_nonfinite(void)
     CHECK(has_finding(xml, "min=inf, expected a finite number", 1));
     /* unbounded on its own side is legal */
     snprintf(xml, sizeof xml, head, "factor=\"2\"", "start=\"1\" min=\"-INF\" max=\"INF\"");
+    model_description unbounded;
+    char perr[DS_ERRLEN];
+    CHECK(md_parse(xml, strlen(xml), &unbounded, perr) == 0); /* or the next line passes by construction */
+    md_free(&unbounded);
     CHECK(!has_finding(xml, "expected a finite number", 1) && !has_finding(xml, "", 1));
     snprintf(xml, sizeof xml, head, "factor=\"2\"", "start=\"NaN\" min=\"0\" max=\"1\"");
     CHECK(has_finding(xml, "start=NaN, expected a number (not NaN)", 0));
@@ -335,8 +339,15 @@ static void test_plan_int_ranges(void)
     ds_setting st;
     CHECK(ds_resolve_setting(&md, "mode", "99999999999", "--set", &st, err) != 0 && strstr(err, "outside the 32-bit range"));
     CHECK(ds_resolve_setting(&md, "mode", "a", "--set", &st, err) == 0 && st.num == 1);
-    CHECK(plan_from(&md, "[run]\nstep = 0.1\noutput_interval = 1e30\n", err) != 0 &&
-          strstr(err, "output interval") && strstr(err, "expected at most 1000000000 steps"));
+    /* an interval longer than any run records the start and the end only, as it did before */
+    const char *long_oi = "[run]\nstep = 0.1\nstop_time = 2\noutput_interval = 1e30\n";
+    ds_scene sc;
+    ds_plan pl;
+    CHECK(ds_scene_parse(long_oi, strlen(long_oi), "p.scene", &sc, err) == 0);
+    CHECK(ds_plan_build(&md, &sc, &pl, err) == 0);
+    CHECK(ds_plan_records(&pl, 0) && !ds_plan_records(&pl, 1) && ds_plan_records(&pl, ds_plan_steps(&pl)));
+    ds_plan_free(&pl);
+    ds_scene_free(&sc);
     char path[] = "/tmp/drumsim-test-XXXXXX";
     int fd = mkstemp(path);
     CHECK(fd >= 0);

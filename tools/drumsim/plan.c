@@ -253,10 +253,9 @@ static int set_grid(const model_description *md, const ds_scene *sc, ds_plan *p,
     if (k < 1 || fabs(k * p->h - oi) > 1e-9 * oi)
         return ds_fail(err, "output interval %.17g s is not a whole multiple of the communication step %.17g s: expected "
                        "k * step", oi, p->h);
-    if (k > (double)MAX_STEPS)
-        return ds_fail(err, "output interval %.17g s is %.3g communication steps of %.17g s: expected at most %ld steps",
-                       oi, k, p->h, MAX_STEPS);
-    p->out_every = (long)k;
+    /* A run has fewer than MAX_STEPS steps, so a longer interval records the start and the end
+     * only, as any interval past the run does; clamped so the cast is defined. */
+    p->out_every = k > (double)MAX_STEPS ? MAX_STEPS + 1 : (long)k;
     p->fixed_step = !md->cs.can_handle_variable_step;
     if (sc->has_tolerance) p->tol_defined = 1, p->tol = sc->tolerance;
     else if (md->de.has_tolerance) p->tol_defined = 1, p->tol = md->de.tolerance;
