@@ -371,9 +371,18 @@ static void test_plan_scene_input_ranges(void)
     CHECK(md_parse(plan_xml, sizeof plan_xml - 1, &md, err) == 0);
     CHECK(plan_from(&md, "[input]\nu = table 0: 0, 1: 0.5\n", err) == 0);
     CHECK(plan_from(&md, "[input]\nu = table 0: 0, 1: 5\n", err) != 0 &&
-          strstr(err, "p.scene line 2: input 'u' point 2: u = 5 is out of range: expected -1 <= u <= 1"));
+          strstr(err, "p.scene line 2: input 'u' at t = 1 s: u = 5 is out of range: expected -1 <= u <= 1"));
+    /* only the values of the run count: a ramp past the stop time, a sine not yet at its peak */
+    CHECK(plan_from(&md, "[run]\nstop_time = 0.5\n[input]\nu = ramp 0: 0, 100: 100\n", err) == 0);
+    CHECK(plan_from(&md, "[run]\nstop_time = 3\n[input]\nu = ramp 0: 0, 100: 100\n", err) != 0 &&
+          strstr(err, "at t = 3 s: u = 3") && strstr(err, "is out of range"));
+    CHECK(plan_from(&md, "[run]\nstop_time = 1\n[input]\nu = sine amplitude=20, period=1000\n", err) == 0);
+    CHECK(plan_from(&md, "[run]\nstop_time = 10\n[input]\nu = sine amplitude=20, period=1000\n", err) != 0 &&
+          strstr(err, "largest value in the run"));
+    CHECK(plan_from(&md, "[run]\nstop_time = 1\n[input]\nu = steps 0, 1: 5, 2: 6, 3: 7, 4: 50\n", err) != 0 &&
+          strstr(err, "at t = 1 s: u = 5"));
     CHECK(plan_from(&md, "[input]\nu = constant 100\n", err) != 0 && strstr(err, "u = 100 is out of range"));
-    CHECK(plan_from(&md, "[input]\nu = sine amplitude=2, period=1\n", err) != 0 && strstr(err, "sine maximum"));
+    CHECK(plan_from(&md, "[input]\nu = sine amplitude=2, period=1\n", err) != 0 && strstr(err, "the sine's largest value in the run"));
     CHECK(plan_from(&md, "[input]\nu = sine mean=1e308, amplitude=1e308, period=1\n", err) != 0 && strstr(err, "finite"));
     CHECK(plan_from(&md, "[input]\nn = steps 0, 1: 1e12\n", err) != 0 && strstr(err, "outside the 32-bit range"));
     md_free(&md);

@@ -137,20 +137,43 @@ static int check_input_value(const model_description *md, const md_variable *v, 
     return 0;
 }
 
-/* A scene's signal: its points, or a sine's extremes (mean +- amplitude, reached within a period). */
-static int check_signal(const model_description *md, const ds_input *in, char *err)
+/* The largest and smallest of sin over [a0, a1]: at an end or where the argument passes
+ * pi/2 (or -pi/2) plus a whole turn. */
+static void sin_range(double a0, double a1, double *lo, double *hi)
+{
+    if (!(a1 - a0 < 2 * M_PI) || !isfinite(a0) || !isfinite(a1)) {
+        *lo = -1.0, *hi = 1.0;
+        return;
+    }
+    *hi = fmax(sin(a0), sin(a1));
+    *lo = fmin(sin(a0), sin(a1));
+    if (ceil((a0 - M_PI / 2) / (2 * M_PI)) <= floor((a1 - M_PI / 2) / (2 * M_PI))) *hi = 1.0;
+    if (ceil((a0 + M_PI / 2) / (2 * M_PI)) <= floor((a1 + M_PI / 2) / (2 * M_PI))) *lo = -1.0;
+}
+
+/* The values a scene's signal takes during the run [t0, t1], checked as --set checks a value:
+ * a table's values at both ends and at its points in between (it is linear or held between
+ * them), a sine's extremes over the window. A value outside the run is never sent. */
+static int check_signal(const model_description *md, const ds_input *in, double t0, double t1, char *err)
 {
     const ds_signal *g = &in->sig;
     char where[DS_ERRLEN];
     if (g->kind == DS_SIG_SINE) {
-        double a = fabs(g->amplitude);
-        snprintf(where, sizeof where, "%s: input '%s' sine maximum (mean + amplitude)", in->origin, in->v->name);
-        if (check_input_value(md, in->v, g->mean + a, where, err)) return -1;
-        snprintf(where, sizeof where, "%s: input '%s' sine minimum (mean - amplitude)", in->origin, in->v->name);
-        return check_input_value(md, in->v, g->mean - a, where, err);
+        double lo, hi;
+        sin_range(2 * M_PI * t0 / g->period + g->phase, 2 * M_PI * t1 / g->period + g->phase, &lo, &hi);
+        snprintf(where, sizeof where, "%s: input '%s', the sine's largest value in the run", in->origin, in->v->name);
+        if (check_input_value(md, in->v, g->mean + fmax(g->amplitude * hi, g->amplitude * lo), where, err)) return -1;
+        snprintf(where, sizeof where, "%s: input '%s', the sine's smallest value in the run", in->origin, in->v->name);
+        return check_input_value(md, in->v, g->mean + fmin(g->amplitude * hi, g->amplitude * lo), where, err);
+    }
+    const double ends[2] = {t0, t1};
+    for (int e = 0; e < 2; e++) {
+        snprintf(where, sizeof where, "%s: input '%s' at t = %.17g s", in->origin, in->v->name, ends[e]);
+        if (check_input_value(md, in->v, ds_signal_eval(g, ends[e]), where, err)) return -1;
     }
     for (size_t i = 0; i < g->n; i++) {
-        snprintf(where, sizeof where, "%s: input '%s' point %zu", in->origin, in->v->name, i + 1);
+        if (!(g->t[i] >= t0 && g->t[i] <= t1)) continue; /* both values of a jump at an end */
+        snprintf(where, sizeof where, "%s: input '%s' at t = %.17g s", in->origin, in->v->name, g->t[i]);
         if (check_input_value(md, in->v, g->v[i], where, err)) return -1;
     }
     return 0;
@@ -283,7 +306,7 @@ int ds_plan_build(const model_description *md, const ds_scene *sc, ds_plan *p, c
         if (add_input(md, p, sc->inputs[i].name, sc->inputs[i].origin, &cap, &v, err)) goto fail;
         if (ds_signal_from_spec(md, v, &sc->inputs[i].sig, &p->inputs[p->ninputs - 1].sig, err)) goto fail;
         /* The checks --set and input files get; a scene's [input] skipped them. */
-        if (check_signal(md, &p->inputs[p->ninputs - 1], err)) goto fail;
+        if (check_signal(md, &p->inputs[p->ninputs - 1], p->t0, p->tstop, err)) goto fail;
     }
     if (sc->input_file) {
         char *path = ds_scene_path(sc, sc->input_file);
