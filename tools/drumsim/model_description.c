@@ -667,48 +667,28 @@ void md_free(model_description *md)
     memset(md, 0, sizeof *md);
 }
 
-/* Without the sorted refs (a model_description not made by md_parse) the look-ups scan. */
+/* md_parse sorts every name list (index_names); an empty list has no refs and finds nothing. */
 const md_variable *md_find(const model_description *md, const char *name)
 {
-    if (md->var_refs) {
-        size_t at = ds_names_find(md->var_refs, md->nvars, name);
-        return at == (size_t)-1 ? NULL : &md->vars[at];
-    }
-    for (size_t i = 0; i < md->nvars; i++)
-        if (strcmp(md->vars[i].name, name) == 0) return &md->vars[i];
-    return NULL;
+    const size_t at = ds_names_find(md->var_refs, md->nvars, name);
+    return at == (size_t)-1 ? NULL : &md->vars[at];
 }
 
 const md_unit *md_find_unit(const model_description *md, const char *name)
 {
-    if (!name) return NULL;
-    if (md->unit_refs) {
-        size_t at = ds_names_find(md->unit_refs, md->nunits, name);
-        return at == (size_t)-1 ? NULL : &md->units[at];
-    }
-    for (size_t i = 0; i < md->nunits; i++)
-        if (strcmp(md->units[i].name, name) == 0) return &md->units[i];
-    return NULL;
+    const size_t at = name ? ds_names_find(md->unit_refs, md->nunits, name) : (size_t)-1;
+    return at == (size_t)-1 ? NULL : &md->units[at];
 }
 
 const md_display_unit *md_find_display_unit(const md_unit *u, const char *name)
 {
-    if (!u || !name) return NULL;
-    if (u->display_refs) {
-        size_t at = ds_names_find(u->display_refs, u->ndisplay, name);
-        return at == (size_t)-1 ? NULL : &u->display[at];
-    }
-    for (size_t i = 0; i < u->ndisplay; i++)
-        if (strcmp(u->display[i].name, name) == 0) return &u->display[i];
-    return NULL;
+    const size_t at = u && name ? ds_names_find(u->display_refs, u->ndisplay, name) : (size_t)-1;
+    return at == (size_t)-1 ? NULL : &u->display[at];
 }
 
 int md_enum_has_value(const md_simple_type *t, long value)
 {
-    if (t->sorted_values) return bsearch(&value, t->sorted_values, t->nitems, sizeof value, cmp_long) != NULL;
-    for (size_t i = 0; i < t->nitems; i++)
-        if (t->items[i].value == value) return 1;
-    return 0;
+    return t->nitems && bsearch(&value, t->sorted_values, t->nitems, sizeof value, cmp_long) != NULL;
 }
 
 const md_simple_type *md_var_type(const model_description *md, const md_variable *v)
