@@ -3,7 +3,7 @@
 # suite again under AddressSanitizer and UndefinedBehaviorSanitizer. Usage: tests/run_all.sh
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
-"$top/tools/setup.sh"
+"$top/tools/setup.sh" --peers
 cmake -S "$top" -B "$top/build" -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build "$top/build" -j2
 ctest --test-dir "$top/build" --output-on-failure -j2
