@@ -34,13 +34,13 @@ fi
 
 [ "${1:-}" = --peers ] || exit 0
 
-# INTO-CPS Maestro, the Java co-simulation engine, as a third real FMI peer
-# (tests/peers/test_maestro.py). OMSimulator, the peer the project first meant, cannot be
-# installed here. The jar is taken from Maven Central and checked against its pinned digest.
-maestro_ver=2.3.0
-maestro_sha=33ac28f64746530a1905d4aa00746c22b8af8fecf4f01af40e8d5340322700b1
-maestro_jar="$top/.peers/maestro-$maestro_ver-jar-with-dependencies.jar"
-if ! { [ -f "$maestro_jar" ] && echo "$maestro_sha  $maestro_jar" | sha256sum -c --status; }; then
+# The Java peers of the tests, from Maven Central, each file checked against the digests of
+# tools/peers.sha256: INTO-CPS Maestro 2, a co-simulation engine (tests/peers/test_maestro.py),
+# and VDMCheck2, the formal static checker of modelDescription.xml (tests/peers/test_vdmcheck.py).
+# OMSimulator, the peer the project first meant, cannot be installed here.
+peers="$top/.peers"
+pins="$top/tools/peers.sha256"
+if ! { [ -f "$peers/ready" ] && cmp -s "$pins" "$peers/ready"; }; then
   java_debs=()
   command -v java >/dev/null || java_debs+=(default-jre-headless)
   command -v mvn >/dev/null || java_debs+=(maven)
@@ -50,14 +50,38 @@ if ! { [ -f "$maestro_jar" ] && echo "$maestro_sha  $maestro_jar" | sha256sum -c
     $sudo_cmd apt-get update -qq
     DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -qq "${java_debs[@]}" >/dev/null
   fi
-  echo "setup: fetching INTO-CPS Maestro $maestro_ver from Maven Central" >&2
-  mkdir -p "$top/.peers"
-  mvn -q -B org.apache.maven.plugins:maven-dependency-plugin:3.6.1:copy \
-    -Dartifact=org.into-cps.maestro:maestro:$maestro_ver:jar:jar-with-dependencies \
-    -DoutputDirectory="$top/.peers" >&2
-  if ! echo "$maestro_sha  $maestro_jar" | sha256sum -c --status; then
-    echo "setup: $maestro_jar does not have the pinned SHA-256 $maestro_sha" >&2
+  echo "setup: fetching INTO-CPS Maestro and VDMCheck2 from Maven Central" >&2
+  rm -rf "$peers"
+  mkdir -p "$peers/jars" "$peers/pom"
+  dep=org.apache.maven.plugins:maven-dependency-plugin:3.6.1
+  mvn -q -B -Dstyle.color=never "$dep:copy" -Dartifact=org.into-cps.maestro:maestro:2.3.0:jar:jar-with-dependencies \
+    -DoutputDirectory="$peers/jars" >&2
+  # VDMCheck2 and what it runs (VDMJ, its readers), without Maestro's own dependencies.
+  cat >"$peers/pom/pom.xml" <<'POM'
+<project xmlns="http://maven.apache.org/POM/4.0.0">
+  <modelVersion>4.0.0</modelVersion>
+  <groupId>local.drumfmu</groupId><artifactId>peers</artifactId><version>1</version>
+  <dependencies>
+    <dependency><groupId>org.into-cps.vdmcheck.fmi2</groupId><artifactId>vdmcheck2</artifactId><version>1.1.3</version></dependency>
+  </dependencies>
+</project>
+POM
+  (cd "$peers/pom" && mvn -q -B -Dstyle.color=never "$dep:copy-dependencies" -DincludeScope=runtime -DoutputDirectory="$peers/jars" >&2)
+  if ! (cd "$peers/jars" && sha256sum -c --quiet "$pins" >&2); then
+    echo "setup: the Java peers in $peers/jars do not have the digests of $pins" >&2
     exit 1
   fi
+  ln -s jars/maestro-2.3.0-jar-with-dependencies.jar "$peers/maestro.jar"
+  # VDMCheck2 finds its parts by fixed names beside its jar, as in its distribution archive.
+  v="$peers/vdmcheck2"
+  mkdir -p "$v"
+  cp "$peers/jars/vdmcheck2-1.1.3.jar" "$v/vdmcheck2.jar"
+  cp "$peers/jars/vdmj-4.5.0.jar" "$v/vdmj.jar"
+  cp "$peers/jars/annotations-4.5.0.jar" "$v/annotations.jar"
+  cp "$peers/jars/xsd2vdm-1.1.3.jar" "$v/xsd2vdm.jar"
+  cp "$peers/jars/fmuReader-1.1.3.jar" "$v/fmuReader.jar"
+  (cd "$v" && unzip -q -o vdmcheck2.jar 'fmi2schema/*' &&
+     unzip -q -o "$peers/jars/static-model-1.1.3.jar" 'fmi2-static-model/*' &&
+     unzip -q -o "$peers/jars/rule-model-1.1.3.jar" 'fmi2-rule-model/*')
+  cp "$pins" "$peers/ready"
 fi
-ln -sfn "$(basename "$maestro_jar")" "$top/.peers/maestro.jar"  # the name the tests use
