@@ -9,4 +9,5 @@ if(EXISTS ${DRUMFMU_PYTHON})
            ${PROJECT_SOURCE_DIR}/.peers/maestro.jar)
   add_test(NAME peers_vdmcheck COMMAND ${DRUMFMU_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_vdmcheck.py ${DRUMFMU_FMU}
            ${PROJECT_SOURCE_DIR}/.peers/vdmcheck2)
+  set_tests_properties(peers_libcosim peers_maestro peers_vdmcheck PROPERTIES TIMEOUT 600)
 endif()

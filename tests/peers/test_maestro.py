@@ -1,24 +1,31 @@
 """RotatingDrum.fmu under INTO-CPS Maestro 2 (a Java co-simulation engine with its own native
 FMI loader), two instances in one process: drum a turns at the start value Omega = 0.02 rad/s
 and its theta_dot drives drum b's Omega. b's drive rate then swings from 0.02 rad/s to about
--0.9 rad/s and back within each of a's avalanches (0.5 s), so b turns backwards and forwards
-at rest; b starts 2 deg ahead of a and avalanches once on its own. Maestro's fixed-step
-Jacobi master hands b the value of a at the start of every step and takes a snapshot of
-both instances (fmi2GetFMUstate) before every step.
+-0.9 rad/s and back within each of a's avalanches (0.5 s). Maestro's fixed-step Jacobi master
+hands b the value of a at the start of every step and takes a snapshot of both instances
+(fmi2GetFMUstate) before every step.
 
-Two scenes: plain, and rollback, in which b may take only 15 CVODE steps per communication
-step. Then b's fmi2DoStep returns fmi2Discard during its avalanche, Maestro asks both for
-fmi2LastSuccessfulTime, restores both snapshots (b's while it flows) and retries the
-shorter step, hundreds of times.
+Three scenes, b starting ahead of a (theta_0) so that its avalanche is its own:
+- plain: b 2 deg ahead avalanches at 2.5 s, while a still turns with the drum;
+- rollback: the same, but b may take only 15 CVODE steps per communication step, so its
+  fmi2DoStep returns fmi2Discard during its avalanche; Maestro asks both instances for
+  fmi2LastSuccessfulTime, restores both snapshots (b's while it flows) and retries the
+  shorter step, hundreds of times;
+- rollback under a changing drive: b 0.23 deg ahead still flows when a's avalanche starts,
+  so b is rolled back while its input swings.
 
-Each run is replayed through fmpy's FMU2Slave by the same master algorithm: the same binary,
-the same communication points (Maestro's summed times, recomputed by the same double
-additions), the same inputs; the plain replay takes no snapshots. Nothing in that differs
-numerically, so the replay must agree with Maestro bit for bit: any difference means that
-a master's call sequence (snapshots, restores, the extra get calls, a second instance in
-the process) changed what the model computes.
+Each run is replayed through fmpy's FMU2Slave by an equivalent master: the same binary, the
+same communication points (Maestro's summed times, recomputed by the same double additions),
+the same inputs, the same order of calls that change the model. It leaves out what cannot
+change the model's numbers: the plain replay takes no snapshots, and it neither passes
+setupExperiment's tolerance (the FMU uses its parameter rtol) nor sets parameters to their
+start values, as Maestro does, and it frees its snapshots (Maestro frees none; the FMU frees
+them with the instance). So the replay must agree with Maestro bit for bit. In the plain
+scene b is also run alone on Maestro's recorded inputs, which must agree too: a second
+instance in the process changes nothing.
 Usage: test_maestro.py RotatingDrum.fmu maestro-jar-with-dependencies.jar"""
 import csv
+import shutil
 import json
 import math
 import pathlib
@@ -64,7 +71,7 @@ def value(text):
     return words[text.strip().lower()] if text.strip().lower() in words else float(text)
 
 
-def jacobi_master(fmu, parameters, snapshots):
+def jacobi_master(fmu, parameters, snapshots, unzipped):
     """The master Maestro 2.3.0 generates for this scene (its spec.mabl), step by step: a
     snapshot of both instances, b.Omega from a's last outputs, both steps, the outputs; after
     a discard both instances go back to their snapshots and the step is shortened to the
@@ -72,7 +79,6 @@ def jacobi_master(fmu, parameters, snapshots):
     outputs read after the discarded attempt. Without snapshots a discard fails the run."""
     md = read_model_description(fmu)
     var = {v.name: v for v in md.modelVariables}
-    unzipped = extract(fmu)
     setter = {"Real": "setReal", "Integer": "setInteger", "Boolean": "setBoolean"}
     getter = {"Real": "getReal", "Integer": "getInteger", "Boolean": "getBoolean"}
     # The FMU reports every discard through the logger (CV_TOO_MUCH_WORK, where it stopped);
@@ -141,54 +147,118 @@ def jacobi_master(fmu, parameters, snapshots):
     return times, series, discards
 
 
-def scene(fmu, jar, title, parameters, snapshots):
+def solo_b(fmu, parameters, times, omega, unzipped):
+    """b alone in the process, on the drive Maestro recorded: omega[k] is what b ran on from
+    times[k - 1] to times[k] (b.Omega read after the step)."""
+    md = read_model_description(fmu)
+    var = {v.name: v for v in md.modelVariables}
+    s = FMU2Slave(guid=md.guid, unzipDirectory=unzipped, modelIdentifier=md.coSimulation.modelIdentifier,
+                  instanceName="b")
+    s.instantiate()
+    s.setupExperiment(startTime=0.0, stopTime=STOP)
+    s.enterInitializationMode()
+    for key, val in parameters.items():
+        if key.startswith("b."):
+            v = var[key[2:]]
+            {"Real": s.setReal, "Integer": s.setInteger, "Boolean": s.setBoolean}[v.type]([v.valueReference], [val])
+    s.exitInitializationMode()
+
+    def sample():
+        got = {}
+        for n in LOGGED["b"]:
+            get = {"Real": s.getReal, "Integer": s.getInteger, "Boolean": s.getBoolean}[var[n].type]
+            got["b." + n] = float(get([var[n].valueReference])[0])
+        return got
+
+    series = [sample()]
+    for k in range(1, len(times)):
+        s.setReal([var["Omega"].valueReference], [omega[k]])
+        s.doStep(currentCommunicationPoint=times[k - 1], communicationStepSize=STEP)
+        series.append(sample())
+    s.terminate()
+    s.freeInstance()
+    return series
+
+
+def first_stop(times, cols):
+    """b's theta_stop at the first sample after its first avalanche, with what the check needs."""
+    av = [value(x) for x in cols["b.avalanches"]]
+    flowing = [value(x) for x in cols["b.flowing"]]
+    k = next((k for k in range(len(times)) if av[k] == 1 and flowing[k] == 0), None)
+    assert k is not None, "b's first avalanche never ends"
+    return value(cols["b.theta_stop"][k]), times[k]
+
+
+def scene(fmu, jar, title, parameters, snapshots, unzipped, solo=False):
     with tempfile.TemporaryDirectory(prefix="drum_maestro_") as tmp:
         mtimes, mcols = run_maestro(fmu, jar, pathlib.Path(tmp), parameters)
-    rtimes, rseries, discards = jacobi_master(fmu, parameters, snapshots)
+    rtimes, rseries, discards = jacobi_master(fmu, parameters, snapshots, unzipped)
     print(f"{title}: Maestro {len(mtimes) - 1} steps, the replay {len(rtimes) - 1} with {discards} rolled back")
     assert mtimes == rtimes, "the replay's communication points are not Maestro's"
-    worst = {}
-    for name, col in mcols.items():
-        theirs = [value(x) for x in col]
-        diffs = [abs(x - row[name]) for x, row in zip(theirs, rseries)]
-        k = max(range(len(diffs)), key=diffs.__getitem__)
-        worst[name] = (diffs[k], mtimes[k])
+    replays = [("replay", rseries)]
+    if solo:
+        replays.append(("b alone", solo_b(fmu, parameters, mtimes, [value(x) for x in mcols["b.Omega"]], unzipped)))
+    bad = []
+    for label, series in replays:
+        for name, col in mcols.items():
+            if name not in series[0]:
+                continue
+            theirs = [value(x) for x in col]
+            diffs = [abs(x - row[name]) for x, row in zip(theirs, series)]
+            k = max(range(len(diffs)), key=diffs.__getitem__)
+            print(f"  {name}: max |Maestro - {label}| = {diffs[k]:.3e} at t = {mtimes[k]:.2f} s")
+            if diffs[k] != 0.0:
+                bad.append(f"{label} {name}")
     b_omega = [value(x) for x in mcols["b.Omega"]]
     b_flowing = [value(x) for x in mcols["b.flowing"]]
     a_av, b_av = value(mcols["a.avalanches"][-1]), value(mcols["b.avalanches"][-1])
     print(f"  a: {a_av:.0f} avalanches; b: Omega from {min(b_omega):.3f} to {max(b_omega):.3f} rad/s, "
           f"flowing in {sum(b_flowing):.0f} of {len(mtimes)} samples, {b_av:.0f} avalanches")
-    for name, (d, t) in worst.items():
-        print(f"  {name}: max |Maestro - replay| = {d:.3e} at t = {t:.2f} s")
     assert len(mtimes) >= int(STOP / STEP), "Maestro stopped early"
     assert a_av >= 2 and b_av >= 1, "the scene should cover avalanches of both drums"
     assert min(b_omega) < -0.5 and max(b_omega) > 0.0, "b's drive should change sign"
-    bad = [n for n, (d, _) in worst.items() if d != 0.0]
-    assert not bad, f"Maestro and the replay differ in {', '.join(bad)}"
-    stops = [value(x) for x, t in zip(mcols["b.theta_stop"], mtimes) if t < 4.0]
-    return discards, stops[-1]
+    assert not bad, f"Maestro and the replays differ in {', '.join(bad)}"
+    return discards, mtimes, mcols
 
 
 def main(fmu, jar):
     if not pathlib.Path(jar).is_file():
         raise SystemExit(f"{jar} is missing: tools/setup.sh --peers fetches it")
-    # b starts 2 deg above a (theta_0 = 0.56 rad) so that it avalanches while a still turns
-    # with the drum: its first avalanche does not depend on how a master feeds it a's.
-    ahead = {"b.theta_0": 0.56}
-    _, plain_stop = scene(fmu, jar, "plain (the replay takes no snapshots)", ahead, snapshots=False)
-    # 15 CVODE steps per communication step are too few during b's avalanche: fmi2DoStep
-    # returns fmi2Discard at the last time it reached, and Maestro rolls both drums back.
-    discards, rolled_stop = scene(fmu, jar, "rollback (b.max_steps = 15)", {**ahead, "b.max_steps": 15}, snapshots=True)
-    assert discards >= 1, "b.max_steps = 15 should make Maestro roll back"
-    # A restore restarts CVODE from the snapshot at order 1: each restart may move the
-    # solution by the local tolerance, rtol |theta| (rtol at its default), and the moves
-    # add up at worst. A restore that lost part of the flowing state would move theta_stop
-    # by far more.
     rtol = float(next(v.start for v in read_model_description(fmu).modelVariables if v.name == "rtol"))
-    bound = discards * rtol * abs(plain_stop)
-    print(f"b's theta_stop: {math.degrees(plain_stop):.9f} deg plain, {math.degrees(rolled_stop):.9f} deg with "
-          f"the rollbacks: {abs(rolled_stop - plain_stop):.2e} rad apart, bound {bound:.2e}")
-    assert abs(rolled_stop - plain_stop) <= bound, "the rolled-back run ends its avalanche elsewhere"
+    unzipped = tempfile.mkdtemp(prefix="drum_maestro_fmu_")
+    try:
+        extract(fmu, unzipdir=unzipped)
+        # b 2 deg ahead (theta_0 = 0.56 rad, a's is 0.5236) avalanches at 2.5 s, while a still
+        # turns with the drum: its first avalanche does not depend on how a master feeds it a's.
+        ahead = {"b.theta_0": 0.56}
+        _, times, cols = scene(fmu, jar, "plain (the replay takes no snapshots)", ahead, False, unzipped, solo=True)
+        plain_stop, plain_t = first_stop(times, cols)
+        # 15 CVODE steps per communication step are too few during b's avalanche: fmi2DoStep
+        # returns fmi2Discard at the last time it reached, and Maestro rolls both drums back.
+        limited = {**ahead, "b.max_steps": 15}
+        discards, times, cols = scene(fmu, jar, "rollback (b.max_steps = 15)", limited, True, unzipped)
+        assert discards >= 1, "b.max_steps = 15 should make Maestro roll back"
+        rolled_stop, rolled_t = first_stop(times, cols)
+        assert plain_stop != 0.56 and rolled_stop != 0.56, "b's theta_stop is still its start angle"
+        # A rough bound, not a derived one: a restore restarts CVODE from the snapshot at order
+        # 1, each restart may move the solution by about the local tolerance rtol |theta|, and
+        # these moves add up at worst. A restore that lost part of the flowing state would move
+        # theta_stop by far more.
+        bound = discards * rtol * abs(plain_stop)
+        print(f"b's first theta_stop: {math.degrees(plain_stop):.9f} deg plain (t = {plain_t:.2f} s), "
+              f"{math.degrees(rolled_stop):.9f} deg with the rollbacks (t = {rolled_t:.4f} s): "
+              f"{abs(rolled_stop - plain_stop):.2e} rad apart, bound {bound:.2e}")
+        assert abs(rolled_stop - plain_stop) <= bound, "the rolled-back run ends its avalanche elsewhere"
+        # b 0.23 deg ahead releases 0.2 s before a and still flows when a's avalanche swings
+        # its drive: the rollbacks restore b while its input changes from step to step.
+        swinging = {"b.theta_0": 0.5276, "b.max_steps": 15}
+        discards, times, cols = scene(fmu, jar, "rollback under a changing drive", swinging, True, unzipped)
+        omega = [value(x) for x in cols["b.Omega"]]
+        flowing = [value(x) for x in cols["b.flowing"]]
+        assert any(f == 1 and w < -0.1 for f, w in zip(flowing, omega)), "b should flow while its drive swings"
+        assert discards >= 1, "b.max_steps = 15 should make Maestro roll back"
+    finally:
+        shutil.rmtree(unzipped, ignore_errors=True)
     print("1 passed, 0 failed")
 
 

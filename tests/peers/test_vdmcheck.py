@@ -13,10 +13,15 @@ import tempfile
 import zipfile
 
 
-def vdmcheck(folder, fmu):
-    proc = subprocess.run(["java", "-jar", str(pathlib.Path(folder, "vdmcheck2.jar").resolve()), str(fmu)],
-                          capture_output=True, text=True, timeout=600)
-    return proc.stdout + proc.stderr
+def vdmcheck(folder, fmu, vdm_out):
+    """VDMCheck2's exit status and the lines of its report (stdout). The JVM may add lines of
+    its own on stderr (JAVA_TOOL_OPTIONS, say); they are shown, not judged. -v keeps the VDM
+    source it writes for a failing FMU out of the tool's folder."""
+    proc = subprocess.run(["java", "-jar", str(pathlib.Path(folder, "vdmcheck2.jar").resolve()), "-v", str(vdm_out),
+                           str(fmu)], capture_output=True, text=True, timeout=600)
+    if proc.stderr.strip():
+        print("VDMCheck2's stderr:", proc.stderr.strip())
+    return proc.returncode, [line.strip() for line in proc.stdout.splitlines() if line.strip()]
 
 
 def without_first_output(fmu, out):
@@ -34,15 +39,16 @@ def without_first_output(fmu, out):
 def main(fmu, folder):
     if not pathlib.Path(folder, "vdmcheck2.jar").is_file():
         raise SystemExit(f"{folder}/vdmcheck2.jar is missing: tools/setup.sh --peers fetches it")
-    report = vdmcheck(folder, fmu)
-    print("VDMCheck2 on the FMU:", report.strip())
-    assert report.strip().endswith("No errors found."), "VDMCheck2 finds errors in RotatingDrum.fmu"
     with tempfile.TemporaryDirectory(prefix="drum_vdm_") as tmp:
+        rc, lines = vdmcheck(folder, fmu, pathlib.Path(tmp, "good.vdm"))
+        print(f"VDMCheck2 on the FMU (exit {rc}):", " / ".join(lines))
+        assert rc == 0 and "No errors found." in lines, "VDMCheck2 finds errors in RotatingDrum.fmu"
         broken = pathlib.Path(tmp, "broken.fmu")
         without_first_output(fmu, broken)
-        report = vdmcheck(folder, broken)
-    print("VDMCheck2 on a copy with one output left out of ModelStructure:", report.strip().splitlines()[0])
-    assert "validOutputs" in report and "Errors found." in report, "VDMCheck2 misses a broken ModelStructure"
+        rc, lines = vdmcheck(folder, broken, pathlib.Path(tmp, "broken.vdm"))
+    print(f"VDMCheck2 on a copy with one output left out of ModelStructure (exit {rc}):", lines[0] if lines else "")
+    assert rc == 1 and "Errors found." in lines and any(line.startswith("validOutputs:") for line in lines), \
+        "VDMCheck2 misses a broken ModelStructure"
     print("1 passed, 0 failed")
 
 
