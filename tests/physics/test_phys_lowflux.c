@@ -1,0 +1,111 @@
+/* MODEL.md section 4, fact 6: in steady continuous flow the pile angle is section 3's low-flux
+ * least-squares angle, up to the discretisation error. The reference is computed here from
+ * MODEL.md section 3 alone, with none of the FMU's code: so this joins the inertial model
+ * (eq. 82's depth-velocity law, eq. 85's friction) to an independent statement of the same
+ * physics, which the identities of facts 1 to 5 cannot do (a wrong coefficient in U(D)
+ * keeps every invariant and flux identity).
+ *
+ * Reference. Low-flux surface slope s(x) = (35 C / 2)^(2/7) (1 - (x/R)^2)^(2/7) (eq. 66), with
+ * C = Omega R^2 d / (4 I0 sqrt(g cos theta)) (delta / dmu)^(5/2), and the least-squares angle
+ * tan(theta) = mu1 + dmu <s>_w, weight (3 / (4 R^3)) (R^2 - x^2). The weighted mean has a
+ * closed form: <s>_w = (35 C / 2)^(2/7) (3/4) B(1/2, 16/7), B the beta function
+ * (integral over [-1, 1] of (1 - xi^2)^(9/7)). theta enters C through cos(theta): a fixed
+ * point, which contracts fast (dC/dtheta is small), iterated to 1e-15 rad.
+ *
+ * Runs: Omega = 0.3 rad/s (above the avalanching range at every grid), from rest at the
+ * defaults, 40 s, at N = 200 and 400. Measured in the fourth session: theta - theta_TSS =
+ * +0.00925, +0.00456, +0.00226, +0.00113 deg at N = 100, 200, 400, 800: first order, about
+ * 0.91 deg / N, from the first-order slope and upwind terms at the walls. Checks:
+ *  1. the error halves from N = 200 to 400: ratio in [1.7, 2.3] (measured 2.02). A first-order
+ *     error a/N + b/N^2 has ratio 2 + b/(200 a) + ...; 0.3 either side allows b/a up to 60;
+ *  2. the first-order extrapolation 2 theta_400 - theta_200 is theta_TSS within 1e-3 deg: it
+ *     leaves only the b/N^2 term, measured 2e-5 deg; 1e-3 deg is 50 times that, and a quarter
+ *     of the N = 200 error, so an error that does not vanish with the grid (a 25 percent
+ *     error in U(D) moves the steady angle by 0.27 deg) fails it;
+ *  3. both runs are steady: theta moves by less than 1e-6 deg over the last 10 s. */
+#include "phys.h"
+
+#include <math.h>
+
+static double param(phys_inst *s, const char *name) { return phys_param(s, name); }
+
+/* theta_TSS [rad] for the parameters of an open instance, at drum rate omega. */
+static double tss_angle(phys_inst *s, double omega)
+{
+    const double R = param(s, "R"), W = param(s, "W"), d = param(s, "d"), I0 = param(s, "I0"), g = param(s, "g");
+    const double mu1 = tan(param(s, "theta1")), mu2 = tan(param(s, "theta2")), mu_w = param(s, "mu_w");
+    const double dmu = mu2 - mu1, delta = mu_w / W;
+    const double a = 16.0 / 7.0; /* B(1/2, a) = integral of (1 - xi^2)^(a - 1) over [-1, 1] */
+    const double beta = tgamma(0.5) * tgamma(a) / tgamma(0.5 + a);
+    double theta = atan(mu1), prev = 0.0;
+    for (int k = 0; k < 100 && fabs(theta - prev) > 1e-15; k++) {
+        prev = theta;
+        const double C = omega * R * R * d / (4.0 * I0 * sqrt(g * cos(theta))) * pow(delta / dmu, 2.5);
+        const double s_w = pow(35.0 * C / 2.0, 2.0 / 7.0) * 0.75 * beta;
+        theta = atan(mu1 + dmu * s_w);
+    }
+    return theta;
+}
+
+/* Steady angle [rad] of the FMU at grid n, and its drift over the last 10 s. */
+static int steady_angle(fmu_api *api, int n, double omega, double *theta, double *drift, double *tss, long *steps)
+{
+    phys_inst s;
+    if (phys_open(&s, api, "lowflux", "Omega", omega, "N", (double)n, NULL)) return 1;
+    *tss = tss_angle(&s, omega);
+    const double H = 0.01, T_END = 40.0;
+    phys_out y;
+    double lo = INFINITY, hi = -INFINITY;
+    while (s.t < T_END - 0.5 * H) {
+        if (phys_step(&s, H)) break;
+        if (s.t > T_END - 10.0 - 0.5 * H) {
+            phys_read(&s, &y);
+            lo = fmin(lo, y.theta);
+            hi = fmax(hi, y.theta);
+        }
+    }
+    phys_read(&s, &y);
+    CHECK_MSG(y.flowing && y.avalanches == 1, "N = %d: continuous flow expected (flowing %d, avalanches %ld)", n,
+              y.flowing, y.avalanches);
+    *theta = y.theta;
+    *drift = hi - lo;
+    *steps = y.steps;
+    const int failed = s.failed;
+    phys_close(&s);
+    return failed;
+}
+
+int main(int argc, char **argv)
+{
+    fmu_api api;
+    if (phys_load(&api, argc, argv)) return 2;
+    const double w0 = phys_wall();
+    const double OMEGA = 0.3;
+    double th200, th400, dr200, dr400, tss, tss2;
+    long st200, st400;
+    if (steady_angle(&api, 200, OMEGA, &th200, &dr200, &tss, &st200) ||
+        steady_angle(&api, 400, OMEGA, &th400, &dr400, &tss2, &st400)) {
+        CHECK_MSG(0, "a run failed");
+        return test_done("test_phys_lowflux");
+    }
+    const double e200 = (th200 - tss) * DEG, e400 = (th400 - tss) * DEG;
+    const double extrapolated = (2.0 * th400 - th200 - tss) * DEG;
+    printf("Omega = %.2f rad/s: low-flux least-squares angle theta_TSS = %.6f deg (MODEL.md section 3)\n", OMEGA,
+           tss * DEG);
+    printf("  N = 200: theta = %.6f deg, error %+.6f deg, drift over the last 10 s %.2e deg, %ld CVODE steps\n",
+           th200 * DEG, e200, dr200 * DEG, st200);
+    printf("  N = 400: theta = %.6f deg, error %+.6f deg, drift over the last 10 s %.2e deg, %ld CVODE steps\n",
+           th400 * DEG, e400, dr400 * DEG, st400);
+    printf("  error ratio %.3f (first order: 2), extrapolated 2 theta_400 - theta_200 - theta_TSS = %+.2e deg\n",
+           e200 / e400, extrapolated);
+    CHECK(tss == tss2);
+    CHECK_MSG(dr200 * DEG < 1e-6 && dr400 * DEG < 1e-6, "not steady: drifts %.2e and %.2e deg", dr200 * DEG,
+              dr400 * DEG);
+    CHECK_MSG(e200 / e400 >= 1.7 && e200 / e400 <= 2.3, "the error does not converge at first order: ratio %.3f",
+              e200 / e400);
+    CHECK_MSG(fabs(extrapolated) <= 1e-3, "the extrapolated angle misses theta_TSS by %.2e deg (limit 1e-3)",
+              extrapolated);
+    fmu_api_unload(&api);
+    printf("wall time %.2f s\n", phys_wall() - w0);
+    return test_done("test_phys_lowflux");
+}
