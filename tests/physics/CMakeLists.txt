@@ -14,6 +14,13 @@ foreach(_t IN LISTS _phys_tests)
   add_test(NAME physics_${_t} COMMAND test_phys_${_t} ${_so})
 endforeach()
 
+# The avalanche against tools/bench/explicit's independent solution of the same model.
+add_executable(test_phys_explicit test_phys_explicit.c)
+target_link_libraries(test_phys_explicit PRIVATE phys_testkit)
+add_dependencies(test_phys_explicit fmu_unpacked explicit_ref)
+add_test(NAME physics_explicit COMMAND test_phys_explicit ${_so} $<TARGET_FILE:explicit_ref>)
+set_tests_properties(physics_explicit PROPERTIES TIMEOUT 120 LABELS physics)
+
 # fmpy against a C host replaying fmpy's co-simulation loop (DRUMFMU_PYTHON: tests/fmu).
 add_executable(fmpy_scene fmpy_scene.c)
 target_link_libraries(fmpy_scene PRIVATE phys_testkit)
