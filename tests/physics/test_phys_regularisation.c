@@ -14,6 +14,14 @@
  * from the output, which the model sets at the stop event (a root found by the solver, not a
  * communication point), so the 0.1 s communication step does not enter.
  *
+ * The bound has a floor as well as a ceiling: |d| must also exceed what two error-controlled
+ * runs differ by when nothing but the solver's step sequence differs, 10 rtol |theta| + 1e-7
+ * rad (derived in test_phys_comm_step.c: a few rtol |theta| of global error per run, plus the
+ * atol of the g_i seen through theta; phys_twin_tol) = 3.9e-6 + 1e-7 rad = 2.3e-4 deg here.
+ * Without the floor a model that ignores u_reg (a hard-coded eps) passes with d = 0; the
+ * measured d (7.7e-4 to 7.9e-4 deg) is 3.4 times the floor, so a difference that large is
+ * the regularisation's and not the solver's, and shows that u_reg reaches the model.
+ *
  * A third run at u_reg = 2.5e-5 m/s is printed, not asserted: the successive differences
  * d1, d2 and the observed order log2(d1 / d2). Measured while writing this test, theta_stop
  * of the second avalanche moves by 1.2e-3, 8.2e-4, 7.5e-4, 3.5e-4, 1.9e-4 deg per halving
@@ -31,6 +39,7 @@ enum { NAV = 3 };
 
 typedef struct {
     double theta_stop[NAV + 1], t_rel[NAV + 1], t_stop[NAV + 1];
+    double rtol;
     long steps;
 } run_result;
 
@@ -40,6 +49,7 @@ static int run(fmu_api *api, double u_reg, run_result *r)
     static phys_inst s;
     if (phys_open(&s, api, "reg", "Omega", OMEGA, "u_reg", u_reg, NULL)) return 1;
     const double theta_start = phys_param(&s, "theta_start");
+    r->rtol = phys_param(&s, "rtol");
     phys_out y, prev;
     phys_read(&s, &y);
     int flowing_prev = 0;
@@ -77,7 +87,13 @@ int main(int argc, char **argv)
                k, a.theta_stop[k] * DEG, b.theta_stop[k] * DEG, d, k == 1 ? " (not in the criterion)" : "",
                a.t_stop[k] - a.t_rel[k], b.t_stop[k] - b.t_rel[k]);
         if (k >= 2) {
+            const double floor_deg =
+                (10.0 * fmax(a.rtol, b.rtol) * fmax(fabs(a.theta_stop[k]), fabs(b.theta_stop[k])) + 1e-7) * DEG;
             CHECK_MSG(fabs(d) < TOL_DEG, "avalanche %d: theta_stop moves by %.4f deg when u_reg halves", k, d);
+            CHECK_MSG(fabs(d) > floor_deg,
+                      "avalanche %d: theta_stop moves by only %.2e deg when u_reg halves, within the solver's "
+                      "%.2e deg: u_reg does not reach the model",
+                      k, d, floor_deg);
             if (fabs(d) > worst) worst = fabs(d);
         }
     }
