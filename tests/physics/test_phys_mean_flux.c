@@ -13,6 +13,18 @@
  * output is not the flux of the conservation law, or Q leaks at a wall. Two windows are
  * checked: releases 1 to 21 (from the flat start) and 2 to 22 (after one cycle).
  *
+ * The second window gets 1e-3. Its end terms: Delta(theta) is that of two rest points
+ * within one step H before a release at theta_start, |Delta(theta)| < Omega H, i.e. < H / T
+ * = 4e-6 relative; Delta(int_left h dx) vanishes in the periodic regime, and what is left is
+ * the transient that remains after the first avalanche. The avalanches converge to the
+ * periodic regime (theta_stop of avalanches 20 and 21, printed, agree to ~1e-6 deg), so the
+ * surface after avalanche 21 is the periodic one and the term is the distance of the surface
+ * after avalanche 1 from it, no larger than that of the flat start, which the estimate above
+ * puts at ~1e-3 (measured: 1.5e-4 for the first window, 4.9e-5 for the second). The 1 percent
+ * of the first window is kept because that estimate is an order of magnitude, not a bound;
+ * the second window's 1e-3 is what makes the test see a flux output scaled by 1 + e for
+ * e > 1e-3 (a scale of 1.008 passed the 1 percent in both windows).
+ *
  * Sampling error. The window runs from the last communication point before release k to the
  * last one before release k + 20: both are at rest, where flux = 0, so the integral over the
  * window is the integral over the whole cycles exactly; only the window's length is off, by
@@ -40,7 +52,7 @@ int main(int argc, char **argv)
     fmu_api api;
     if (phys_load(&api, argc, argv)) return 2;
     const double w0 = phys_wall();
-    const double OMEGA = 0.02, H = 0.001, T_MAX = 300.0, TOL = 0.01, QUAD_TOL = 1e-3;
+    const double OMEGA = 0.02, H = 0.001, T_MAX = 300.0, TOL = 0.01, TOL_PERIODIC = 1e-3, QUAD_TOL = 1e-3;
     enum { CYCLES = 20, MAX_SAMPLES = 300001 };
     phys_inst s;
     if (phys_open(&s, &api, "mean_flux", "Omega", OMEGA, NULL)) return test_done("test_phys_mean_flux");
@@ -80,11 +92,13 @@ int main(int argc, char **argv)
         const double T = w.t_b - w.t_a;
         const double mean = I1 / T, rel = mean / q_ref - 1.0;
         const double quad = fabs(I1 - I2) / 3.0 / I1; /* Richardson estimate of the dt = 0.001 error */
+        const double tol = k0 == 1 ? TOL : TOL_PERIODIC;
         printf("releases %d to %d: t = %.3f to %.3f s (%d cycles, mean period %.4f s), time-mean flux %.9g m2/s, "
                "Omega R^2/2 = %.9g, relative deviation %+.3e (tolerance %.0e); quadrature error estimate %.2e "
                "(tolerance %.0e)\n",
-               k0, k0 + CYCLES, w.t_a, w.t_b, CYCLES, T / CYCLES, mean, q_ref, rel, TOL, quad, QUAD_TOL);
-        CHECK_MSG(fabs(rel) <= TOL, "time-mean flux off by %.3e relative", rel);
+               k0, k0 + CYCLES, w.t_a, w.t_b, CYCLES, T / CYCLES, mean, q_ref, rel, tol, quad, QUAD_TOL);
+        CHECK_MSG(fabs(rel) <= tol, "releases %d to %d: time-mean flux off by %.3e relative (tolerance %.0e)", k0,
+                  k0 + CYCLES, rel, tol);
         CHECK_MSG(quad <= QUAD_TOL, "quadrature error estimate %.3e", quad);
     }
     double qmax = 0.0;
