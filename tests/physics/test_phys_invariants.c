@@ -43,11 +43,94 @@
  * Both are far below what a non-conservative discretisation gives: an O(dx^2) defect, e.g.
  * using 2R^3/3 for the discrete second moment M2 (relative difference 1/N^2 = 1e-4), puts
  * the moment off by 1e-4 |theta| M2 ~ 3e-5 R^3, and a wall flux Q_0 != 0 of one creeping
- * face (U D ~ 1e-6 m^2/s) drains 1e-7 m^2 per second of flow. */
+ * face (U D ~ 1e-6 m^2/s) drains 1e-7 m^2 per second of flow.
+ *
+ * theta's motion. The moment holds by construction whatever dg/dt is (theta is defined from
+ * g as the least-squares slope), so it cannot see a wrong surface equation: a spurious
+ * source -c x_i Q_{N/2} in dg_i/dt keeps both invariants (sum x_i = 0; theta absorbs the
+ * moment) and only makes theta turn at theta_dot + c Q_{N/2}. Hence a second scene checks
+ * that theta moves as the theta_dot output says, theta_dot = Omega - F / M2 computed from
+ * the flux: while flowing, with 1 ms communication steps over the first three avalanches,
+ * the central difference (theta(t + H) - theta(t - H)) / (2H) against theta_dot(t).
+ * Tolerance, per point:
+ *  - truncation: the central difference is off by H^2/6 theta'''(xi), xi within H of t;
+ *    theta''' is estimated by the five-point third difference at t - H, t, t + H and the
+ *    largest taken (it also picks up the kinks of theta_dot where a face stops, where
+ *    theta''' is not defined but the third difference is large). Up to ~7.5e-5 rad/s,
+ *    right after a release.
+ *  - the solver: each theta sample is within E/2 of the exact one, E = 10 rtol |theta| +
+ *    1e-7 rad the bound on what two error-controlled values of theta differ by
+ *    (test_phys_comm_step.c, phys_twin_tol). That puts <= E / (2H) into the central
+ *    difference and <= E / (4H) into the truncation estimate (stencil weights 1, 2, 2, 1 over
+ *    2 H^3, times H^2/6): E / H in all, 4e-3 rad/s at |theta| = 0.4. The theta_dot output's
+ *    own error, from U's (1.4 rtol relative in Q ~ U^1.4, a few times over: 14 rtol
+ *    |Omega - theta_dot|, and atol on U, <= 1e-5 m/s per face, ~1e-5 rad/s through F / M2),
+ *    is added as 14 rtol |Omega - theta_dot| and left to E / H's margin otherwise.
+ * Measured: the residual equals the truncation estimate to 3e-6 rad/s, so the solver's part
+ * is far below its bound. The source above with c = 20 /m (which moved theta_stop by
+ * +0.26 deg and passed the invariants) puts 20 Q_{N/2} ~ 0.2 rad/s between the two at peak
+ * flux, 50 times the tolerance. */
 #include "phys.h"
 
 #include <math.h>
 #include <stdlib.h>
+
+/* theta's central difference against the theta_dot output, see the header. */
+static void check_theta_motion(fmu_api *api)
+{
+    const double OMEGA = 0.05, H = 1e-3;
+    enum { K = 7, C = 3, NAV = 3 }; /* stencil of the third difference at C - 1 .. C + 1 */
+    phys_inst s;
+    if (phys_open(&s, api, "theta_motion", "Omega", OMEGA, "N", 100.0, NULL)) return;
+    const double rtol = phys_param(&s, "rtol");
+    double th[K] = {0}, td[K] = {0}, tt[K] = {0};
+    int fl[K] = {0};
+    long av[K] = {0};
+    phys_out y;
+    phys_read(&s, &y);
+    long n = 0, points = 0;
+    int bad = 0;
+    double worst = 0.0, t_worst = 0.0, max_res = 0.0, max_trunc = 0.0, max_tol = 0.0;
+    for (;;) {
+        for (int k = 0; k < K - 1; k++) th[k] = th[k + 1], td[k] = td[k + 1], tt[k] = tt[k + 1], fl[k] = fl[k + 1],
+                                        av[k] = av[k + 1];
+        th[K - 1] = y.theta, td[K - 1] = y.theta_dot, tt[K - 1] = s.t, fl[K - 1] = y.flowing, av[K - 1] = y.avalanches;
+        if (++n >= K) {
+            int same = 1; /* one avalanche, flowing throughout the stencil */
+            for (int k = 0; k < K; k++) same &= fl[k] && av[k] == av[0];
+            if (same) {
+                const double fd = (th[C + 1] - th[C - 1]) / (2.0 * H);
+                double d3 = 0.0;
+                for (int k = C - 1; k <= C + 1; k++)
+                    d3 = fmax(d3, fabs(th[k + 2] - 2.0 * th[k + 1] + 2.0 * th[k - 1] - th[k - 2]) / (2.0 * H * H * H));
+                const double trunc = H * H / 6.0 * d3;
+                const double E = 10.0 * rtol * fabs(th[C]) + 1e-7;
+                const double tol = trunc + E / H + 14.0 * rtol * fabs(OMEGA - td[C]);
+                const double res = fabs(fd - td[C]);
+                points++;
+                if (res > max_res) max_res = res;
+                if (trunc > max_trunc) max_trunc = trunc;
+                if (tol > max_tol) max_tol = tol;
+                if (res / tol > worst) worst = res / tol, t_worst = tt[C];
+                if (res > tol && bad++ < 5)
+                    fprintf(stderr, "t = %.3f (avalanche %ld): central difference of theta %.6g rad/s, theta_dot %.6g "
+                            "rad/s, differ by %.3g (tolerance %.3g, truncation %.3g)\n",
+                            tt[C], av[C], fd, td[C], fd - td[C], tol, trunc);
+            }
+        }
+        if ((y.avalanches >= NAV && !y.flowing) || s.t > 30.0) break;
+        if (phys_step(&s, H)) break;
+        phys_read(&s, &y);
+    }
+    CHECK_MSG(y.avalanches >= NAV && !y.flowing, "theta's motion: only %ld avalanches by t = %.1f s", y.avalanches,
+              s.t);
+    CHECK_MSG(points > 1000, "theta's motion: only %ld flowing points", points);
+    CHECK_MSG(bad == 0, "theta's motion: at %d of %ld flowing points theta does not move at theta_dot", bad, points);
+    printf("theta's motion: %ld flowing points in %ld avalanches, max |central difference - theta_dot| %.3g rad/s "
+           "(max truncation estimate %.3g, max tolerance %.3g), worst at %.2f of the tolerance (t = %.3f s)\n",
+           points, y.avalanches, max_res, max_trunc, max_tol, worst, t_worst);
+    phys_close(&s);
+}
 
 int main(int argc, char **argv)
 {
@@ -98,6 +181,7 @@ int main(int argc, char **argv)
            max_mass_rest, max_mass_rest / (U * R * R), tol_rest / (U * R * R), max_moment,
            max_moment / (U * R * R * R), tol_moment);
     phys_close(&s);
+    check_theta_motion(&api);
     fmu_api_unload(&api);
     printf("wall time %.2f s\n", phys_wall() - w0);
     return test_done("test_phys_invariants");
