@@ -9,14 +9,26 @@
  * theta_dot = Omega - F / M2 = 0 too. What is tested is that the solver reaches that state and
  * holds it: the only error left is CVODE's.
  *
- * Tolerance: relative 1e-4 on flux, and |theta_dot| <= 1e-4 Omega. With rtol = 1e-6 the local
- * error per step is <= ~1e-6 relative in U (atol on U is 1.2e-7 m/s, against U(0) ~ 0.2 m/s).
- * At an attracting steady state the global error does not grow: it is the local error times
- * the ratio of the step to the relaxation time, at most ~ rtol. Q = U D(U) ~ U^(7/5) turns a
- * relative error e in U into 1.4 e in Q, so ~1.4e-6; 1e-4 is 70 times that, room for the
- * transient (its remainder after 60 s is printed: the max over the last 10 s). A model
- * whose steady flux is not Omega R^2 / 2 (a leaking wall, a wrong frame term x Omega, a
- * discrete M2 that is not the one of theta) misses it at the 1e-3 level or worse. */
+ * Tolerance, derived per sample from the solver's error weights (what CVODE lets a step be
+ * off by), since nothing else is left:
+ *  - the approach to the steady state is over: it decays by a factor ~10 per second (printed
+ *    history while writing this test: 8e-3 at t = 4 s, 6e-5 at 7 s, then noise at the
+ *    tolerance up to 1.6e-5 while CVODE still steps, and 6e-12 from t = 17 s on, when CVODE
+ *    settles onto the steady state and takes steps tens of seconds long), so over the last
+ *    10 s (t >= 50 s) the transient's remainder is below e^-40 relative;
+ *  - the steady state y* is a fixed point of every BDF step (f(y*) = 0), so what remains is
+ *    what the error test admits per step: U off by rtol |U| + atol_u, atol_u =
+ *    min(rtol 0.1 sqrt(g R), 0.1 u_reg) (src/drum_solver.c), i.e. relative rtol + atol_u /
+ *    U(0) = 1e-6 + 1.8e-6 at U(0) = flux / depth = 0.065 m/s; Q = U D(U) ~ U^(7/5) turns
+ *    that into 1.4 (rtol + atol_u / U(0)) = 3.9e-6 in flux;
+ *  - theta_dot / Omega = 1 - F / (Omega M2) is F's relative error, with F = sum Q_j dx:
+ *    1.4 (rtol F + atol_u sum D_j dx) / F, with D_j <= D(0) and F = Omega M2 ~ Omega 2R^3/3
+ *    against Q(0) = Omega R^2/2, so 1.4 (rtol + 1.5 atol_u / U(0)) = 5.2e-6.
+ * Measured: 1.41e-12 for both, the drift of CVODE's last, long step. The bound is what
+ * lets a flux output scaled by 1 + 1e-5 fail (the former 1e-4, 70 times the header's
+ * 1.4 rtol estimate, let scale errors up to 1e-4 through), while the wrong models above
+ * (a leaking wall, a wrong frame term, a discrete M2 that is not theta's) miss it by
+ * orders of magnitude. */
 #include "phys.h"
 
 #include <math.h>
@@ -26,13 +38,16 @@ int main(int argc, char **argv)
     fmu_api api;
     if (phys_load(&api, argc, argv)) return 2;
     const double w0 = phys_wall();
-    const double OMEGA = 0.3, H = 0.01, T_END = 60.0, TOL = 1e-4;
+    const double OMEGA = 0.3, H = 0.01, T_END = 60.0;
     phys_inst s;
     if (phys_open(&s, &api, "steady", "Omega", OMEGA, NULL)) return test_done("test_phys_steady");
     const double R = phys_param(&s, "R");
     const double q_ref = OMEGA * R * R / 2.0;
+    const double rtol = phys_param(&s, "rtol");
+    const double atol_u = fmin(rtol * 0.1 * sqrt(phys_param(&s, "g") * R), 0.1 * phys_param(&s, "u_reg"));
     phys_out y;
-    double t_flow = -1.0, max_dev_q = 0.0, max_dev_td = 0.0;
+    double t_flow = -1.0, max_dev_q = 0.0, max_dev_td = 0.0, tol_q = 0.0, tol_td = 0.0;
+    double worst_q = 0.0, worst_td = 0.0; /* max deviation / tolerance over the last 10 s */
     double t_within = -1.0; /* since when flux and theta_dot stay within tolerance */
     int stopped = 0;
     while (s.t < T_END - 0.5 * H) {
@@ -41,7 +56,10 @@ int main(int argc, char **argv)
         if (y.flowing && t_flow < 0.0) t_flow = s.t;
         if (t_flow >= 0.0 && !y.flowing) stopped = 1;
         const double dq = fabs(y.flux - q_ref) / q_ref, dtd = fabs(y.theta_dot) / OMEGA;
-        if (dq <= TOL && dtd <= TOL) {
+        const double u0 = y.depth > 0.0 ? y.flux / y.depth : 0.0; /* U at x = 0 */
+        tol_q = u0 > 0.0 ? 1.4 * (rtol + atol_u / u0) : 0.0;
+        tol_td = u0 > 0.0 ? 1.4 * (rtol + 1.5 * atol_u / u0) : 0.0;
+        if (dq <= tol_q && dtd <= tol_td) {
             if (t_within < 0.0) t_within = s.t;
         } else {
             t_within = -1.0;
@@ -49,21 +67,26 @@ int main(int argc, char **argv)
         if (s.t > T_END - 10.0 - 0.5 * H) {
             if (dq > max_dev_q) max_dev_q = dq;
             if (dtd > max_dev_td) max_dev_td = dtd;
+            worst_q = fmax(worst_q, tol_q > 0.0 ? dq / tol_q : INFINITY);
+            worst_td = fmax(worst_td, tol_td > 0.0 ? dtd / tol_td : INFINITY);
         }
     }
     CHECK_MSG(t_flow > 0.0 && !stopped && y.avalanches == 1,
               "continuous flow expected: released at t = %.2f, stopped %d, avalanches %ld", t_flow, stopped,
               y.avalanches);
     CHECK(y.flowing);
-    CHECK_MSG(max_dev_q <= TOL, "flux over the last 10 s deviates by %.3g relative from Omega R^2/2 = %.6g m2/s",
-              max_dev_q, q_ref);
-    CHECK_MSG(max_dev_td <= TOL, "theta_dot over the last 10 s reaches %.3g Omega", max_dev_td);
+    CHECK_MSG(worst_q <= 1.0,
+              "flux over the last 10 s deviates by %.3g relative from Omega R^2/2 = %.6g m2/s, %.2f times the "
+              "tolerance (%.2g at the end)",
+              max_dev_q, q_ref, worst_q, tol_q);
+    CHECK_MSG(worst_td <= 1.0, "theta_dot over the last 10 s reaches %.3g Omega, %.2f times the tolerance (%.2g)",
+              max_dev_td, worst_td, tol_td);
     printf("Omega = %.2f rad/s: released at t = %.2f s, flowing since, %ld CVODE steps; at t = %.0f s flux = %.9g m2/s "
            "(Omega R^2/2 = %.9g, relative %.3g), theta_dot = %.3g rad/s, theta = %.4f deg, depth(0) = %.3f mm; "
-           "max over the last 10 s: |flux/ref - 1| = %.3g, |theta_dot|/Omega = %.3g (tolerance %.0e); within "
-           "tolerance since t = %.2f s\n",
+           "max over the last 10 s: |flux/ref - 1| = %.3g (tolerance %.2g), |theta_dot|/Omega = %.3g (tolerance "
+           "%.2g); within tolerance since t = %.2f s\n",
            OMEGA, t_flow, y.steps, s.t, y.flux, q_ref, (y.flux - q_ref) / q_ref, y.theta_dot, y.theta * DEG,
-           y.depth * 1e3, max_dev_q, max_dev_td, TOL, t_within);
+           y.depth * 1e3, max_dev_q, tol_q, max_dev_td, tol_td, t_within);
     phys_close(&s);
     fmu_api_unload(&api);
     printf("wall time %.2f s\n", phys_wall() - w0);
