@@ -38,12 +38,21 @@ static fmu_api api;
 static const double R0 = 0.144, THETA_0 = 30.0 * DEG, THETA_START = 35.0 * DEG, OMEGA0 = 0.02;
 
 /* Round-off bounds of the invariants. mass = sum h_i dx and moment = sum x_i h_i dx are zero
- * in exact arithmetic (drum_internal.h); in floating point each is a sum of N terms of size
- * up to |h| dx <= R dx (|x| R dx), and CVODE adds one such rounding per internal step.
- * KEPS * eps * R^2 (R^3) allows 2^20 roundings of the largest term, all of one sign (about
- * 1e6 CVODE steps; no case here takes a tenth of that), and is still 2e-10 of R^2: a discretisation that leaks mass by a truncation error (O(dx^2), O(rtol))
- * fails it by orders of magnitude. */
-static const double KEPS = 1048576.0; /* 2^20 */
+ * in exact arithmetic (drum_internal.h); in floating point h_i = g_i + x_i theta rounds at the
+ * scale R |theta|, so each CVODE step adds at most 2 u |theta| R^2 to the mass (R^3 to the
+ * moment), u = eps/2 (derived in tests/physics/test_phys_invariants.c). All of one sign over
+ * 1e6 steps that would be the former 2^20 eps R^2; but the roundings are not one-signed:
+ * the one-signed part (corrections dropped below half an ulp of g_i) was measured at ~4.5 u R^2
+ * per 1700-step avalanche, 2.6e-3 u R^2 per step, and the model removes it at every stop;
+ * the rest is a random walk. For a run of K steps, none taken out at a stop (continuous
+ * flow), with |theta| < pi/2 (asserted below): sqrt(K) pi u R^2 + 2.6e-3 K u R^2, which for
+ * K = 1e5 (no case takes more than 6.1e4) is 993 + 260 = 1.3e3 u R^2. KEPS = 2^10 gives
+ * 2^10 eps R^2 = 2048 u R^2 = 4.7e-15 m^2 (R = 0.144 m), 1.6 times that, and 140 times the
+ * largest measured over the cases (14.5 u R^2 = 3.3e-17 m^2, reversal; moment 15 u R^3,
+ * N_4000). A discretisation that leaks mass by a truncation error (O(dx^2), O(rtol)) fails
+ * it by orders of magnitude, and so does a wall flux of 1e-14 m^2/s over a second of flow,
+ * which the former bound let through. */
+static const double KEPS = 1024.0; /* 2^10 */
 
 static double cpu_now(void)
 {
