@@ -77,6 +77,7 @@ typedef struct {
     int failed;             /* a DoStep returned Discard/Error */
     double cpu;             /* CPU seconds inside fmi2DoStep */
     double max_mass, max_moment, th_min, th_max, max_depth;
+    double th_min_flowing;  /* smallest theta seen while flowing */
     double last_av;
     int inv_fail;           /* invariant failures, the first few printed */
     double y[13];           /* last outputs, in the order of out_names */
@@ -158,6 +159,7 @@ static void observe(sim *s)
     s->last_av = y[Y_avalanches];
     if (y[Y_theta] < s->th_min) s->th_min = y[Y_theta];
     if (y[Y_theta] > s->th_max) s->th_max = y[Y_theta];
+    if (y[Y_flowing] == 1.0 && y[Y_theta] < s->th_min_flowing) s->th_min_flowing = y[Y_theta];
     if (y[Y_depth] > s->max_depth) s->max_depth = y[Y_depth];
 }
 
@@ -202,6 +204,7 @@ static void sim_open(sim *s, const char *label, const setting *set, int nset)
     s->omega = OMEGA0;
     s->th_min = INFINITY;
     s->th_max = -INFINITY;
+    s->th_min_flowing = INFINITY;
     s->worst = fmi2OK;
     CHECK(api.SetupExperiment(s->c, fmi2False, 0.0, 0.0, fmi2False, 0.0) == fmi2OK);
     CHECK(api.EnterInitializationMode(s->c) == fmi2OK);
@@ -433,26 +436,165 @@ static void case_omega_steps(void)
     sim_close(&s);
 }
 
+/* What a run's avalanches did, from its logEvents lines (log_events_only): a communication
+ * step may hold many avalanches (step_100), and the log is the one record of each stop. */
+typedef struct {
+    int stops;          /* "pile at rest" lines */
+    double worst_deg;   /* largest |theta_stop| among them, as logged (6 decimals of a degree) */
+    int complete;       /* the log had room for every line */
+} stop_tally;
+
+static stop_tally tally_stops(const sim *s)
+{
+    stop_tally r = {0, 0.0, s->log.all_len + 512 < sizeof s->log.all};
+    const char *key = "pile at rest at t = ";
+    for (const char *p = s->log.all; (p = strstr(p, key)); p++) {
+        double t, th;
+        if (sscanf(p, "pile at rest at t = %lf s, theta_stop = %lf deg", &t, &th) != 2) continue;
+        r.stops++;
+        if (fabs(th) > r.worst_deg) r.worst_deg = fabs(th);
+    }
+    return r;
+}
+
+/* sum_j (R^2 - f_j^2) dx over the interior faces f_j = -R + j dx of the N-cell grid */
+static double face_weight_sum(double R, int N)
+{
+    const double dx = 2.0 * R / N;
+    double w = 0.0;
+    for (int j = 1; j < N; j++) w += (R * R - (-R + j * dx) * (-R + j * dx)) * dx;
+    return w;
+}
+
+/* An avalanching run (MODEL.md 4.3.1): every avalanche released has stopped, but for the
+ * last one if it still flows, and at least one has. A pile is declared at rest only when
+ * every face passes the static Coulomb test abs(tan(theta) - s_j) <= mu1 (drum_root). With
+ * weights w_j = R^2 - f_j^2 >= 0 at the faces, summation by parts gives
+ * sum_j w_j s_j = 2 moment / dx, so tan(theta) is the w-weighted mean of the faces' local
+ * inclinations tan(theta) - s_j, and |tan(theta_stop)| <= mu1 + 2 |moment| / (dx sum w_j),
+ * about mu1 + 1.5 |moment| / R^3: a pile stops at or below theta1, never between theta1 and
+ * theta_start (the cycle's minimum is lower still, theta_min < theta_stop). Slack: the
+ * moment's own round-off bound (observe), and 5e-7 deg for the logged values' 6 decimals.
+ * A pile that is not integrated (frozen at release) never stops: at release
+ * tan(theta_start) - s_j > mu1 at some face. */
+static void check_avalanching(const sim *s)
+{
+    const double theta1 = test_get(&api, s->c, "theta1"), theta_start = test_get(&api, s->c, "theta_start");
+    const double mom_tol = KEPS * DBL_EPSILON * s->R * s->R * s->R;
+    const double slack = 2.0 * mom_tol / face_weight_sum(s->R, (int)s->N);
+    const stop_tally st = tally_stops(s);
+    const double av = s->y[Y_avalanches], fl = s->y[Y_flowing], ts = s->y[Y_theta_stop];
+    printf("NOTE %s: %.0f release(s), %d stop(s) logged, flowing at the end %.0f; theta_stop %.6f deg, largest "
+           "logged |theta_stop| %.6f deg, bound theta1 = %.6f deg (+ %.2g in tan); theta_start %.6f deg; "
+           "theta_min %.6f deg\n",
+           s->label, av, st.stops, fl, ts / DEG, st.worst_deg, theta1 / DEG, slack, theta_start / DEG, s->th_min / DEG);
+    CHECK_MSG(st.complete, "[%s] the log filled up (%zu bytes): stops may be missing", s->label, s->log.all_len);
+    CHECK_MSG(st.stops >= 1 && st.stops == av - fl, "[%s] %d stop(s) logged for %.0f release(s), flowing %.0f at the end",
+              s->label, st.stops, av, fl);
+    CHECK_MSG(tan(fabs(ts)) <= tan(theta1) + slack, "[%s] theta_stop = %.9f deg, above theta1 = %.9f deg", s->label,
+              ts / DEG, theta1 / DEG);
+    CHECK_MSG(st.worst_deg <= theta1 / DEG + 5e-7 + slack / DEG, "[%s] a logged |theta_stop| = %.6f deg > theta1 = %.6f deg",
+              s->label, st.worst_deg, theta1 / DEG);
+    CHECK_MSG(theta_start > theta1, "[%s] theta_start %.6f deg <= theta1 %.6f deg", s->label, theta_start / DEG,
+              theta1 / DEG);
+}
+
+/* A run whose only avalanche never ends (MODEL.md section 1, the overdamped drums): after
+ * the release the pile never comes down to theta1 (sampled every communication step), and
+ * by check_avalanching's bound a pile above theta1 cannot be at rest, so it flows on, with
+ * flux > 0 at the centre. A frozen pile shows flux = 0 and theta_dot = Omega. */
+static void check_continuous(const sim *s)
+{
+    const double theta1 = test_get(&api, s->c, "theta1");
+    const stop_tally st = tally_stops(s);
+    printf("NOTE %s: continuous flow: %.0f release(s), %d stop(s), flowing %.0f; smallest theta while flowing "
+           "%.6f deg (theta1 %.6f deg); at %g s theta %.6f deg, theta_dot %.6g rad/s, flux %.6g m2/s, depth %.4g m\n",
+           s->label, s->y[Y_avalanches], st.stops, s->y[Y_flowing], s->th_min_flowing / DEG, theta1 / DEG, s->t,
+           s->y[Y_theta] / DEG, s->y[Y_theta_dot], s->y[Y_flux], s->y[Y_depth]);
+    CHECK_MSG(s->y[Y_avalanches] == 1 && st.stops == 0 && s->y[Y_flowing] == 1,
+              "[%s] expected one release and no stop: %.0f releases, %d stops, flowing %.0f", s->label,
+              s->y[Y_avalanches], st.stops, s->y[Y_flowing]);
+    CHECK_MSG(s->th_min_flowing > theta1, "[%s] theta came down to %.6f deg while flowing, theta1 = %.6f deg", s->label,
+              s->th_min_flowing / DEG, theta1 / DEG);
+    CHECK_MSG(s->y[Y_flux] > 0.0 && s->y[Y_depth] > 0.0, "[%s] flowing with flux %g m2/s, depth %g m", s->label,
+              s->y[Y_flux], s->y[Y_depth]);
+}
+
+/* Steady continuous flow (MODEL.md section 4, fact 3): flux = Omega R^2 / 2 at the centre;
+ * in the discrete model too, exactly, once dh/dt = 0 and d(theta)/dt = 0: summing
+ * dh_i/dt = -(Q_{i+1} - Q_i)/dx - (F/M2) x_i over the left half gives
+ * Q_{N/2} = (Omega - theta_dot) R^2/2 - d/dt(mass of the left half), the midpoint sum of x
+ * being exact. What is left is CVODE's error in U: flux ~ U^(7/5), so 7/5 of the relative
+ * error of U, taken as 10 (rtol |U| + atol_U) as for theta (theta_tol), with
+ * atol_U = min(0.1 sqrt(g R) rtol, 0.1 u_reg) (src/drum_solver.c). The same relative error
+ * of F = Omega M2 bounds |theta_dot| = |Omega - F/M2| once settled. And the angle of a
+ * steady layer lies between theta1 and theta2 (MODEL.md section 3:
+ * tan(theta) = mu1 + dmu <s>_w with 0 <= s < 1). */
+static void check_steady(const sim *s)
+{
+    const double theta1 = test_get(&api, s->c, "theta1"), theta2 = test_get(&api, s->c, "theta2");
+    const double g = test_get(&api, s->c, "g"), u_reg = test_get(&api, s->c, "u_reg");
+    const double q_ss = 0.5 * s->omega * s->R * s->R;
+    const double U0 = s->y[Y_depth] > 0.0 ? s->y[Y_flux] / s->y[Y_depth] : 0.0;
+    const double atol_u = fmin(0.1 * sqrt(g * s->R) * s->rtol, 0.1 * u_reg);
+    const double rel = 1.4 * 10.0 * (s->rtol + (U0 != 0.0 ? atol_u / fabs(U0) : 0.0));
+    const double tol = rel * fabs(s->y[Y_flux]), tol_dot = rel * fabs(s->omega);
+    const double th = s->y[Y_theta];
+    printf("NOTE %s: steady flow: flux %.9g m2/s, Omega R^2/2 = %.9g m2/s, |diff| %.3g m2/s (bound %.3g); "
+           "|theta_dot| %.3g rad/s (bound %.3g); theta %.6f deg in (%.6f, %.6f) deg\n",
+           s->label, s->y[Y_flux], q_ss, fabs(s->y[Y_flux] - q_ss), tol, fabs(s->y[Y_theta_dot]), tol_dot, th / DEG,
+           theta1 / DEG, theta2 / DEG);
+    CHECK_MSG(fabs(s->y[Y_theta_dot]) <= tol_dot, "[%s] not settled: theta_dot %.3g rad/s, bound %.3g", s->label,
+              s->y[Y_theta_dot], tol_dot);
+    CHECK_MSG(fabs(s->y[Y_flux] - q_ss) <= tol, "[%s] flux %.9g m2/s, steady Omega R^2/2 = %.9g m2/s, bound %.3g",
+              s->label, s->y[Y_flux], q_ss, tol);
+    CHECK_MSG(th > theta1 && th < theta2, "[%s] steady theta %.6f deg outside (theta1, theta2) = (%.6f, %.6f) deg",
+              s->label, th / DEG, theta1 / DEG, theta2 / DEG);
+}
+
+/* What a parameter case's physics makes of the first release. */
+typedef enum { AVALANCHING, CONTINUOUS, STEADY } regime_kind;
+
 /* Parameter extremes at Omega = 0.02 rad/s: each runs past the first release (4.36 s). */
-static void case_param(const char *label, const setting *set, int n, double t_end)
+static void case_param(const char *label, const setting *set, int n, double t_end, regime_kind kind)
 {
     sim s;
     run_plain(label, set, n, t_end, 0.01, &s);
     printf("NOTE %s: %.0f avalanche(s) by %g s, flowing at the end %.0f, theta_stop %.4f deg, max depth %.4g m\n",
            label, s.y[Y_avalanches], s.t, s.y[Y_flowing], s.y[Y_theta_stop] / DEG, s.max_depth);
     CHECK_MSG(s.y[Y_avalanches] >= 1, "[%s] no release by %g s", label, s.t);
+    if (kind == AVALANCHING) check_avalanching(&s);
+    else check_continuous(&s);
+    if (kind == STEADY) check_steady(&s);
     sim_close(&s);
 }
 
+/* W = 2 mm: delta = mu_w / W is 55 times the default's, and the wall friction keeps the
+ * layer so thin that at theta_start it carries only a part of the rotation's Omega R^2/2.
+ * So the release never ends (MODEL.md section 1: narrow drums flow continuously) and the
+ * pile does not fall back either: it goes on steepening, slower than the drum turns
+ * (0 < theta_dot < Omega, flux growing), towards a steady angle above theta_start (46.2 deg,
+ * reached after about 60 s; with C = 0.29 > 2/15 the TSS model has no steady solution,
+ * hence the validity warning). A frozen pile would stay at theta_start with theta_dot = Omega. */
 static void case_W_2mm(void)
 {
     const setting set[] = {{"W", 0.002}};
-    case_param("W_2mm", set, 1, 10.0);
+    sim s;
+    run_plain("W_2mm", set, 1, 10.0, 0.01, &s);
+    check_continuous(&s);
+    const double theta_start = test_get(&api, s.c, "theta_start");
+    printf("NOTE W_2mm: at %g s theta - theta_start = %.6f deg, theta_dot / Omega = %.6f\n", s.t,
+           (s.y[Y_theta] - theta_start) / DEG, s.y[Y_theta_dot] / s.omega);
+    CHECK_MSG(s.y[Y_theta] > theta_start, "[W_2mm] theta %.6f deg fell back below theta_start %.6f deg",
+              s.y[Y_theta] / DEG, theta_start / DEG);
+    CHECK_MSG(s.y[Y_theta_dot] > 0.0 && s.y[Y_theta_dot] < s.omega, "[W_2mm] theta_dot %.9g rad/s not in (0, Omega = %g)",
+              s.y[Y_theta_dot], s.omega);
+    sim_close(&s);
 }
 static void case_W_R(void)
 {
     const setting set[] = {{"W", R0}};
-    case_param("W_eq_R", set, 1, 20.0);
+    case_param("W_eq_R", set, 1, 20.0, AVALANCHING);
 }
 static void case_W_gt_R(void) /* the documented warning */
 {
@@ -462,37 +604,46 @@ static void case_W_gt_R(void) /* the documented warning */
     CHECK_MSG(s.init_status == fmi2Warning && strstr(s.log.all, "W ="), "W > R: init %s, log: %s",
               st_name(s.init_status), s.log.all);
     CHECK(s.y[Y_avalanches] >= 1);
+    check_avalanching(&s);
     sim_close(&s);
 }
 static void case_d_small(void)
 {
     const setting set[] = {{"d", 0.0003}};
-    case_param("d_0.3mm", set, 1, 20.0);
+    case_param("d_0.3mm", set, 1, 20.0, AVALANCHING);
 }
+/* d = 10 mm: the rate-dependent wall friction delta D(U) goes as delta^(3/5) d^(2/5) |U|^(2/5)
+ * (eq. 82), so 10 mm beads in the 110 mm drum weigh it as 3 mm beads in a 49 mm drum: one
+ * of the overdamped narrow drums of MODEL.md section 1. The release settles into steady
+ * continuous flow (within 10 s) and never stops. */
 static void case_d_large(void)
 {
     const setting set[] = {{"d", 0.010}};
-    case_param("d_10mm", set, 1, 20.0);
+    case_param("d_10mm", set, 1, 20.0, STEADY);
 }
+/* theta_start = 24.6 deg, 0.1 deg above theta1: the released layer is slow and has no
+ * momentum to overshoot with; the steady continuous flow this drum carries at 0.02 rad/s
+ * stands at 26.0 deg, above theta_start, so the pile steepens into it after the release
+ * and flows steadily for good (no pile above theta1 can stop: check_avalanching). */
 static void case_ts_low(void)
 {
     const setting set[] = {{"theta_0", 20.0 * DEG}, {"theta_start", 24.6 * DEG}};
-    case_param("theta_start_24.6", set, 2, 30.0);
+    case_param("theta_start_24.6", set, 2, 30.0, STEADY);
 }
 static void case_ts_high(void)
 {
     const setting set[] = {{"theta_start", 60.0 * DEG}};
-    case_param("theta_start_60", set, 1, 40.0);
+    case_param("theta_start_60", set, 1, 40.0, AVALANCHING);
 }
 static void case_N8(void)
 {
     const setting set[] = {{"N", 8}};
-    case_param("N_8", set, 1, 30.0);
+    case_param("N_8", set, 1, 30.0, AVALANCHING);
 }
 static void case_N4000(void) /* one avalanche: release at 4.36 s */
 {
     const setting set[] = {{"N", 4000}};
-    case_param("N_4000", set, 1, 6.0);
+    case_param("N_4000", set, 1, 6.0, AVALANCHING);
 }
 static void case_rtol_loose(void)
 {
@@ -507,12 +658,13 @@ static void case_rtol_loose(void)
     else if (s.y[Y_flowing] == 1)
         printf("NOTE rtol_1e-2: avalanche %.0f still flowing at 20 s\n", s.y[Y_avalanches]);
     CHECK(s.y[Y_avalanches] >= 1);
+    check_avalanching(&s);
     sim_close(&s);
 }
 static void case_rtol_tight(void)
 {
     const setting set[] = {{"rtol", 1e-12}};
-    case_param("rtol_1e-12", set, 1, 6.0);
+    case_param("rtol_1e-12", set, 1, 6.0, AVALANCHING);
 }
 
 /* Communication steps. The reference is the default 0.01 s grid; a run on another grid is
@@ -603,6 +755,17 @@ static void case_step_tiny(void)
     CHECK_MSG(s.y[Y_avalanches] == 1 && s.y[Y_flowing] == 1, "expected mid-avalanche at 4.40 s: avalanches %g flowing %g",
               s.y[Y_avalanches], s.y[Y_flowing]);
     compare("step_1e-6", a, na, ref, nref, 1e-6);
+    /* The reference is this FMU too, so agreeing with it says nothing of the physics. 37 ms
+     * after the release the layer runs: flux at the centre, and the pile falling faster than
+     * the drum lifts it (theta_dot = Omega - F/M2 < 0; measured -0.21 rad/s, ten times Omega),
+     * hence below theta_start. A pile that is not integrated stays at theta_start with
+     * theta_dot = Omega and no flux. */
+    const double theta_start = test_get(&api, s.c, "theta_start");
+    printf("NOTE step_1e-6: at %g s theta %.6f deg (theta_start %.6f deg), theta_dot %.6g rad/s, flux %.6g m2/s\n",
+           s.t, s.y[Y_theta] / DEG, theta_start / DEG, s.y[Y_theta_dot], s.y[Y_flux]);
+    CHECK_MSG(s.y[Y_flux] > 0.0 && s.y[Y_theta_dot] < 0.0 && s.y[Y_theta] < theta_start,
+              "[step_1e-6] mid-avalanche: flux %g m2/s, theta_dot %g rad/s, theta %.9f deg (theta_start %.9f deg)",
+              s.y[Y_flux], s.y[Y_theta_dot], s.y[Y_theta] / DEG, theta_start / DEG);
     sim_close(&s);
     free(a);
     free(ref);
@@ -625,6 +788,9 @@ static void case_step_huge(void)
     sim_report(&s);
     printf("NOTE step_100: reference run CPU %.4f s, avalanches %.0f\n", cpu_ref, s.y[Y_avalanches]);
     compare("step_100", a, na, ref, nref, 1e-6);
+    /* the reference is this FMU too: the physics is checked on its own (each 100 s step
+     * holds about eight avalanches, known only from the log) */
+    check_avalanching(&s);
     sim_close(&s);
     free(ref);
 }
@@ -681,6 +847,7 @@ done:
     printf("NOTE %s: seed 0x%llx, %ld steps from %.3g s to %.3g s; reference run CPU %.4f s\n", label,
            (unsigned long long)seed, s.dosteps, hmin, hmax, cpu_ref);
     compare(label, a, na, ref, nref, 1e-6);
+    check_avalanching(&s); /* the reference is this FMU too */
     sim_close(&s);
     free(a);
 }
