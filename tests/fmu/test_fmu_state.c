@@ -1,8 +1,10 @@
 /* FMU state: get, set, serialize and deserialize. Restoring the same state twice and
  * running on gives bit-identical outputs, in this instance or in a fresh one, from a copy
- * or from its bytes. Damaged, short, foreign or other-version bytes are refused; a state
- * the model cannot load puts the instance in the error state, from which it is still freed
- * or reset cleanly. */
+ * or from its bytes; and a restored run continues the uninterrupted one, to 1e-12 rad from
+ * a state saved at rest, within the solver's two-run tolerance from one saved while
+ * flowing (two identical restores prove nothing if the restore itself is wrong). Damaged,
+ * short, foreign or other-version bytes are refused; a state the model cannot load puts
+ * the instance in the error state, from which it is still freed or reset cleanly. */
 #include "fmu_loader.h"
 
 #include <math.h>
@@ -47,6 +49,81 @@ static int same(const trace *a, const trace *b)
                 return 0;
             }
     return 1;
+}
+
+/* Positions in outputs[]. */
+enum { O_THETA = 0, O_FLUX = 1, O_FLOWING = 4, O_DEPTH = 7 };
+
+/* A state saved at rest, restored: the rest motion is exact (theta advances by Omega dt, no
+ * solver runs), and the release that follows happens at theta_start from the same surface,
+ * with CVODE started afresh there in both runs. The restored run re-bases its rest motion
+ * on the saved (t, theta), which can move theta by an ulp (1.1e-16 rad measured) and the
+ * release by ulp / Omega ~ 1e-14 s, i.e. by ~1e-14 rad at |theta_dot| <= 1 rad/s: 1e-12 rad
+ * holds with room, at rest and through the avalanche after it. */
+static void continues_from_rest(const trace *uninterrupted, const trace *restored)
+{
+    double worst = 0.0;
+    int at = 0, flowing = 0;
+    for (int k = 0; k < STEPS; k++) {
+        const double d = fabs(uninterrupted->y[k][O_THETA] - restored->y[k][O_THETA]);
+        flowing += uninterrupted->y[k][O_FLOWING] != 0.0;
+        if (d > worst || isnan(d)) worst = d, at = k;
+    }
+    printf("test_fmu_state: restored at rest vs uninterrupted, %d steps (%d flowing): worst |dtheta| = %.3g rad "
+           "at step %d (bound 1e-12)\n",
+           STEPS, flowing, worst, at);
+    CHECK_MSG(flowing > 0, "the runs from the rest state never reached the release");
+    CHECK_MSG(worst <= 1e-12, "restored at rest: |theta - theta_uninterrupted| = %.3g rad at step %d > 1e-12 rad", worst,
+              at);
+}
+
+/* MODEL.md D(U) = (35 |U| / (4 K))^(2/5), K = delta I0 sqrt(g cos theta) / (d dmu) */
+static double depth_at(fmi2Component c, double U, double theta)
+{
+    const double dmu = tan(test_get(&api, c, "theta2")) - tan(test_get(&api, c, "theta1"));
+    const double delta = test_get(&api, c, "mu_w") / test_get(&api, c, "W");
+    const double K = delta * test_get(&api, c, "I0") * sqrt(test_get(&api, c, "g") * cos(theta)) /
+                     (test_get(&api, c, "d") * dmu);
+    return pow(35.0 * fabs(U) / (4.0 * K), 0.4);
+}
+
+/* A state saved while flowing, restored: CVODE restarts cold from it (src/drum_state.c), so
+ * the restored run follows another step sequence and the two differ by what two
+ * error-controlled solutions differ by. theta: 10 rtol |theta| + 1e-7 rad, the two-run bound
+ * of tests/physics/test_phys_comm_step.c (2.6e-8 rad measured). flux = U D(U) at the centre,
+ * D regularised as D(sqrt(U^2 + u_reg^2)), so d(flux)/dU <= (7/5) D and D <= depth +
+ * D(u_reg): the same two-run allowance on U, 10 (rtol |U| + atol_U), with
+ * atol_U = min(0.1 sqrt(g R) rtol, 0.1 u_reg) (src/drum_solver.c), gives
+ * 14 (rtol |flux| + atol_U (depth + D(u_reg))) (4.8e-9 m2/s measured, 0.023 of it).
+ * flowing must agree at each point: the stop times differ by about the theta difference
+ * over Omega (~1e-6 s), and a 0.05 s grid point falls between them with probability ~2e-5. */
+static void continues_from_flow(fmi2Component c, const trace *uninterrupted, const trace *restored, int n)
+{
+    const double rtol = test_get(&api, c, "rtol"), R = test_get(&api, c, "R"), u_reg = test_get(&api, c, "u_reg");
+    const double atol_u = fmin(0.1 * sqrt(test_get(&api, c, "g") * R) * rtol, 0.1 * u_reg);
+    double worst_th = 0.0, ratio_th = 0.0, worst_q = 0.0, ratio_q = 0.0;
+    int flowing = 0;
+    for (int k = 0; k < n; k++) {
+        const double *a = uninterrupted->y[k], *b = restored->y[k];
+        const double dth = fabs(a[O_THETA] - b[O_THETA]), tol_th = 10.0 * rtol * fabs(a[O_THETA]) + 1e-7;
+        const double depth = fmax(a[O_DEPTH], b[O_DEPTH]) + depth_at(c, u_reg, a[O_THETA]);
+        const double dq = fabs(a[O_FLUX] - b[O_FLUX]);
+        const double tol_q = 14.0 * (rtol * fmax(fabs(a[O_FLUX]), fabs(b[O_FLUX])) + atol_u * depth);
+        flowing += a[O_FLOWING] != 0.0;
+        if (dth > worst_th) worst_th = dth;
+        if (dth / tol_th > ratio_th) ratio_th = dth / tol_th;
+        if (dq > worst_q) worst_q = dq;
+        if (dq / tol_q > ratio_q) ratio_q = dq / tol_q;
+        CHECK_MSG(dth <= tol_th, "restored while flowing, step %d: |dtheta| = %.3g rad > %.3g rad", k, dth, tol_th);
+        CHECK_MSG(dq <= tol_q, "restored while flowing, step %d: |dflux| = %.3g m2/s > %.3g m2/s (flux %.6g)", k, dq, tol_q,
+                  a[O_FLUX]);
+        CHECK_MSG(a[O_FLOWING] == b[O_FLOWING], "restored while flowing, step %d: flowing %g vs %g", k, a[O_FLOWING],
+                  b[O_FLOWING]);
+    }
+    printf("test_fmu_state: restored while flowing vs uninterrupted, %d steps (%d flowing): worst |dtheta| = %.3g rad "
+           "(%.3g of its bound), worst |dflux| = %.3g m2/s (%.3g of its bound)\n",
+           n, flowing, worst_th, ratio_th, worst_q, ratio_q);
+    CHECK_MSG(uninterrupted->y[0][O_FLOWING] == 1.0, "the state was not saved while flowing");
 }
 
 static fmi2Component started(const fmi2CallbackFunctions *cb)
@@ -209,10 +286,11 @@ static void round_trips(const fmi2CallbackFunctions *cb)
     fmi2FMUstate at_rest = NULL, flowing = NULL;
     CHECK(api.GetFMUstate(c, &at_rest) == fmi2OK && at_rest);
     trace first, again, bytes, fresh, flow1, flow2;
-    run(c, &first); /* through the release near t = 4.4 s */
+    run(c, &first); /* uninterrupted, through the release near t = 4.4 s */
 
     CHECK(api.SetFMUstate(c, at_rest) == fmi2OK);
     run(c, &again);
+    continues_from_rest(&first, &again);
     CHECK(api.SetFMUstate(c, at_rest) == fmi2OK);
     trace again2;
     run(c, &again2);
@@ -240,13 +318,16 @@ static void round_trips(const fmi2CallbackFunctions *cb)
     CHECK(api.FreeFMUstate(d, &in_d) == fmi2OK && in_d == NULL);
     api.FreeInstance(d);
 
-    /* A state saved while flowing: the solver restarts from it the same way each time. */
+    /* A state saved while flowing (the first avalanche, released at 4.36 s, stops near
+     * 4.9 s): flow1 goes on uninterrupted; the solver restarts from the state the same way
+     * each time. */
     CHECK(api.SetFMUstate(c, at_rest) == fmi2OK);
     advance_to(c, 4.6);
     CHECK(api.GetFMUstate(c, &flowing) == fmi2OK);
     run(c, &flow1);
     CHECK(api.SetFMUstate(c, flowing) == fmi2OK);
     run(c, &flow2);
+    continues_from_flow(c, &flow1, &flow2, (int)lround(1.0 / H)); /* the following second */
     trace flow3;
     CHECK(api.SetFMUstate(c, flowing) == fmi2OK);
     run(c, &flow3);
