@@ -93,10 +93,13 @@ static void discard(const fmi2CallbackFunctions *cb)
     fmi2Status st = fmi2OK;
     double t = 0.0;
     for (; t < 20.0 && st == fmi2OK; t += 0.25) st = api.DoStep(c, t, 0.25, fmi2True);
-    if (st == fmi2OK) {
-        printf("test_fmu_logging: the model finished every step with max_steps = 1; discard not exercised\n");
-    } else {
+    /* An avalanche needs hundreds of CVODE steps (the first is released at 1.75 s at this
+     * Omega): finishing every step means max_steps was not applied, and the rest of this
+     * case would check nothing. */
+    CHECK_MSG(st != fmi2OK, "every 0.25 s step to %g s finished with max_steps = 1: no discard exercised", t);
+    if (st != fmi2OK) {
         t -= 0.25; /* the failed step began here */
+        printf("test_fmu_logging: with max_steps = 1 the step from t = %g s returned %d: %s\n", t, (int)st, lg.last);
         CHECK_MSG(st == fmi2Discard, "DoStep returned %d", (int)st);
         CHECK(strstr(lg.last, "stopped at t =") != NULL);
         double last = -1.0;
