@@ -66,6 +66,8 @@ endif()
 
 add_test(NAME fmu_exports COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_exports.sh ${_so})
 add_test(NAME fmu_deps COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_deps.sh ${_so})
+add_test(NAME fmu_deps_refuses COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_deps_refuses.sh
+                                        ${CMAKE_CURRENT_SOURCE_DIR}/check_deps.sh ${_so})
 
 set(DRUMFMU_PYTHON ${PROJECT_SOURCE_DIR}/.venv/bin/python CACHE FILEPATH "Python with fmpy, for the fmpy test")
 if(EXISTS ${DRUMFMU_PYTHON})
