@@ -50,6 +50,66 @@ static void instantiation(fmu_api *api, const fmi2CallbackFunctions *cb)
     CHECK(api->Instantiate("nolog", fmi2CoSimulation, fmu_guid, NULL, &no_logger, 0, 0) == NULL);
 }
 
+#define DEG (M_PI / 180.0)
+
+/* A pair of parameters valid one by one but breaking a relation between them (MODEL.md
+ * section 1), checked at fmi2ExitInitializationMode (fmu/documentation/index.html). Each
+ * relation on an instance of its own, the pair chosen so that no other relation breaks: if
+ * the check were gone the exit would succeed, and a message naming one variable could not
+ * come from another check. The refusal changes nothing (documentation, "Behaviour at the
+ * interface"): both values stay as set and the instance stays in initialization mode, so
+ * the host may correct one value and go on; it is freed cleanly either way. */
+static void cross_refused(fmu_api *api, const fmi2CallbackFunctions *cb, const char *a, double va, const char *b,
+                          double vb, const char *rule, const char *fix, double v_fix)
+{
+    fmi2Component c = test_init_mode(api, "seq", cb);
+    CHECK(test_set(api, c, a, va) == fmi2OK && test_set(api, c, b, vb) == fmi2OK);
+    const int errors = lg.errors;
+    const fmi2Status st = api->ExitInitializationMode(c);
+    const int logged = lg.errors - errors;
+    printf("test_fmu_sequence: %s = %.17g with %s = %.17g: fmi2ExitInitializationMode returned %d, %d error(s) "
+           "logged, last \"%s\"\n",
+           a, va, b, vb, (int)st, logged, logged ? lg.last : "");
+    CHECK_MSG(st == fmi2Error && logged == 1 && strstr(lg.last, rule),
+              "%s = %.17g with %s = %.17g: expected fmi2Error and one error logged saying \"%s\"", a, va, b, vb, rule);
+    CHECK_MSG(strstr(lg.last, a) && strstr(lg.last, b), "the message names not both %s and %s: \"%s\"", a, b, lg.last);
+    CHECK_MSG(test_get(api, c, a) == va && test_get(api, c, b) == vb, "after the refusal %s = %.17g, %s = %.17g", a,
+              test_get(api, c, a), b, test_get(api, c, b));
+    REFUSED(api->DoStep(c, 0.0, 0.01, fmi2True), "not allowed in state initializationMode");
+    if (fix) {
+        CHECK(test_set(api, c, fix, v_fix) == fmi2OK);
+        CHECK(api->ExitInitializationMode(c) == fmi2OK);
+        CHECK(api->DoStep(c, 0.0, 0.01, fmi2True) == fmi2OK);
+    }
+    api->FreeInstance(c);
+}
+
+/* The limit case of a relation that includes equality is accepted. */
+static void cross_accepted(fmu_api *api, const fmi2CallbackFunctions *cb, const char *a, double va, const char *b,
+                           double vb)
+{
+    fmi2Component c = test_init_mode(api, "seq", cb);
+    CHECK(test_set(api, c, a, va) == fmi2OK && test_set(api, c, b, vb) == fmi2OK);
+    const fmi2Status st = api->ExitInitializationMode(c);
+    printf("test_fmu_sequence: %s = %.17g with %s = %.17g: fmi2ExitInitializationMode returned %d\n", a, va, b, vb,
+           (int)st);
+    CHECK_MSG(st == fmi2OK, "%s = %.17g with %s = %.17g refused: \"%s\"", a, va, b, vb, lg.last);
+    api->FreeInstance(c);
+}
+
+static void cross_checks(fmu_api *api, const fmi2CallbackFunctions *cb)
+{
+    /* mu_w <= mu1 = tan(theta1): 0.5 against tan(20 deg) = 0.364; equality is legal */
+    cross_refused(api, cb, "theta1", 20.0 * DEG, "mu_w", 0.5, "must not exceed mu1 = tan(theta1)", "mu_w", 0.3);
+    cross_accepted(api, cb, "theta1", 20.0 * DEG, "mu_w", tan(20.0 * DEG));
+    /* theta1 < theta_start, strict: theta1 raised to the release angle, 35 deg (still below
+     * theta2 = 40 deg; theta_0 = 30 deg stays below theta_start) */
+    cross_refused(api, cb, "theta_start", 35.0 * DEG, "theta1", 35.0 * DEG, "must exceed theta1", "theta1", 30.0 * DEG);
+    /* abs(theta_0) < theta_start, strict and on both sides: theta_0 = -theta_start */
+    cross_refused(api, cb, "theta_start", 0.5, "theta_0", -0.5, "abs(theta_0) must be below theta_start", NULL, 0.0);
+    cross_refused(api, cb, "theta_start", 0.5, "theta_0", 0.6, "abs(theta_0) must be below theta_start", "theta_0", -0.4);
+}
+
 static void sequence(fmu_api *api, const fmi2CallbackFunctions *cb)
 {
     const fmi2ValueReference theta = test_vr("theta"), R = test_vr("R"), N = test_vr("N");
@@ -103,6 +163,7 @@ static void sequence(fmu_api *api, const fmi2CallbackFunctions *cb)
     REFUSED(api->ExitInitializationMode(c), "theta1");
     CHECK(test_set(api, c, "theta1", test_get(api, c, "theta2") * 0.5) == fmi2OK);
     CHECK(api->ExitInitializationMode(c) == fmi2OK);
+    cross_checks(api, cb); /* the other relations, each on an instance of its own */
 
     /* stepComplete */
     fmi2Real R_value = 0.2;
