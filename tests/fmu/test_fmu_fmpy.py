@@ -36,7 +36,7 @@ def main(fmu):
         step_size=float(de.stepSize),
         output_interval=0.1,
         input=signals,
-        output=["theta", "theta_dot", "flux", "torque", "flowing", "avalanches", "depth"],
+        output=["theta", "theta_dot", "flux", "torque", "flowing", "avalanches", "depth", "theta_stop"],
         validate=True,
     )
     t, theta = result["time"], result["theta"]
@@ -49,6 +49,29 @@ def main(fmu):
             failures.append(f"{name} is not finite everywhere")
     if abs(theta[0] - 0.5235987755982988) > 1e-12:
         failures.append(f"theta(0) = {theta[0]}, expected theta_0")
+    # What the pile does, not only that the numbers are finite. The avalanche period is
+    # 11.6 s at 0.02 rad/s and 4.9 s at 0.05 (docs/benchmarks.md), the first release at
+    # 4.36 s: 2 releases in the first 20 s, 4 more in the next 20. Reversed at -0.03 rad/s
+    # from about 28 deg, the pile needs 35 s to reach -35 deg: none in the last 20 s.
+    # Every stop is below theta1 (24.5 deg): a pile is at rest only when each face is within
+    # the Coulomb limit mu1, and tan(theta) is a mean of those slopes. At rest theta moves
+    # with the drum exactly (fact 1): theta_dot equals the input there, to round-off.
+    aval, flowing, stops = result["avalanches"], result["flowing"], np.degrees(result["theta_stop"])
+    counts = [int(aval[np.searchsorted(t, b + 1e-9) - 1]) for b in (20.0, 40.0, 60.0)]
+    if counts != [2, 6, 6]:
+        failures.append(f"releases by t = 20, 40, 60 s: {counts}, expected [2, 6, 6]")
+    after = stops[(aval >= 1) & (flowing == 0)]  # theta_0 until the first stop
+    if not (np.all(after > 20.0) and np.all(after < 24.5)):
+        failures.append(f"theta_stop outside (20, 24.5) deg: {after.min()} to {after.max()}")
+    if np.degrees(theta).max() > 35.05:
+        failures.append(f"theta reached {np.degrees(theta).max()} deg, past theta_start + the release overshoot")
+    omega_in = np.where(t < 20.0, 0.02, np.where(t < 40.0, 0.05, -0.03))
+    rest = (flowing == 0) & (np.abs(t - 20.0) > 1e-9) & (np.abs(t - 40.0) > 1e-9)
+    worst = np.max(np.abs(result["theta_dot"][rest] - omega_in[rest]))
+    if worst > 1e-12:
+        failures.append(f"at rest theta_dot differs from Omega by {worst}")
+    print(f"ramp and reversal: releases by 20, 40, 60 s {counts}; theta_stop {after.min():.4f} to {after.max():.4f} deg; "
+          f"at rest max |theta_dot - Omega| = {worst:.1e} rad/s")
 
     # A start value set from the host reaches the model.
     r2 = simulate_fmu(fmu, stop_time=1.0, step_size=0.01, start_values={"theta_0": 0.1, "Omega": 0.0},
