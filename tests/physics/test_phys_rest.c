@@ -3,8 +3,11 @@
  * release, and again over the whole rest period between the first avalanche's stop and the
  * second release. Defaults (N = 200, W = 0.11 m, Omega = 0.02 rad/s), communication step 0.01 s.
  *
- * Tolerance on theta(t) - theta_ref = Omega (t - t_ref), relative 1e-12. Derivation: at rest
- * the model advances theta += Omega * (t_end - t) once per fmi2DoStep.
+ * Tolerance on theta(t) - theta_ref = Omega (t - t_ref), relative 1e-12. The model computes
+ * theta = theta_rest + Omega (t_end - t_rest) from the angle and time at which the rest began
+ * or Omega last changed (src/drum.c): three roundings, far below the bound derived here for
+ * the looser scheme of one increment theta += Omega * (t_end - t) per fmi2DoStep, which
+ * the test allows so as not to depend on that choice. That derivation:
  *  - The host's times are t_k = fl(t_{k-1} + h), which is also the FMU's t_end, so the FMU's
  *    t_end - t is the difference of two neighbouring grid times; for k >= 2, t_{k-1} >= t_k / 2
  *    and Sterbenz's lemma makes that difference exact, so the increments telescope exactly to
