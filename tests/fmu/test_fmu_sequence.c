@@ -101,7 +101,10 @@ static void cross_checks(fmu_api *api, const fmi2CallbackFunctions *cb)
 {
     /* mu_w <= mu1 = tan(theta1): 0.5 against tan(20 deg) = 0.364; equality is legal */
     cross_refused(api, cb, "theta1", 20.0 * DEG, "mu_w", 0.5, "must not exceed mu1 = tan(theta1)", "mu_w", 0.3);
-    cross_accepted(api, cb, "theta1", 20.0 * DEG, "mu_w", tan(20.0 * DEG));
+    /* tan at run time, as the FMU computes it: a constant the compiler folds is correctly
+     * rounded, libm's tan need not be, and equality must compare the same double */
+    volatile double theta1_eq = 20.0 * DEG;
+    cross_accepted(api, cb, "theta1", 20.0 * DEG, "mu_w", tan(theta1_eq));
     /* theta1 < theta_start, strict: theta1 raised to the release angle, 35 deg (still below
      * theta2 = 40 deg; theta_0 = 30 deg stays below theta_start) */
     cross_refused(api, cb, "theta_start", 35.0 * DEG, "theta1", 35.0 * DEG, "must exceed theta1", "theta1", 30.0 * DEG);

@@ -8,18 +8,21 @@
  * Scene: the defaults (N = 200, W = 0.11 m, Omega = 0.02 rad/s), the first avalanche from
  * the flat pile, sampled every 0.01 s to t = 6 s (released at 4.36 s, at rest from 4.9 s).
  * Checks:
- *  1. theta_stop of that avalanche: FMU and explicit_ref (CFL 0.125) within 0.01 deg. The two
- *     differ by the explicit code's first-order time error and by the FMU's regularisation.
- *     Measured in the fourth session: explicit theta_stop 22.3523, 22.3437, 22.3393, 22.3382,
- *     22.3371 deg at CFL 0.5 to 0.03125 (first order, tending to about 22.336); the FMU gives
- *     22.3344 at u_reg = 1e-4 and 22.3357 at u_reg = 2.5e-5, rtol 1e-8. So about 0.005 deg
- *     at CFL 0.125; 0.01 deg is the regularisation bound of the issue, and 60 times smaller
- *     than what the wrong U(D) did;
+ *  1. theta_stop of that avalanche: FMU and explicit_ref at CFL 1/128 within 3e-3 deg.
+ *     explicit_ref's time error is first order, roughly: its theta_stop is 22.3523, 22.3437,
+ *     22.3393, 22.3382, 22.3371 deg at CFL 1/2 to 1/32, and 22.336739, 22.336571, 22.336542
+ *     at 1/64, 1/128, 1/256 (measured in the fourth session), so at 1/128 it is within about
+ *     3e-5 deg of its limit. The FMU gives 22.334405 deg at the default u_reg = 1e-4 and
+ *     tends to 22.3363 as u_reg goes to 3e-6 (rtol 1e-8): its regularisation error is
+ *     2.0e-3 deg, below the issue's 0.01 deg. The two limits agree to 1e-4 deg. So the
+ *     difference here is the FMU's regularisation error, measured 2.2e-3 deg; 3e-3 deg
+ *     allows for it and is 200 times smaller than what a 25 percent error in eq. 82's U(D)
+ *     did (0.62 deg);
  *  2. the load torque at rest after the stop (t = 6 s), MODEL.md's
  *     T = rho_b g W [(2/3) R^3 - integral(h^2)/2] sin(theta), against explicit_ref's own
  *     evaluation of it on its own surface: relative 5e-4. The two piles differ by the
- *     theta_stop difference above, which moves T by cot(theta) dtheta, about 1.5e-4
- *     (measured 6.7e-5). The h^2 term is only 8e-6 of T here (the surface left is
+ *     theta_stop difference above, which moves T by at most cot(theta) dtheta = 9e-5
+ *     (measured 7e-6). The h^2 term is only 8e-6 of T here (the surface left is
  *     millimetres), below what this can see: the check pins the angle the torque is taken
  *     at and its scale, not that term;
  *  3. at t = 0 the pile is flat (h = 0): T = rho_b g W (2/3) R^3 sin(theta_0) to 1e-12
@@ -31,6 +34,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #define T_END 6.0
 #define H 0.01
@@ -42,7 +46,8 @@ static int run_explicit(const char *exe, double *theta_stop1, double *torque_end
     const int fd = mkstemp(series);
     if (fd < 0) return 1;
     char cmd[1024];
-    snprintf(cmd, sizeof cmd, "'%s' T=%g h=%g N=200 cfl=0.125 series=%s 2>/dev/null", exe, T_END, H, series);
+    close(fd); /* the name is what explicit_ref needs; it writes the file itself */
+    snprintf(cmd, sizeof cmd, "'%s' T=%g h=%g N=200 cfl=0.0078125 series=%s", exe, T_END, H, series);
     FILE *p = popen(cmd, "r");
     char line[8192] = "";
     const int got = p && fgets(line, sizeof line, p) != NULL;
@@ -96,11 +101,11 @@ int main(int argc, char **argv)
     double ex_stop1 = NAN, ex_torque = NAN;
     CHECK_MSG(run_explicit(argv[2], &ex_stop1, &ex_torque) == 0, "explicit_ref did not run");
     const double dstop = (stop1 - ex_stop1) * DEG, dtorque = (y.torque - ex_torque) / ex_torque;
-    printf("first avalanche: theta_stop %.6f deg (FMU), %.6f deg (explicit_ref, CFL 0.125): %+.2e deg, limit 1e-2\n",
+    printf("first avalanche: theta_stop %.6f deg (FMU), %.6f deg (explicit_ref, CFL 1/128): %+.2e deg, limit 3e-3\n",
            stop1 * DEG, ex_stop1 * DEG, dstop);
     printf("t = %g s, at rest: torque %.9g N m (FMU), %.9g N m (explicit_ref): relative %+.2e, limit 5e-4\n", T_END,
            y.torque, ex_torque, dtorque);
-    CHECK_MSG(fabs(dstop) <= 1e-2, "theta_stop differs from the explicit solution by %.3g deg", dstop);
+    CHECK_MSG(fabs(dstop) <= 3e-3, "theta_stop differs from the explicit solution by %.3g deg", dstop);
     CHECK_MSG(fabs(dtorque) <= 5e-4, "the torque at rest differs from the explicit solution's by %.3g", dtorque);
     phys_close(&s);
     fmu_api_unload(&api);

@@ -19,10 +19,11 @@
  *  1. the error halves from N = 200 to 400: ratio in [1.7, 2.3] (measured 2.02). A first-order
  *     error a/N + b/N^2 has ratio 2 + b/(200 a) + ...; 0.3 either side allows b/a up to 60;
  *  2. the first-order extrapolation 2 theta_400 - theta_200 is theta_TSS within 1e-3 deg: it
- *     leaves only the b/N^2 term, measured 2e-5 deg; 1e-3 deg is 50 times that, and a quarter
+ *     leaves only the b/N^2 term, measured -3.2e-5 deg; 1e-3 deg is 31 times that, a quarter
  *     of the N = 200 error, so an error that does not vanish with the grid (a 25 percent
  *     error in U(D) moves the steady angle by 0.27 deg) fails it;
- *  3. both runs are steady: theta moves by less than 1e-6 deg over the last 10 s. */
+ *  3. both runs are steady: theta moves by less than 1e-6 deg over the last 10 s (CVODE has
+ *     settled onto the steady state by then: at about 17 s at N = 200, 11 s at N = 400). */
 #include "phys.h"
 
 #include <math.h>

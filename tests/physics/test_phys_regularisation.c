@@ -20,7 +20,9 @@
  * atol of the g_i seen through theta; phys_twin_tol) = 3.9e-6 + 1e-7 rad = 2.3e-4 deg here.
  * Without the floor a model that ignores u_reg (a hard-coded eps) passes with d = 0; the
  * measured d (7.7e-4 to 7.9e-4 deg) is 3.4 times the floor, so a difference that large is
- * the regularisation's and not the solver's, and shows that u_reg reaches the model.
+ * the regularisation's and not the solver's, and shows that u_reg reaches the model. The
+ * runs set u_reg themselves, so neither bound depends on the FMU's default; a model with
+ * exact stick-slip instead of a regularisation would have no u_reg and need another test.
  *
  * A third run at u_reg = 2.5e-5 m/s is printed, not asserted: the successive differences
  * d1, d2 and the observed order log2(d1 / d2). Measured while writing this test, theta_stop

@@ -9,26 +9,19 @@
  * theta_dot = Omega - F / M2 = 0 too. What is tested is that the solver reaches that state and
  * holds it: the only error left is CVODE's.
  *
- * Tolerance, derived per sample from the solver's error weights (what CVODE lets a step be
- * off by), since nothing else is left:
- *  - the approach to the steady state is over: it decays by a factor ~10 per second (printed
- *    history while writing this test: 8e-3 at t = 4 s, 6e-5 at 7 s, then noise at the
- *    tolerance up to 1.6e-5 while CVODE still steps, and 6e-12 from t = 17 s on, when CVODE
- *    settles onto the steady state and takes steps tens of seconds long), so over the last
- *    10 s (t >= 50 s) the transient's remainder is below e^-40 relative;
- *  - the steady state y* is a fixed point of every BDF step (f(y*) = 0), so what remains is
- *    what the error test admits per step: U off by rtol |U| + atol_u, atol_u =
- *    min(rtol 0.1 sqrt(g R), 0.1 u_reg) (src/drum_solver.c), i.e. relative rtol + atol_u /
- *    U(0) = 1e-6 + 1.8e-6 at U(0) = flux / depth = 0.065 m/s; Q = U D(U) ~ U^(7/5) turns
- *    that into 1.4 (rtol + atol_u / U(0)) = 3.9e-6 in flux;
- *  - theta_dot / Omega = 1 - F / (Omega M2) is F's relative error, with F = sum Q_j dx:
- *    1.4 (rtol F + atol_u sum D_j dx) / F, with D_j <= D(0) and F = Omega M2 ~ Omega 2R^3/3
- *    against Q(0) = Omega R^2/2, so 1.4 (rtol + 1.5 atol_u / U(0)) = 5.2e-6.
- * Measured: 1.41e-12 for both, the drift of CVODE's last, long step. The bound is what
- * lets a flux output scaled by 1 + 1e-5 fail (the former 1e-4, 70 times the header's
- * 1.4 rtol estimate, let scale errors up to 1e-4 through), while the wrong models above
- * (a leaking wall, a wrong frame term, a discrete M2 that is not theta's) miss it by
- * orders of magnitude. */
+ * Tolerance: 1e-9 relative, on the settled state. The approach decays by a factor ~10 per
+ * second (8e-3 at t = 4 s, 6e-5 at 7 s); while CVODE still steps, flux wanders by up to
+ * 1.6e-5 relative (8.7e-6 at 8 s, 1.6e-5 at 12 s), what its local error test lets through
+ * (per step U to rtol |U| + atol_u, i.e. 1.4 (rtol + atol_u / U(0)) = 3.9e-6 in flux
+ * through Q ~ U^(7/5), times the steps' accumulation). From about t = 17 s (11 s at
+ * N = 400, 23 s at N = 800) CVODE lands on the discrete steady state y*, a fixed point of
+ * every BDF step since f(y*) = 0, and takes steps tens of seconds long: only round-off is
+ * left, of Q at one face (a few ulps) and of F = sum Q_j dx (N terms: 200 u = 2e-14), and
+ * measured 1.4e-12, the drift of that last long step. Over the last 10 s (t >= 50 s) the
+ * check is of that settled state; 1e-9 is 700 times the measured drift, yet a flux output
+ * scaled by 1 + 1e-5 fails it by four orders, and the wrong models above (a leaking wall,
+ * a wrong frame term, a discrete M2 that is not theta's) by more. The same bound holds
+ * theta_dot / Omega = 1 - F / (Omega M2). */
 #include "phys.h"
 
 #include <math.h>
@@ -43,8 +36,6 @@ int main(int argc, char **argv)
     if (phys_open(&s, &api, "steady", "Omega", OMEGA, NULL)) return test_done("test_phys_steady");
     const double R = phys_param(&s, "R");
     const double q_ref = OMEGA * R * R / 2.0;
-    const double rtol = phys_param(&s, "rtol");
-    const double atol_u = fmin(rtol * 0.1 * sqrt(phys_param(&s, "g") * R), 0.1 * phys_param(&s, "u_reg"));
     phys_out y;
     double t_flow = -1.0, max_dev_q = 0.0, max_dev_td = 0.0, tol_q = 0.0, tol_td = 0.0;
     double worst_q = 0.0, worst_td = 0.0; /* max deviation / tolerance over the last 10 s */
@@ -56,9 +47,7 @@ int main(int argc, char **argv)
         if (y.flowing && t_flow < 0.0) t_flow = s.t;
         if (t_flow >= 0.0 && !y.flowing) stopped = 1;
         const double dq = fabs(y.flux - q_ref) / q_ref, dtd = fabs(y.theta_dot) / OMEGA;
-        const double u0 = y.depth > 0.0 ? y.flux / y.depth : 0.0; /* U at x = 0 */
-        tol_q = u0 > 0.0 ? 1.4 * (rtol + atol_u / u0) : 0.0;
-        tol_td = u0 > 0.0 ? 1.4 * (rtol + 1.5 * atol_u / u0) : 0.0;
+        tol_q = tol_td = 1e-9;
         if (dq <= tol_q && dtd <= tol_td) {
             if (t_within < 0.0) t_within = s.t;
         } else {

@@ -44,8 +44,9 @@ static const double R0 = 0.144, THETA_0 = 30.0 * DEG, THETA_START = 35.0 * DEG, 
  * 1e6 steps that would be the former 2^20 eps R^2; but the roundings are not one-signed:
  * the one-signed part (corrections dropped below half an ulp of g_i) was measured at ~4.5 u R^2
  * per 1700-step avalanche, 2.6e-3 u R^2 per step, and the model removes it at every stop;
- * the rest is a random walk. For a run of K steps, none taken out at a stop (continuous
- * flow), with |theta| < pi/2 (asserted below): sqrt(K) pi u R^2 + 2.6e-3 K u R^2, which for
+ * the rest is a random walk, whose typical size (an estimate, not a bound) for a run of K
+ * steps, none taken out at a stop (continuous flow), with |theta| < pi/2 (asserted below) is
+ * sqrt(K) pi u R^2, plus 2.6e-3 K u R^2 one-signed, which for
  * K = 1e5 (no case takes more than 6.1e4) is 993 + 260 = 1.3e3 u R^2. KEPS = 2^10 gives
  * 2^10 eps R^2 = 2048 u R^2 = 4.7e-15 m^2 (R = 0.144 m), 1.6 times that, and 140 times the
  * largest measured over the cases (14.5 u R^2 = 3.3e-17 m^2, reversal; moment 15 u R^3,
@@ -459,7 +460,8 @@ static stop_tally tally_stops(const sim *s)
     const char *key = "pile at rest at t = ";
     for (const char *p = s->log.all; (p = strstr(p, key)); p++) {
         double t, th;
-        if (sscanf(p, "pile at rest at t = %lf s, theta_stop = %lf deg", &t, &th) != 2) continue;
+        int end = 0; /* set only if the unit matched too: a message in rad must not pass as deg */
+        if (sscanf(p, "pile at rest at t = %lf s, theta_stop = %lf deg%n", &t, &th, &end) != 2 || end == 0) continue;
         r.stops++;
         if (fabs(th) > r.worst_deg) r.worst_deg = fabs(th);
     }
