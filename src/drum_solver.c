@@ -91,8 +91,8 @@ drum_status drum_solver_create(drum *m)
      * the free-fall speed sqrt(g R), but never coarser than a tenth of u_reg: a coarser one
      * cannot tell creep (|U| < u_reg) from flow, and the stop test would not be met (seen at
      * rtol 1e-4, u_reg 1e-5: no stop, two million steps). The relative part is taken of h,
-     * not of g = h - x theta (error_weights). tests/fmu/test_fmu_state.c and
-     * tests/stability/test_stability.c derive their bounds from atol_u: change them with it. */
+     * not of g = h - x theta (error_weights). tests/fmu/fmu_loader.c (test_atol_u)
+     * repeats atol_u for the tests' bounds: change it with it. */
     const double rtol = m->p[DRUM_P_rtol];
     double *a = N_VGetArrayPointer(m->atol);
     const double uscale = 0.1 * sqrt(m->c.g * m->c.R);

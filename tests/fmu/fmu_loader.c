@@ -131,6 +131,12 @@ double test_get(fmu_api *api, fmi2Component c, const char *name)
     return st == fmi2OK ? r : NAN;
 }
 
+double test_atol_u(fmu_api *api, fmi2Component c)
+{
+    const double rtol = test_get(api, c, "rtol"), g = test_get(api, c, "g"), R = test_get(api, c, "R");
+    return fmin(0.1 * sqrt(g * R) * rtol, 0.1 * test_get(api, c, "u_reg"));
+}
+
 fmi2Status test_set(fmu_api *api, fmi2Component c, const char *name, double value)
 {
     const fmu_var *v = var_named(name);

@@ -58,6 +58,10 @@ fmi2Component test_init_mode(fmu_api *api, const char *name, const fmi2CallbackF
 
 fmi2ValueReference test_vr(const char *name); /* aborts for an unknown name */
 double test_get(fmu_api *api, fmi2Component c, const char *name); /* any type, as double */
+/* The absolute tolerance CVODE gives the face velocities U, from the instance's parameters:
+ * min(rtol 0.1 sqrt(g R), 0.1 u_reg), as src/drum_solver.c sets it. The one copy of that
+ * formula among the tests, which derive bounds from it. */
+double test_atol_u(fmu_api *api, fmi2Component c);
 fmi2Status test_set(fmu_api *api, fmi2Component c, const char *name, double value);
 
 /* Minimal assertion support: every failed CHECK is printed and counted. */

@@ -99,8 +99,8 @@ static double depth_at(fmi2Component c, double U, double theta)
  * over Omega (~1e-6 s), and a 0.05 s grid point falls between them with probability ~2e-5. */
 static void continues_from_flow(fmi2Component c, const trace *uninterrupted, const trace *restored, int n)
 {
-    const double rtol = test_get(&api, c, "rtol"), R = test_get(&api, c, "R"), u_reg = test_get(&api, c, "u_reg");
-    const double atol_u = fmin(0.1 * sqrt(test_get(&api, c, "g") * R) * rtol, 0.1 * u_reg);
+    const double rtol = test_get(&api, c, "rtol"), u_reg = test_get(&api, c, "u_reg");
+    const double atol_u = test_atol_u(&api, c);
     double worst_th = 0.0, ratio_th = 0.0, worst_q = 0.0, ratio_q = 0.0;
     int flowing = 0;
     for (int k = 0; k < n; k++) {

@@ -71,6 +71,27 @@ def value(text):
     return words[text.strip().lower()] if text.strip().lower() in words else float(text)
 
 
+def read(slave, v):
+    """One variable of any type, as a float."""
+    return float(getattr(slave, "get" + v.type)([v.valueReference])[0])
+
+
+def open_slave(md, var, unzipped, name, parameters, callbacks=None):
+    """Instance `name` set up for [0, STOP], with the parameters "name.variable" of
+    `parameters` set in initialization mode, as Maestro does."""
+    s = FMU2Slave(guid=md.guid, unzipDirectory=unzipped, modelIdentifier=md.coSimulation.modelIdentifier,
+                  instanceName=name)
+    s.instantiate(callbacks=callbacks)
+    s.setupExperiment(startTime=0.0, stopTime=STOP)
+    s.enterInitializationMode()
+    for key, val in parameters.items():
+        who, n = key.split(".")
+        if who == name:
+            getattr(s, "set" + var[n].type)([var[n].valueReference], [val])
+    s.exitInitializationMode()
+    return s
+
+
 def jacobi_master(fmu, parameters, snapshots, unzipped):
     """The master Maestro 2.3.0 generates for this scene (its spec.mabl), step by step: a
     snapshot of both instances, b.Omega from a's last outputs, both steps, the outputs; after
@@ -79,8 +100,6 @@ def jacobi_master(fmu, parameters, snapshots, unzipped):
     outputs read after the discarded attempt. Without snapshots a discard fails the run."""
     md = read_model_description(fmu)
     var = {v.name: v for v in md.modelVariables}
-    setter = {"Real": "setReal", "Integer": "setInteger", "Boolean": "setBoolean"}
-    getter = {"Real": "getReal", "Integer": "getInteger", "Boolean": "getBoolean"}
     # The FMU reports every discard through the logger (CV_TOO_MUCH_WORK, where it stopped);
     # counted here rather than printed.
     messages = {}
@@ -92,23 +111,10 @@ def jacobi_master(fmu, parameters, snapshots, unzipped):
     callbacks.logger = fmi2.fmi2CallbackLoggerTYPE(count)
     callbacks.allocateMemory = fmi2.fmi2CallbackAllocateMemoryTYPE(fmi2.calloc)
     callbacks.freeMemory = fmi2.fmi2CallbackFreeMemoryTYPE(fmi2.free)
-    inst = {}
-    for name in ("a", "b"):
-        s = FMU2Slave(guid=md.guid, unzipDirectory=unzipped, modelIdentifier=md.coSimulation.modelIdentifier,
-                      instanceName=name)
-        s.instantiate(callbacks=callbacks)
-        s.setupExperiment(startTime=0.0, stopTime=STOP)
-        s.enterInitializationMode()
-        for key, val in parameters.items():
-            who, n = key.split(".")
-            if who == name:
-                getattr(s, setter[var[n].type])([var[n].valueReference], [val])
-        s.exitInitializationMode()
-        inst[name] = s
+    inst = {name: open_slave(md, var, unzipped, name, parameters, callbacks) for name in ("a", "b")}
 
     def sample():
-        return {f"{name}.{n}": float(getattr(inst[name], getter[var[n].type])([var[n].valueReference])[0])
-                for name, names in LOGGED.items() for n in names}
+        return {f"{name}.{n}": read(inst[name], var[n]) for name, names in LOGGED.items() for n in names}
 
     times, series, discards = [0.0], [sample()], 0
     t, h = 0.0, STEP
@@ -152,23 +158,10 @@ def solo_b(fmu, parameters, times, omega, unzipped):
     times[k - 1] to times[k] (b.Omega read after the step)."""
     md = read_model_description(fmu)
     var = {v.name: v for v in md.modelVariables}
-    s = FMU2Slave(guid=md.guid, unzipDirectory=unzipped, modelIdentifier=md.coSimulation.modelIdentifier,
-                  instanceName="b")
-    s.instantiate()
-    s.setupExperiment(startTime=0.0, stopTime=STOP)
-    s.enterInitializationMode()
-    for key, val in parameters.items():
-        if key.startswith("b."):
-            v = var[key[2:]]
-            {"Real": s.setReal, "Integer": s.setInteger, "Boolean": s.setBoolean}[v.type]([v.valueReference], [val])
-    s.exitInitializationMode()
+    s = open_slave(md, var, unzipped, "b", parameters)
 
     def sample():
-        got = {}
-        for n in LOGGED["b"]:
-            get = {"Real": s.getReal, "Integer": s.getInteger, "Boolean": s.getBoolean}[var[n].type]
-            got["b." + n] = float(get([var[n].valueReference])[0])
-        return got
+        return {"b." + n: read(s, var[n]) for n in LOGGED["b"]}
 
     series = [sample()]
     for k in range(1, len(times)):

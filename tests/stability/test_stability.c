@@ -544,10 +544,9 @@ static void check_continuous(const sim *s)
 static void check_steady(const sim *s)
 {
     const double theta1 = test_get(&api, s->c, "theta1"), theta2 = test_get(&api, s->c, "theta2");
-    const double g = test_get(&api, s->c, "g"), u_reg = test_get(&api, s->c, "u_reg");
     const double q_ss = 0.5 * s->omega * s->R * s->R;
     const double U0 = s->y[Y_depth] > 0.0 ? s->y[Y_flux] / s->y[Y_depth] : 0.0;
-    const double atol_u = fmin(0.1 * sqrt(g * s->R) * s->rtol, 0.1 * u_reg);
+    const double atol_u = test_atol_u(&api, s->c);
     const double rel = 1.4 * 10.0 * (s->rtol + (U0 != 0.0 ? atol_u / fabs(U0) : 0.0));
     const double tol = rel * fabs(s->y[Y_flux]), tol_dot = rel * fabs(s->omega);
     const double th = s->y[Y_theta];
