@@ -90,6 +90,16 @@ drumsim_broken(absurd_size "declares 3758096384 bytes, an absurd size"
   run ${_fix}/absurd_size.fmu)
 drumsim_broken(csize_beyond "entry 'resources/data.bin' declares 4294967280 compressed bytes, more than the archive's [0-9]+ bytes"
   run ${_fix}/csize_beyond.fmu)
+# zip64: libzip reads it (drumsim_info_zip64); a damaged zip64 field was reported as "No such file".
+add_test(NAME drumsim_info_zip64 COMMAND ${_expect} ok "angle +30 deg" ${_drumsim} info ${_fix}/zip64.fmu)
+drumsim_broken(zip64_no_extra "entry 2 'resources/data.bin' marks its size, compressed size and local header offset as zip64 [(]0xFFFFFFFF[)] but has no zip64 extra field with their values"
+  run ${_fix}/zip64_no_extra.fmu)
+drumsim_broken(zip64_short_extra "entry 2 'resources/data.bin' marks .* as zip64 [(]0xFFFFFFFF[)], so its zip64 extra field should hold 24 bytes, but it holds 8"
+  run ${_fix}/zip64_short_extra.fmu)
+drumsim_broken(zip64_no_locator "end of central directory record at offset [0-9]+ marks .* as zip64 .* but no zip64 end of central directory locator precedes it"
+  run ${_fix}/zip64_no_locator.fmu)
+drumsim_broken(zip64_bad_locator "zip64 end of central directory locator at offset [0-9]+ points to offset 16, where there is no zip64 end of central directory record"
+  run ${_fix}/zip64_bad_locator.fmu)
 drumsim_broken(symlink "'resources/link' is a symbolic link"
   run ${_fix}/symlink.fmu)
 drumsim_broken(md_malformed "modelDescription.xml line [0-9]+: malformed XML"

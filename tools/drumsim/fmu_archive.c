@@ -3,6 +3,7 @@
 #include "fmu_archive.h"
 
 #include "util.h"
+#include "zip_cdir.h"
 
 #include <errno.h>
 #include <fcntl.h>
@@ -278,6 +279,27 @@ static int check_entries(zip_t *za, zip_int64_t n, unsigned long long file_size,
     return 0;
 }
 
+/* Why libzip refused the archive at path: what our own reading of its end records and central
+ * directory finds wrong (libzip says "No such file" for a zip64 field without its extra field),
+ * else libzip's word. */
+static int refused(const char *path, int code, char *err)
+{
+    char why[DS_ERRLEN];
+    int found = 0, fd = open(path, O_RDONLY | O_CLOEXEC);
+    if (fd >= 0) {
+        struct stat st;
+        zcd_archive z;
+        if (fstat(fd, &st) == 0) {
+            found = zcd_read(fd, (uint64_t)st.st_size, &z, why) != 0;
+            if (!found) zcd_free(&z);
+        }
+        close(fd);
+    }
+    if (found) return ds_fail(err, "'%s' is not a readable zip archive: %s", path, why);
+    return ds_fail(err, "'%s' is not a readable zip archive: %s (expected an FMU, which is a zip file)", path,
+                   zip_error_text(code, why, sizeof why));
+}
+
 int fmu_archive_open(const char *path, fmu_archive *a, char *err)
 {
     memset(a, 0, sizeof *a);
@@ -297,11 +319,7 @@ int fmu_archive_open(const char *path, fmu_archive *a, char *err)
      * fails its CRC when read, the names we trust come from the central directory, and
      * check_entries refuses compressed sizes the file cannot hold. */
     zip_t *za = zip_open(path, ZIP_RDONLY, &code);
-    if (!za) {
-        char buf[200];
-        return ds_fail(err, "'%s' is not a readable zip archive: %s (expected an FMU, which is a zip file)", path,
-                       zip_error_text(code, buf, sizeof buf));
-    }
+    if (!za) return refused(path, code, err);
     zip_int64_t n = zip_get_num_entries(za, 0);
     char e2[DS_ERRLEN];
     if (n < 0 || check_entries(za, n, (unsigned long long)st.st_size, e2) != 0) {

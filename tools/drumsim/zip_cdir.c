@@ -1,0 +1,229 @@
+/* zip_cdir.c: see zip_cdir.h. */
+#include "zip_cdir.h"
+
+#include "util.h"
+
+#include <errno.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#define EOCD_LEN 22     /* end of central directory record, without its comment */
+#define LOC64_LEN 20    /* zip64 end of central directory locator */
+#define EOCD64_LEN 56   /* zip64 end of central directory record, without its extensible data */
+#define CDH_LEN 46      /* central directory header, without name, extra field and comment */
+#define MAX_COMMENT 65535u
+#define M16 0xFFFFu     /* the zip64 markers */
+#define M32 0xFFFFFFFFu
+
+static uint16_t le16(const unsigned char *p) { return (uint16_t)(p[0] | p[1] << 8); }
+static uint32_t le32(const unsigned char *p) { return (uint32_t)le16(p) | (uint32_t)le16(p + 2) << 16; }
+static uint64_t le64(const unsigned char *p) { return (uint64_t)le32(p) | (uint64_t)le32(p + 4) << 32; }
+
+/* 0 when the n bytes at off were read; callers keep off + n within the file's size. */
+static int read_at(int fd, uint64_t off, void *buf, size_t n)
+{
+    for (size_t got = 0; got < n;) {
+        ssize_t r = pread(fd, (char *)buf + got, n - got, (off_t)(off + got));
+        if (r < 0 && errno == EINTR) continue;
+        if (r <= 0) {
+            if (r == 0) errno = 0; /* the file shrank */
+            return -1;
+        }
+        got += (size_t)r;
+    }
+    return 0;
+}
+
+static int read_fail(char *err, uint64_t off, size_t n)
+{
+    return ds_fail(err, "cannot read %zu bytes at offset %llu: %s", n, (unsigned long long)off,
+                   errno ? strerror(errno) : "the file is shorter than when it was opened");
+}
+
+typedef struct {
+    uint64_t n, size, offset; /* entries, bytes and start of the central directory */
+} cd_place;
+
+/* Where the end record at pos (rec, EOCD_LEN bytes) places the central directory: through the
+ * zip64 end record when a zip64 locator precedes it (as libzip reads it), else as it says. */
+static int place_cd(int fd, uint64_t pos, const unsigned char *rec, cd_place *c, char *err)
+{
+    c->n = le16(rec + 10);
+    c->size = le32(rec + 12);
+    c->offset = le32(rec + 16);
+    uint64_t end = pos; /* the central directory ends before this */
+    unsigned char loc[LOC64_LEN], r64[EOCD64_LEN];
+    if (pos >= LOC64_LEN && read_at(fd, pos - LOC64_LEN, loc, LOC64_LEN) == 0 && le32(loc) == 0x07064b50) {
+        uint64_t at = le64(loc + 8), before = pos - LOC64_LEN;
+        if (before < EOCD64_LEN || at > before - EOCD64_LEN || read_at(fd, at, r64, EOCD64_LEN) != 0 ||
+            le32(r64) != 0x06064b50)
+            return ds_fail(err, "the zip64 end of central directory locator at offset %llu points to offset %llu, "
+                           "where there is no zip64 end of central directory record: expected one there",
+                           (unsigned long long)before, (unsigned long long)at);
+        c->n = le64(r64 + 32);
+        c->size = le64(r64 + 40);
+        c->offset = le64(r64 + 48);
+        end = at;
+    }
+    if (c->size > end || c->offset > end - c->size) {
+        int marked = le16(rec + 10) == M16 || le32(rec + 12) == M32 || le32(rec + 16) == M32;
+        if (marked && end == pos)
+            return ds_fail(err, "the end of central directory record at offset %llu marks its entry count, size or "
+                           "offset as zip64 (0xFFFF, 0xFFFFFFFF) but no zip64 end of central directory locator "
+                           "precedes it: expected that locator (drumsim reads intact zip64 archives)",
+                           (unsigned long long)pos);
+        return ds_fail(err, "the end of central directory record at offset %llu places the central directory's %llu "
+                       "bytes at offset %llu, past the record: expected the central directory before it",
+                       (unsigned long long)end, (unsigned long long)c->size, (unsigned long long)c->offset);
+    }
+    if (c->n > c->size / CDH_LEN)
+        return ds_fail(err, "the end of central directory record declares %llu entries, more than its central "
+                       "directory of %llu bytes holds: expected at most %llu (%d bytes each at least)",
+                       (unsigned long long)c->n, (unsigned long long)c->size,
+                       (unsigned long long)(c->size / CDH_LEN), CDH_LEN);
+    unsigned char sig[4];
+    if (c->n > 0 && (read_at(fd, c->offset, sig, 4) != 0 || le32(sig) != 0x02014b50))
+        return ds_fail(err, "the end of central directory record at offset %llu places the central directory at "
+                       "offset %llu, where no central directory header is: expected one there",
+                       (unsigned long long)pos, (unsigned long long)c->offset);
+    return 0;
+}
+
+/* Finds the end record, searching back from the end of the file over the longest comment. */
+static int find_end(int fd, uint64_t file_size, cd_place *c, char *err)
+{
+    if (file_size < EOCD_LEN)
+        return ds_fail(err, "it has %llu bytes, fewer than the %d of an end of central directory record: expected "
+                       "a zip archive", (unsigned long long)file_size, EOCD_LEN);
+    size_t tail = file_size < EOCD_LEN + MAX_COMMENT ? (size_t)file_size : EOCD_LEN + MAX_COMMENT;
+    uint64_t base = file_size - tail;
+    unsigned char *buf = ds_malloc(tail);
+    int rc = -1, tried = 0;
+    if (read_at(fd, base, buf, tail) != 0) {
+        read_fail(err, base, tail);
+        goto done;
+    }
+    for (size_t i = tail - EOCD_LEN + 1; rc != 0 && i-- > 0;) {
+        if (memcmp(buf + i, "PK\5\6", 4) != 0) continue;
+        /* A comment may hold the signature too: the first record that places a central
+         * directory is the one, and the last one in the file names the error. */
+        char e2[DS_ERRLEN];
+        rc = place_cd(fd, base + i, buf + i, c, tried ? e2 : err);
+        tried = 1;
+    }
+    if (!tried)
+        ds_fail(err, "no end of central directory record in its last %zu bytes: expected one, since every "
+                "zip archive ends with that record", tail);
+done:
+    free(buf);
+    return rc;
+}
+
+/* Replaces the fields an entry marks as zip64 (0xFFFFFFFF; its disk number 0xFFFF) by their values
+ * in its zip64 extra field (id 1), which holds exactly those, in this order (APPNOTE 4.5.3). */
+static int zip64_fields(zcd_entry *e, unsigned disk, const unsigned char *x, size_t xl, size_t i, char *err)
+{
+    uint64_t *f[3] = {&e->size, &e->csize, &e->offset};
+    static const char *const what[4] = {"size", "compressed size", "local header offset", "disk number"};
+    const char *marked[4];
+    size_t need = 0, k = 0;
+    for (int j = 0; j < 4; j++)
+        if (j < 3 ? *f[j] == M32 : disk == M16) {
+            marked[k++] = what[j];
+            need += j < 3 ? 8 : 4;
+        }
+    if (!need) return 0;
+    char names[96] = "";
+    for (size_t j = 0, at = 0; j < k; j++, at = strlen(names))
+        snprintf(names + at, sizeof names - at, "%s%s", j == 0 ? "" : j + 1 < k ? ", " : " and ", marked[j]);
+    const unsigned char *data = NULL;
+    size_t dl = 0;
+    for (size_t q = 0; q + 4 <= xl;) {
+        size_t id = le16(x + q), len = le16(x + q + 2);
+        if (len > xl - q - 4) break; /* overruns the extra field: not there */
+        if (id == 1) {
+            data = x + q + 4;
+            dl = len;
+            break;
+        }
+        q += 4 + len;
+    }
+    if (!data)
+        return ds_fail(err, "central directory entry %zu '%s' marks its %s as zip64 (0xFFFFFFFF) but has no zip64 "
+                       "extra field with %s: expected that field (drumsim reads intact zip64 archives)",
+                       i + 1, ds_clip(e->name, 80), names, k > 1 ? "their values" : "its value");
+    if (dl != need)
+        return ds_fail(err, "central directory entry %zu '%s' marks its %s as zip64 (0xFFFFFFFF), so its zip64 "
+                       "extra field should hold %zu bytes, but it holds %zu: expected exactly the marked fields",
+                       i + 1, ds_clip(e->name, 80), names, need, dl);
+    size_t q = 0;
+    for (int j = 0; j < 3; j++)
+        if (*f[j] == M32) {
+            *f[j] = le64(data + q);
+            q += 8;
+        }
+    return 0;
+}
+
+static int read_entries(int fd, const cd_place *c, zcd_archive *z, char *err)
+{
+    unsigned char *cd = ds_malloc((size_t)c->size);
+    if (read_at(fd, c->offset, cd, (size_t)c->size) != 0) {
+        free(cd);
+        return read_fail(err, c->offset, (size_t)c->size);
+    }
+    z->entries = ds_calloc((size_t)c->n, sizeof *z->entries);
+    int rc = 0;
+    size_t p = 0, left = (size_t)c->size;
+    for (size_t i = 0; i < c->n && rc == 0; i++) {
+        const unsigned char *h = cd + p;
+        if (left < CDH_LEN || le32(h) != 0x02014b50) {
+            rc = ds_fail(err, "central directory entry %zu of %llu has no header at offset %llu: expected the "
+                         "entries one after the other in the central directory's %llu bytes",
+                         i + 1, (unsigned long long)c->n, (unsigned long long)(c->offset + p),
+                         (unsigned long long)c->size);
+            break;
+        }
+        size_t nl = le16(h + 28), xl = le16(h + 30), cl = le16(h + 32);
+        if (left - CDH_LEN < nl + xl + cl) {
+            rc = ds_fail(err, "central directory entry %zu of %llu (name, extra field and comment of %zu bytes) runs "
+                         "past the central directory's end at offset %llu: expected it to fit",
+                         i + 1, (unsigned long long)c->n, nl + xl + cl,
+                         (unsigned long long)(c->offset + c->size));
+            break;
+        }
+        zcd_entry *e = &z->entries[z->n++];
+        e->name = ds_strndup((const char *)h + CDH_LEN, nl);
+        e->csize = le32(h + 20);
+        e->size = le32(h + 24);
+        e->offset = le32(h + 42);
+        rc = zip64_fields(e, le16(h + 34), h + CDH_LEN + nl, xl, i, err);
+        p += CDH_LEN + nl + xl + cl;
+        left -= CDH_LEN + nl + xl + cl;
+    }
+    free(cd);
+    return rc;
+}
+
+int zcd_read(int fd, uint64_t file_size, zcd_archive *z, char *err)
+{
+    memset(z, 0, sizeof *z);
+    cd_place c;
+    if (find_end(fd, file_size, &c, err) != 0) return -1;
+    z->cd_offset = c.offset;
+    z->cd_size = c.size;
+    if (read_entries(fd, &c, z, err) != 0) {
+        zcd_free(z);
+        return -1;
+    }
+    return 0;
+}
+
+void zcd_free(zcd_archive *z)
+{
+    for (size_t i = 0; i < z->n; i++) free(z->entries[i].name);
+    free(z->entries);
+    memset(z, 0, sizeof *z);
+}
