@@ -90,6 +90,19 @@ drumsim_broken(absurd_size "declares 3758096384 bytes, an absurd size"
   run ${_fix}/absurd_size.fmu)
 drumsim_broken(csize_beyond "entry 'resources/data.bin' declares 4294967280 compressed bytes, more than the archive's [0-9]+ bytes"
   run ${_fix}/csize_beyond.fmu)
+# Each entry's header and data must lie before the central directory, apart from the others'; only
+# the compressed sizes summed were checked, so these three ran with exit 0 and two more gave libzip's
+# "Invalid argument" and "Zip archive inconsistent".
+drumsim_broken(csize_past_end "entry 'resources/data.bin' declares 163 compressed bytes from offset [0-9]+, which run 157 bytes past the start of the central directory"
+  run ${_fix}/csize_past_end.fmu)
+drumsim_broken(csize_into_cd "entry 'resources/data.bin' declares 46 compressed bytes from offset [0-9]+, which run 40 bytes past the start of the central directory"
+  run ${_fix}/csize_into_cd.fmu)
+drumsim_broken(csize_into_next "entries 'modelDescription.xml' and 'resources/data.bin' overlap"
+  run ${_fix}/csize_into_next.fmu)
+drumsim_broken(csize_wraps "entry 'resources/data.bin' declares 18446744073709551516 compressed bytes, more than the archive's [0-9]+ bytes"
+  run ${_fix}/csize_wraps.fmu)
+drumsim_broken(offset_past_end "entry 'resources/data.bin' has its local header at offset [0-9]+, which does not end before the central directory"
+  run ${_fix}/offset_past_end.fmu)
 # zip64: libzip reads it (drumsim_info_zip64); a damaged zip64 field was reported as "No such file".
 add_test(NAME drumsim_info_zip64 COMMAND ${_expect} ok "angle +30 deg" ${_drumsim} info ${_fix}/zip64.fmu)
 drumsim_broken(zip64_no_extra "entry 2 'resources/data.bin' marks its size, compressed size and local header offset as zip64 [(]0xFFFFFFFF[)] but has no zip64 extra field with their values"

@@ -236,9 +236,8 @@ done:
     return rc;
 }
 
-static int check_entries(zip_t *za, zip_int64_t n, unsigned long long file_size, char *err)
+static int check_entries(zip_t *za, zip_int64_t n, char *err)
 {
-    unsigned long long packed = 0;
     if (n > DS_ZIP_MAX_ENTRIES)
         return ds_fail(err, "%lld entries, expected at most %d", (long long)n, DS_ZIP_MAX_ENTRIES);
     unsigned long long total = 0;
@@ -254,15 +253,6 @@ static int check_entries(zip_t *za, zip_int64_t n, unsigned long long file_size,
         if (st.size > DS_ZIP_MAX_ENTRY_SIZE)
             return ds_fail(err, "entry '%s' declares %llu bytes, an absurd size: expected at most %llu",
                            ds_clip(st.name, 80), (unsigned long long)st.size, (unsigned long long)DS_ZIP_MAX_ENTRY_SIZE);
-        /* The consistency checks we cannot ask libzip for (see fmu_archive_open): compressed data
-         * never overlaps, so all of it fits in the file. A size past the end was accepted. */
-        if (st.valid & ZIP_STAT_COMP_SIZE) {
-            packed += st.comp_size;
-            if (packed > file_size)
-                return ds_fail(err, "entry '%s' declares %llu compressed bytes, %s the archive's %llu bytes: expected an "
-                               "intact archive", ds_clip(st.name, 80), (unsigned long long)st.comp_size,
-                               st.comp_size > file_size ? "more than" : "with the entries before it more than", file_size);
-        }
         total += st.size;
         if (total > DS_ZIP_MAX_TOTAL_SIZE)
             return ds_fail(err, "the entries declare more than %llu bytes in all, an absurd size for an FMU",
@@ -279,23 +269,36 @@ static int check_entries(zip_t *za, zip_int64_t n, unsigned long long file_size,
     return 0;
 }
 
-/* Why libzip refused the archive at path: what our own reading of its end records and central
- * directory finds wrong (libzip says "No such file" for a zip64 field without its extra field),
- * else libzip's word. */
+/* drumsim's own reading of the archive's end records and central directory (zip_cdir.h): -1 with
+ * err when it finds them damaged. With n >= 0 (libzip opened the archive and counts n entries) it
+ * also checks where each entry's header and data lie, the consistency checks libzip makes only
+ * with ZIP_CHECKCONS: a compressed size past the end of the file was accepted. */
+static int check_cdir(const char *path, zip_int64_t n, char *err)
+{
+    struct stat st;
+    int fd = open(path, O_RDONLY | O_CLOEXEC);
+    if (fd < 0 || fstat(fd, &st) != 0) {
+        ds_fail(err, "cannot open FMU '%s': %s", path, strerror(errno));
+        if (fd >= 0) close(fd);
+        return -1;
+    }
+    zcd_archive z;
+    int rc = zcd_read(fd, (uint64_t)st.st_size, &z, err);
+    if (rc == 0 && n >= 0 && z.n != (size_t)n)
+        rc = ds_fail(err, "libzip counts %lld entries, drumsim's reading of the central directory %zu: expected the "
+                     "same count", (long long)n, z.n);
+    if (rc == 0 && n >= 0) rc = zcd_check_data(fd, (uint64_t)st.st_size, &z, err);
+    zcd_free(&z);
+    close(fd);
+    return rc;
+}
+
+/* Why libzip refused the archive at path: what our own reading finds wrong (libzip says "No such
+ * file" for a zip64 field without its extra field), else libzip's word. */
 static int refused(const char *path, int code, char *err)
 {
     char why[DS_ERRLEN];
-    int found = 0, fd = open(path, O_RDONLY | O_CLOEXEC);
-    if (fd >= 0) {
-        struct stat st;
-        zcd_archive z;
-        if (fstat(fd, &st) == 0) {
-            found = zcd_read(fd, (uint64_t)st.st_size, &z, why) != 0;
-            if (!found) zcd_free(&z);
-        }
-        close(fd);
-    }
-    if (found) return ds_fail(err, "'%s' is not a readable zip archive: %s", path, why);
+    if (check_cdir(path, -1, why) != 0) return ds_fail(err, "'%s' is not a readable zip archive: %s", path, why);
     return ds_fail(err, "'%s' is not a readable zip archive: %s (expected an FMU, which is a zip file)", path,
                    zip_error_text(code, why, sizeof why));
 }
@@ -317,12 +320,12 @@ int fmu_archive_open(const char *path, fmu_archive *a, char *err)
     /* No ZIP_CHECKCONS: common writers (libarchive, as in cmake -E tar) emit data descriptors that
      * it calls inconsistent. A truncated archive still fails here (no end record), damaged data
      * fails its CRC when read, the names we trust come from the central directory, and
-     * check_entries refuses compressed sizes the file cannot hold. */
+     * check_cdir refuses entries whose header or data the file cannot hold where it says. */
     zip_t *za = zip_open(path, ZIP_RDONLY, &code);
     if (!za) return refused(path, code, err);
     zip_int64_t n = zip_get_num_entries(za, 0);
     char e2[DS_ERRLEN];
-    if (n < 0 || check_entries(za, n, (unsigned long long)st.st_size, e2) != 0) {
+    if (n < 0 || check_entries(za, n, e2) != 0 || check_cdir(path, n, e2) != 0) {
         if (n < 0) ds_fail(err, "'%s': cannot count the archive's entries", path);
         else ds_fail(err, "%s: %s", path, e2);
         zip_discard(za);

@@ -227,3 +227,73 @@ void zcd_free(zcd_archive *z)
     free(z->entries);
     memset(z, 0, sizeof *z);
 }
+
+#define LOCH_LEN 30 /* local file header, without name and extra field */
+
+typedef struct {
+    uint64_t start, end; /* the local header's offset, the end of the compressed data */
+    size_t i;
+} span;
+
+static int cmp_span(const void *a, const void *b)
+{
+    const span *x = a, *y = b;
+    if (x->start != y->start) return x->start < y->start ? -1 : 1;
+    return x->i < y->i ? -1 : x->i > y->i;
+}
+
+/* Where entry i's header and data end, from its local header; -1 when they do not end before the
+ * central directory. Each bound is checked alone, so no sum can wrap around. */
+static int entry_span(int fd, uint64_t file_size, const zcd_archive *z, size_t i, span *s, char *err)
+{
+    const zcd_entry *e = &z->entries[i];
+    const char *name = ds_clip(e->name, 80);
+    uint64_t cd = z->cd_offset;
+    if (e->csize > file_size)
+        return ds_fail(err, "entry '%s' declares %llu compressed bytes, more than the archive's %llu bytes: expected "
+                       "an intact archive", name, (unsigned long long)e->csize, (unsigned long long)file_size);
+    if (cd < LOCH_LEN || e->offset > cd - LOCH_LEN)
+        return ds_fail(err, "entry '%s' has its local header at offset %llu, which does not end before the central "
+                       "directory at offset %llu: expected every entry before the central directory", name,
+                       (unsigned long long)e->offset, (unsigned long long)cd);
+    unsigned char h[LOCH_LEN];
+    if (read_at(fd, e->offset, h, LOCH_LEN) != 0) return read_fail(err, e->offset, LOCH_LEN);
+    if (le32(h) != 0x04034b50)
+        return ds_fail(err, "entry '%s' has no local header at offset %llu, where the central directory places it: "
+                       "expected one there", name, (unsigned long long)e->offset);
+    uint64_t data = e->offset + LOCH_LEN + le16(h + 26) + le16(h + 28);
+    if (data > cd)
+        return ds_fail(err, "entry '%s' has a local header at offset %llu whose name and extra field run to offset "
+                       "%llu, past the central directory at offset %llu: expected every entry before the central "
+                       "directory", name, (unsigned long long)e->offset, (unsigned long long)data,
+                       (unsigned long long)cd);
+    if (e->csize > cd - data)
+        return ds_fail(err, "entry '%s' declares %llu compressed bytes from offset %llu, which run %llu bytes past the "
+                       "start of the central directory at offset %llu: expected its data to end before it", name,
+                       (unsigned long long)e->csize, (unsigned long long)data,
+                       (unsigned long long)(e->csize - (cd - data)), (unsigned long long)cd);
+    s->start = e->offset;
+    s->end = data + e->csize;
+    s->i = i;
+    return 0;
+}
+
+int zcd_check_data(int fd, uint64_t file_size, const zcd_archive *z, char *err)
+{
+    span *s = ds_malloc(z->n * sizeof *s);
+    int rc = 0;
+    for (size_t i = 0; i < z->n && rc == 0; i++) rc = entry_span(fd, file_size, z, i, &s[i], err);
+    if (rc == 0 && z->n > 1) {
+        /* sorted by offset, each entry must end before the next begins */
+        qsort(s, z->n, sizeof *s, cmp_span);
+        for (size_t k = 0; k + 1 < z->n && rc == 0; k++)
+            if (s[k].end > s[k + 1].start)
+                rc = ds_fail(err, "entries '%s' and '%s' overlap: the first spans offsets %llu to %llu, the second "
+                             "begins at %llu: expected every entry's header and data apart from the others'",
+                             ds_clip(z->entries[s[k].i].name, 80), ds_clip(z->entries[s[k + 1].i].name, 80),
+                             (unsigned long long)s[k].start, (unsigned long long)s[k].end,
+                             (unsigned long long)s[k + 1].start);
+    }
+    free(s);
+    return rc;
+}
