@@ -388,6 +388,68 @@ static void test_plan_scene_input_ranges(void)
     md_free(&md);
 }
 
+/* Thousands of settings and inputs: each setting was compared with every earlier one and with
+ * every input, each input with every earlier one, and an Enumeration value with every item name
+ * of its type. Those look-ups are by position now; the strcmp calls counted here are the item
+ * names' (N * N before), the pointer comparisons of the other loops leave nothing to count. */
+static void test_plan_many_names(void)
+{
+    enum { N = 3000 };
+    char *x = NULL, *scene = NULL;
+    size_t len = 0, cap = 0, slen = 0, scap = 0;
+    append(&x, &len, &cap, "<fmiModelDescription fmiVersion=\"2.0\" modelName=\"M\" guid=\"g%d\"><CoSimulation "
+           "modelIdentifier=\"M\" canHandleVariableCommunicationStepSize=\"true\"/><TypeDefinitions>"
+           "<SimpleType name=\"E\"><Enumeration>", 0);
+    for (int i = 0; i < N; i++) append(&x, &len, &cap, "<Item name=\"i%d\" value=\"%d\"/>", i);
+    append(&x, &len, &cap, "</Enumeration></SimpleType></TypeDefinitions><ModelVariables>%.0d", 0);
+    for (int i = 0; i < N; i++)
+        append(&x, &len, &cap, "<ScalarVariable name=\"e%d\" valueReference=\"%d\" causality=\"parameter\" "
+               "variability=\"fixed\"><Enumeration declaredType=\"E\" start=\"0\"/></ScalarVariable>", i);
+    for (int i = 0; i < N; i++)
+        append(&x, &len, &cap, "<ScalarVariable name=\"u%d\" valueReference=\"%d\" causality=\"input\">"
+               "<Real start=\"0\"/></ScalarVariable>", i);
+    append(&x, &len, &cap, "</ModelVariables><ModelStructure/></fmiModelDescription>%.0d", 0);
+    append(&scene, &slen, &scap, "[parameters%.0d]\n", 0);
+    for (int i = 0; i < N; i++) append(&scene, &slen, &scap, "e%d = i%d\n", i);
+    append(&scene, &slen, &scap, "[input%.0d]\n", 0);
+    for (int i = 0; i < N; i++) append(&scene, &slen, &scap, "u%d = constant 0\n", i);
+    model_description md;
+    ds_scene sc;
+    ds_plan p;
+    char err[DS_ERRLEN];
+    int ok = md_parse(x, len, &md, err) == 0;
+    CHECK(ok);
+    free(x);
+    if (!ok || ds_scene_parse(scene, slen, "many.scene", &sc, err) != 0) {
+        CHECK(0);
+        fprintf(stderr, "%s\n", err);
+        free(scene);
+        if (ok) md_free(&md);
+        return;
+    }
+    free(scene);
+    CHECK(ds_scene_add_set(&sc, "e17=i5", err) == 0); /* as --set: replaces the scene's e17 = i17 */
+    strcmp_calls = 0;
+    int rc = ds_plan_build(&md, &sc, &p, err);
+    unsigned long calls = strcmp_calls;
+    CHECK(rc == 0);
+    if (rc == 0) {
+        CHECK(p.nsets == N && p.ninputs == N);
+        int values = 1;
+        for (size_t i = 0; i < p.nsets && i < N; i++) values &= p.sets[i].num == (i == 17 ? 5 : (double)i);
+        CHECK(values && p.sets[17].v == md_find(&md, "e17") && p.inputs[N - 1].v == md_find(&md, "u2999"));
+        ds_plan_free(&p);
+    }
+    /* about 41 * N now: two binary searches a setting (its name, its item), one an input */
+    printf("many plan names: %lu strcmp calls for %d settings and %d inputs\n", calls, N, N);
+    CHECK(calls < 100ul * N);
+    CHECK(ds_scene_add_set(&sc, "u2042=1", err) == 0);
+    CHECK(ds_plan_build(&md, &sc, &p, err) != 0 &&
+          strstr(err, "input 'u2042' is both set to a value and driven by many.scene line 5045: expected one of the two"));
+    ds_scene_free(&sc);
+    md_free(&md);
+}
+
 static void test_scene(void)
 {
     const char text[] = "# a scene\n"
@@ -549,6 +611,7 @@ int main(void)
     test_plan_int_ranges();
     test_md_nonfinite();
     test_plan_scene_input_ranges();
+    test_plan_many_names();
     test_scene();
     test_scene_many_names();
     test_csv();

@@ -468,6 +468,7 @@ static void index_names(model_description *md)
         t->sorted_values = ds_malloc(t->nitems * sizeof *t->sorted_values);
         for (size_t k = 0; k < t->nitems; k++) t->sorted_values[k] = t->items[k].value;
         qsort(t->sorted_values, t->nitems, sizeof *t->sorted_values, cmp_long);
+        t->item_refs = ds_names_index(t->items, t->nitems, sizeof *t->items, offsetof(md_item, name));
     }
 }
 
@@ -639,6 +640,7 @@ void md_free(model_description *md)
         for (size_t k = 0; k < t->nitems; k++) free(t->items[k].name), free(t->items[k].description);
         free(t->items);
         free(t->sorted_values);
+        free(t->item_refs);
         free(t->name);
         free(t->description);
         free_type_attrs(&t->a);
@@ -689,6 +691,12 @@ const md_display_unit *md_find_display_unit(const md_unit *u, const char *name)
 int md_enum_has_value(const md_simple_type *t, long value)
 {
     return t->nitems && bsearch(&value, t->sorted_values, t->nitems, sizeof value, cmp_long) != NULL;
+}
+
+const md_item *md_enum_find_item(const md_simple_type *t, const char *name)
+{
+    const size_t at = ds_names_find(t->item_refs, t->nitems, name);
+    return at == (size_t)-1 ? NULL : &t->items[at];
 }
 
 const md_simple_type *md_var_type(const model_description *md, const md_variable *v)

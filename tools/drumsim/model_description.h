@@ -48,6 +48,7 @@ typedef struct {
     md_item *items;
     size_t nitems, cap_items;
     long *sorted_values; /* the items' values in ascending order, for md_enum_has_value */
+    struct ds_name_ref *item_refs; /* sorted, for md_enum_find_item */
     long line;
 } md_simple_type;
 
@@ -128,6 +129,8 @@ const md_variable *md_find(const model_description *md, const char *name);
 const md_unit *md_find_unit(const model_description *md, const char *name);
 const md_display_unit *md_find_display_unit(const md_unit *u, const char *name);
 int md_enum_has_value(const md_simple_type *t, long value);
+/* The first item named name (validation warns of a name used twice), or NULL. */
+const md_item *md_enum_find_item(const md_simple_type *t, const char *name);
 const md_simple_type *md_var_type(const model_description *md, const md_variable *v);
 
 /* The standard's default for initial, or MD_INITIAL_NONE where initial is not allowed. */

@@ -82,10 +82,10 @@ int ds_resolve_setting(const model_description *md, const char *name, const char
         return 0;
     case MD_ENUMERATION: {
         const md_simple_type *t = md_var_type(md, v);
+        const md_item *item = t ? md_enum_find_item(t, value) : NULL;
         long l;
-        int found = 0;
-        for (size_t i = 0; t && i < t->nitems; i++)
-            if (strcmp(t->items[i].name, value) == 0) out->num = (double)t->items[i].value, found = 1;
+        int found = item != NULL;
+        if (item) out->num = (double)item->value;
         if (!found && ds_parse_long(value, &l) == 0) {
             if (!fits_int32((double)l))
                 return ds_fail(err, "%s: %s = '%s' is outside the 32-bit range: expected an item name of enumeration %s "
@@ -179,21 +179,31 @@ static int check_signal(const model_description *md, const ds_input *in, double 
     return 0;
 }
 
+/* Where each variable is in the plan's settings and inputs, by its position in md->vars, where
+ * every ds_setting and ds_input points: (size_t)-1 when it is not set, not driven. Searching the
+ * lists instead made a plan quadratic in the number of settings and inputs. */
+typedef struct {
+    size_t *set_at, *input_at;
+} plan_slots;
+
+static size_t *slot_of(const model_description *md, size_t *at, const md_variable *v) { return &at[v - md->vars]; }
+
 static int add_input(const model_description *md, ds_plan *p, const char *name, const char *origin, size_t *cap,
-                     const md_variable **var, char *err)
+                     const plan_slots *ps, const md_variable **var, char *err)
 {
     const md_variable *v = md_find(md, name);
     char list[400];
-    list_names(md, is_input, list, sizeof list);
+    if (!v || v->causality != MD_INPUT) list_names(md, is_input, list, sizeof list);
     if (!v) return ds_fail(err, "%s: the FMU has no variable '%s': expected an input, one of %s", origin, ds_clip(name, 60), list);
     if (v->causality != MD_INPUT)
         return ds_fail(err, "%s: '%s' is not an input (causality %s): expected one of %s", origin, v->name,
                        md_causality_name(v->causality), list);
     if (v->type == MD_STRING) return ds_fail(err, "%s: input '%s' is a String: expected a numeric input", origin, v->name);
-    for (size_t i = 0; i < p->ninputs; i++)
-        if (p->inputs[i].v == v)
-            return ds_fail(err, "%s: input '%s' is already driven by %s: expected one signal per input", origin, v->name,
-                           p->inputs[i].origin);
+    size_t *at = slot_of(md, ps->input_at, v);
+    if (*at != (size_t)-1)
+        return ds_fail(err, "%s: input '%s' is already driven by %s: expected one signal per input", origin, v->name,
+                       p->inputs[*at].origin);
+    *at = p->ninputs;
     ds_input *in = DS_PUSH(p->inputs, p->ninputs, *cap);
     memset(in, 0, sizeof *in);
     in->v = v;
@@ -202,7 +212,8 @@ static int add_input(const model_description *md, ds_plan *p, const char *name, 
     return 0;
 }
 
-static int read_input_file(const model_description *md, ds_plan *p, const char *path, size_t *cap, char *err)
+static int read_input_file(const model_description *md, ds_plan *p, const char *path, size_t *cap,
+                           const plan_slots *ps, char *err)
 {
     ds_table t;
     if (ds_csv_read(path, &t, err) || ds_csv_check_time(&t, path, err)) {
@@ -217,7 +228,7 @@ static int read_input_file(const model_description *md, ds_plan *p, const char *
     for (size_t c = 1; c < t.ncol && !rc; c++) {
         const md_variable *v;
         char *origin = ds_sprintf("%s column '%s'", path, t.names[c]);
-        rc = add_input(md, p, t.names[c], origin, cap, &v, err);
+        rc = add_input(md, p, t.names[c], origin, cap, ps, &v, err);
         free(origin);
         if (rc) break;
         int hold = v->type != MD_REAL || v->variability == MD_DISCRETE;
@@ -290,37 +301,45 @@ int ds_plan_build(const model_description *md, const ds_scene *sc, ds_plan *p, c
 {
     memset(p, 0, sizeof *p);
     if (set_grid(md, sc, p, err)) return -1;
+    plan_slots ps;
+    ps.set_at = ds_malloc(2 * md->nvars * sizeof *ps.set_at);
+    ps.input_at = ps.set_at + md->nvars;
+    memset(ps.set_at, 0xff, 2 * md->nvars * sizeof *ps.set_at); /* all (size_t)-1 */
     size_t cap = 0;
     /* Assignments: a later one for the same name (from --set) replaces an earlier one. */
     for (size_t i = 0; i < sc->nparams; i++) {
         ds_setting s;
         if (ds_resolve_setting(md, sc->params[i].name, sc->params[i].value, sc->params[i].origin, &s, err)) goto fail;
-        size_t j = 0;
-        while (j < p->nsets && p->sets[j].v != s.v) j++;
-        if (j == p->nsets) *DS_PUSH(p->sets, p->nsets, cap) = s;
-        else p->sets[j] = s;
+        size_t *at = slot_of(md, ps.set_at, s.v);
+        if (*at == (size_t)-1) {
+            *at = p->nsets;
+            *DS_PUSH(p->sets, p->nsets, cap) = s;
+        } else {
+            p->sets[*at] = s;
+        }
     }
     cap = 0;
     for (size_t i = 0; i < sc->ninputs; i++) {
         const md_variable *v;
-        if (add_input(md, p, sc->inputs[i].name, sc->inputs[i].origin, &cap, &v, err)) goto fail;
+        if (add_input(md, p, sc->inputs[i].name, sc->inputs[i].origin, &cap, &ps, &v, err)) goto fail;
         if (ds_signal_from_spec(md, v, &sc->inputs[i].sig, &p->inputs[p->ninputs - 1].sig, err)) goto fail;
         /* The checks --set and input files get; a scene's [input] skipped them. */
         if (check_signal(md, &p->inputs[p->ninputs - 1], p->t0, p->tstop, err)) goto fail;
     }
     if (sc->input_file) {
         char *path = ds_scene_path(sc, sc->input_file);
-        int rc = read_input_file(md, p, path, &cap, err);
+        int rc = read_input_file(md, p, path, &cap, &ps, err);
         free(path);
         if (rc) goto fail;
     }
-    for (size_t i = 0; i < p->nsets; i++)
-        for (size_t j = 0; j < p->ninputs; j++)
-            if (p->sets[i].v == p->inputs[j].v) {
-                ds_fail(err, "input '%s' is both set to a value and driven by %s: expected one of the two", p->sets[i].v->name,
-                        p->inputs[j].origin);
-                goto fail;
-            }
+    for (size_t i = 0; i < p->nsets; i++) {
+        size_t j = *slot_of(md, ps.input_at, p->sets[i].v);
+        if (j != (size_t)-1) {
+            ds_fail(err, "input '%s' is both set to a value and driven by %s: expected one of the two", p->sets[i].v->name,
+                    p->inputs[j].origin);
+            goto fail;
+        }
+    }
     cap = 0;
     if (sc->noutputs) {
         for (size_t i = 0; i < sc->noutputs; i++) {
@@ -339,8 +358,10 @@ int ds_plan_build(const model_description *md, const ds_scene *sc, ds_plan *p, c
             if (md->vars[i].causality == MD_OUTPUT && md->vars[i].type != MD_STRING)
                 *DS_PUSH(p->outs, p->nouts, cap) = &md->vars[i];
     }
+    free(ps.set_at);
     return 0;
 fail:
+    free(ps.set_at);
     ds_plan_free(p);
     return -1;
 }
