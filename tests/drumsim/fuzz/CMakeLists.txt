@@ -1,4 +1,4 @@
-# libFuzzer targets for drumsim's parsers (scene, CSV, modelDescription.xml). Built either as part
+# libFuzzer targets for drumsim's parsers (scene, CSV, modelDescription.xml, a zip's central directory). Built either as part
 # of the main tree when its compiler supports -fsanitize=fuzzer (clang), or as a project of its own:
 #   cmake -S tests/drumsim/fuzz -B build-fuzz -DCMAKE_C_COMPILER=clang && cmake --build build-fuzz
 # which is what the drumsim_fuzz_build test does when the main compiler is gcc.
@@ -26,7 +26,7 @@ if(DRUMSIM_HAS_LIBFUZZER)
   find_package(PkgConfig REQUIRED)
   pkg_check_modules(FUZZ_LIBXML2 REQUIRED IMPORTED_TARGET libxml-2.0)
   set(_ds ${_top}/tools/drumsim)
-  set(_parsers util.c diag.c numparse.c units.c model_description.c validate.c csv.c input_signal.c scene.c)
+  set(_parsers util.c diag.c numparse.c units.c model_description.c validate.c csv.c input_signal.c scene.c zip_cdir.c)
   list(TRANSFORM _parsers PREPEND ${_ds}/)
   set(_fuzz_flags -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
   add_library(drumsim_fuzz_parsers STATIC ${_parsers})
@@ -34,7 +34,7 @@ if(DRUMSIM_HAS_LIBFUZZER)
   target_compile_options(drumsim_fuzz_parsers PUBLIC -fsanitize=fuzzer-no-link,address,undefined
                          -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
   target_link_libraries(drumsim_fuzz_parsers PUBLIC PkgConfig::FUZZ_LIBXML2 m)
-  foreach(_f fuzz_scene fuzz_csv fuzz_model_description)
+  foreach(_f fuzz_scene fuzz_csv fuzz_model_description fuzz_zip_cdir)
     add_executable(${_f} ${_f}.c)
     target_compile_options(${_f} PRIVATE ${_fuzz_flags})
     target_link_options(${_f} PRIVATE -fsanitize=fuzzer,address,undefined)
