@@ -50,73 +50,109 @@
  * source -c x_i Q_{N/2} in dg_i/dt keeps both invariants (sum x_i = 0; theta absorbs the
  * moment) and only makes theta turn at theta_dot + c Q_{N/2}. Hence a second scene checks
  * that theta moves as the theta_dot output says, theta_dot = Omega - F / M2 computed from
- * the flux: while flowing, with 1 ms communication steps over the first three avalanches,
- * the central difference (theta(t + H) - theta(t - H)) / (2H) against theta_dot(t).
- * Tolerance, per point:
- *  - truncation: the central difference is off by H^2/6 theta'''(xi), xi within H of t;
- *    theta''' is estimated by the five-point third difference at t - H, t, t + H and the
- *    largest taken (it also picks up the kinks of theta_dot where a face stops, where
- *    theta''' is not defined but the third difference is large). Up to ~7.5e-5 rad/s,
- *    right after a release.
- *  - the solver: each theta sample is within E/2 of the exact one, E = 10 rtol |theta| +
- *    1e-7 rad the bound on what two error-controlled values of theta differ by
- *    (test_phys_comm_step.c, phys_twin_tol). That puts <= E / (2H) into the central
- *    difference and <= E / (4H) into the truncation estimate (stencil weights 1, 2, 2, 1 over
- *    2 H^3, times H^2/6): E / H in all, 4e-3 rad/s at |theta| = 0.4. The theta_dot output's
- *    own error, from U's (1.4 rtol relative in Q ~ U^1.4, a few times over: 14 rtol
- *    |Omega - theta_dot|, and atol on U, <= 1e-5 m/s per face, ~1e-5 rad/s through F / M2),
- *    is added as 14 rtol |Omega - theta_dot| and left to E / H's margin otherwise.
- * Measured: the residual equals the truncation estimate to 3e-6 rad/s, so the solver's part
- * is far below its bound. The source above with c = 20 /m (which moved theta_stop by
- * +0.26 deg and passed the invariants) puts 20 Q_{N/2} ~ 0.2 rad/s between the two at peak
- * flux, 50 times the tolerance. */
+ * the flux: over each of the first three avalanches, from its first flowing sample t_a, the
+ * change theta(t) - theta(t_a) against the trapezoid rule on theta_dot, at every second
+ * sample t. The integral, not a difference quotient: a difference quotient divides the
+ * samples' solver error by the sampling step (1 ms and 10 rtol |theta| made that 4e-3 rad/s,
+ * 100 times its residual, and c up to 0.4 /m^2 passed), while the integral's own error does
+ * not grow as the step shrinks, and the source accumulates to c integral(Q_{N/2} dt),
+ * 2.5e-3 m^2 c per avalanche here (c is in /m^2; earlier versions of this header wrote /m).
+ * The scene runs at rtol = 1e-9 and H = 0.5 ms (N = 100, Omega = 0.05 rad/s), where the
+ * solver's part of the bound is a small fraction of the quadrature's, so that the bound is
+ * set by a rule whose error is known.
+ *
+ * Bound on r(t) = theta(t) - theta(t_a) - T_H[theta_dot](t_a, t), the residual. The model's
+ * exact solution y* through the state at t_a satisfies the identity exactly (theta is the linear
+ * functional -(dx/M2) sum x_i g_i of the state, whose derivative along dg_i/dt is Omega - F/M2
+ * by summation by parts), so r is made of three errors:
+ *  - quadrature: T_H - integral of the sampled theta_dot. On each double panel [t0, t0 + 2H]
+ *    the rule's error is integral(K_H f'') (f = theta_dot), with the Peano kernel
+ *    K_H = tau (H - tau) / 2 >= 0 on each panel (tau: time since the panel's start), and the
+ *    difference of the rule at H and at 2H on the double panel, (H/2)(2 f1 - f0 - f2), is
+ *    integral((K_2H - K_H) f''), where K_2H - K_H = tau H / 2 (mirrored in the second half)
+ *    >= K_H pointwise. So wherever f'' keeps its sign over a double panel, |error| <=
+ *    (H/2) |f0 - 2 f1 + f2|, and summed over the double panels that is the bound B_q; for
+ *    smooth f it is 3 times the error (the kernels' integrals are H^3/2 and H^3/6). The
+ *    argument needs f' continuous and f'' piecewise continuous, which holds inside an
+ *    avalanche: the right-hand side is continuous there (the friction is regularised, and the
+ *    upwind switch at U = 0 multiplies a vanishing advection term, src/drum_rhs.c); the first
+ *    flowing sample comes after the release's kink in f and the last before the stop.
+ *  - theta's solver error at t, from the state at t_a: a few rtol |theta| plus what atol on g
+ *    (rtol dx, src/drum_solver.c) moves theta by, (1.5/R) rtol dx (test_phys_comm_step.c's
+ *    derivation, which takes 5 of each per run): 5 rtol (max|theta| + 1.5 dx / R).
+ *  - theta_dot's error, from U's: a few (10) local tolerances rtol |U_j| + atol_u per face, and
+ *    |dQ/dU| <= 1.4 D, so |dF| <= 14 rtol dx sum |Q_j| + 14 atol_u dx sum D_j. The layer flows
+ *    downhill here (U >= 0 on every face, measured with src/ at hand), so dx sum |Q_j| = F =
+ *    M2 |Omega - theta_dot|, and it is thinner than R (D <= 0.071 m = 0.49 R measured), so
+ *    dx sum D_j <= 2 R^2 and, with M2 ~ 2 R^3 / 3, integrated over [t_a, t]:
+ *    14 rtol integral(|Omega - theta_dot|) + 42 atol_u (t - t_a) / R.
+ * Rounding (sums of a thousand terms of size 1e-3 against theta ~ 0.6 rad) is below 1e-13
+ * rad. Measured: the two solver terms come to 2.5e-8 rad per avalanche and B_q to 1.5e-6 rad.
+ * The residual reaches 0.34 of the bound, early in the first avalanche, where f'' keeps its
+ * sign and B_q is 3 times the error, as derived above; later f'' changes sign, the rule's
+ * errors cancel and B_q, a sum of absolute values, does not, so at the end of each avalanche
+ * the residual is 2e-8 to 4e-8 rad, 1/40 of the bound. A source c Q_{N/2} fails from
+ * c ~ 6e-4 /m^2 (1e-3 fails at 1.9 times the bound, 3e-4 passes at 0.49); c = 0.4 /m^2 misses
+ * by 1e-3 rad, 660 times the bound. A theta_dot output with 2 R^3 / 3 for M2 (1e-4 of F/M2)
+ * misses by 2.4e-5 rad, 19 times (the difference quotient saw it at 0.02 of its tolerance). */
 #include "phys.h"
 
 #include <math.h>
 #include <stdlib.h>
 
-/* theta's central difference against the theta_dot output, see the header. */
+/* theta's change against the integral of the theta_dot output, see the header. */
 static void check_theta_motion(fmu_api *api)
 {
-    const double OMEGA = 0.05, H = 1e-3;
-    enum { K = 7, C = 3, NAV = 3 }; /* stencil of the third difference at C - 1 .. C + 1 */
+    const double OMEGA = 0.05, H = 5e-4, RTOL = 1e-9;
+    enum { NAV = 3 };
     phys_inst s;
-    if (phys_open(&s, api, "theta_motion", "Omega", OMEGA, "N", 100.0, NULL)) return;
-    const double rtol = phys_param(&s, "rtol");
-    double th[K] = {0}, td[K] = {0}, tt[K] = {0};
-    int fl[K] = {0};
-    long av[K] = {0};
+    if (phys_open(&s, api, "theta_motion", "Omega", OMEGA, "N", 100.0, "rtol", RTOL, NULL)) return;
+    const double R = phys_param(&s, "R"), dx = 2.0 * R / phys_param(&s, "N"), atol_u = test_atol_u(api, s.c);
     phys_out y;
     phys_read(&s, &y);
-    long n = 0, points = 0;
+    long cur = 0, k = 0, points = 0;
     int bad = 0;
-    double worst = 0.0, t_worst = 0.0, max_res = 0.0, max_trunc = 0.0, max_tol = 0.0;
+    /* per avalanche, from its first flowing sample t_a: theta(t_a), the trapezoid sums of
+     * theta_dot, |Omega - theta_dot| and the flux, B_q, max |theta|, the last two theta_dot */
+    double t_a = 0.0, th_a = 0.0, trap = 0.0, absint = 0.0, qint = 0.0, bq = 0.0, th_max = 0.0, f1 = 0.0, f2 = 0.0,
+           q1 = 0.0;
+    double worst = 0.0, t_worst = 0.0, r_end = 0.0, b_end = 0.0, dth_end = 0.0, t_end = 0.0, max_res = 0.0,
+           max_bq = 0.0;
+    int following = 0;
     for (;;) {
-        for (int k = 0; k < K - 1; k++) th[k] = th[k + 1], td[k] = td[k + 1], tt[k] = tt[k + 1], fl[k] = fl[k + 1],
-                                        av[k] = av[k + 1];
-        th[K - 1] = y.theta, td[K - 1] = y.theta_dot, tt[K - 1] = s.t, fl[K - 1] = y.flowing, av[K - 1] = y.avalanches;
-        if (++n >= K) {
-            int same = 1; /* one avalanche, flowing throughout the stencil */
-            for (int k = 0; k < K; k++) same &= fl[k] && av[k] == av[0];
-            if (same) {
-                const double fd = (th[C + 1] - th[C - 1]) / (2.0 * H);
-                double d3 = 0.0;
-                for (int k = C - 1; k <= C + 1; k++)
-                    d3 = fmax(d3, fabs(th[k + 2] - 2.0 * th[k + 1] + 2.0 * th[k - 1] - th[k - 2]) / (2.0 * H * H * H));
-                const double trunc = H * H / 6.0 * d3;
-                const double E = 10.0 * rtol * fabs(th[C]) + 1e-7;
-                const double tol = trunc + E / H + 14.0 * rtol * fabs(OMEGA - td[C]);
-                const double res = fabs(fd - td[C]);
+        if (!y.flowing && following) {
+            printf("theta's motion, avalanche %ld: over %.4f s theta moved by %.9f rad; minus the integral of theta_dot "
+                   "%+.3e rad (bound %.3e, of which quadrature %.3e); integral of Q(0) dt %.4e m2, so a source c Q(0) "
+                   "shows from c = %.2g /m2\n", cur, t_end - t_a, dth_end, r_end, b_end, bq, qint, b_end / qint);
+            following = 0;
+        }
+        if (y.flowing && y.avalanches != cur) {
+            following = 1;
+            cur = y.avalanches, k = 0, t_a = s.t, th_a = y.theta, trap = absint = qint = bq = 0.0;
+            th_max = fabs(y.theta), f1 = y.theta_dot, q1 = y.flux;
+        } else if (y.flowing) {
+            const double f = y.theta_dot;
+            trap += 0.5 * H * (f1 + f);
+            absint += 0.5 * H * (fabs(OMEGA - f1) + fabs(OMEGA - f));
+            qint += 0.5 * H * (q1 + y.flux);
+            th_max = fmax(th_max, fabs(y.theta));
+            if (++k % 2 == 0) {
+                bq += 0.5 * H * fabs(f2 - 2.0 * f1 + f);
+                const double r = y.theta - th_a - trap;
+                const double b_theta = 5.0 * RTOL * (th_max + 1.5 * dx / R);
+                const double b_dot = 14.0 * RTOL * absint + 42.0 * atol_u * (s.t - t_a) / R;
+                const double b = bq + b_theta + b_dot;
                 points++;
-                if (res > max_res) max_res = res;
-                if (trunc > max_trunc) max_trunc = trunc;
-                if (tol > max_tol) max_tol = tol;
-                if (res / tol > worst) worst = res / tol, t_worst = tt[C];
-                if (res > tol && bad++ < 5)
-                    fprintf(stderr, "t = %.3f (avalanche %ld): central difference of theta %.6g rad/s, theta_dot %.6g "
-                            "rad/s, differ by %.3g (tolerance %.3g, truncation %.3g)\n",
-                            tt[C], av[C], fd, td[C], fd - td[C], tol, trunc);
+                max_res = fmax(max_res, fabs(r));
+                max_bq = fmax(max_bq, bq);
+                if (fabs(r) / b > worst) worst = fabs(r) / b, t_worst = s.t;
+                r_end = r, b_end = b, dth_end = y.theta - th_a, t_end = s.t;
+                if (fabs(r) > b && bad++ < 5)
+                    fprintf(stderr, "t = %.4f (avalanche %ld, %.4f s after its first flowing sample): theta moved by %.10g "
+                            "rad, the integral of theta_dot is %.10g, they differ by %.3g (bound %.3g: quadrature %.3g, "
+                            "solver %.3g)\n", s.t, cur, s.t - t_a, y.theta - th_a, trap, r, b, bq, b_theta + b_dot);
             }
+            f2 = f1, f1 = f, q1 = y.flux;
         }
         if ((y.avalanches >= NAV && !y.flowing) || s.t > 30.0) break;
         if (phys_step(&s, H)) break;
@@ -125,10 +161,10 @@ static void check_theta_motion(fmu_api *api)
     CHECK_MSG(y.avalanches >= NAV && !y.flowing, "theta's motion: only %ld avalanches by t = %.1f s", y.avalanches,
               s.t);
     CHECK_MSG(points > 1000, "theta's motion: only %ld flowing points", points);
-    CHECK_MSG(bad == 0, "theta's motion: at %d of %ld flowing points theta does not move at theta_dot", bad, points);
-    printf("theta's motion: %ld flowing points in %ld avalanches, max |central difference - theta_dot| %.3g rad/s "
-           "(max truncation estimate %.3g, max tolerance %.3g), worst at %.2f of the tolerance (t = %.3f s)\n",
-           points, y.avalanches, max_res, max_trunc, max_tol, worst, t_worst);
+    CHECK_MSG(bad == 0, "theta's motion: at %d of %ld flowing points theta has not moved by the integral of theta_dot",
+              bad, points);
+    printf("theta's motion: %ld points in %ld avalanches, max |residual| %.3g rad (max quadrature bound %.3g), worst "
+           "at %.2f of the bound (t = %.4f s)\n", points, y.avalanches, max_res, max_bq, worst, t_worst);
     phys_close(&s);
 }
 
