@@ -144,14 +144,18 @@ void phys_track_point(phys_track *tr, double t, const phys_out *y)
     tr->theta_prev = y->theta;
 }
 
-void phys_twin_init(phys_twin *tw, double rtol, double sign)
+void phys_twin_init(phys_twin *tw, double rtol, int N, double sign)
 {
     memset(tw, 0, sizeof *tw);
     tw->rtol = rtol;
+    tw->N = N;
     tw->sign = sign;
 }
 
-double phys_twin_tol(const phys_twin *tw, double theta) { return 10.0 * tw->rtol * fabs(theta) + 1e-7; }
+double phys_twin_tol(const phys_twin *tw, double theta)
+{
+    return 10.0 * tw->rtol * (fabs(theta) + 3.0 / tw->N);
+}
 
 void phys_twin_point(phys_twin *tw, double t, const phys_out *a, const phys_track *ta, const phys_out *b,
                      const phys_track *tb)

@@ -59,11 +59,12 @@ void phys_track_init(phys_track *tr, double omega, double theta_start, double t0
 void phys_track_point(phys_track *tr, double t, const phys_out *y);
 
 /* Two runs of the same scene (or of mirrored scenes: sign = -1) compared at a common time.
- * Equal-phase tolerance tol = 10 rtol |theta| + 1e-7 rad (the derivation is in
+ * Equal-phase tolerance tol = 10 rtol (|theta| + 3 / N) rad (the derivation is in
  * test_phys_comm_step.c); while either run flows, the runs may also be shifted in time by the
  * difference dt of their current avalanche's release times, which adds dt * max|theta_dot|. */
 typedef struct {
     double rtol, sign;
+    int N;
     double max_diff, t_max_diff;          /* |theta_b - sign theta_a| */
     double max_rest_diff;                 /* the same, where both are at rest */
     double worst_plain, t_worst_plain;    /* max |diff| / tol */
@@ -72,7 +73,7 @@ typedef struct {
     int points, discrete_mismatch;
 } phys_twin;
 
-void phys_twin_init(phys_twin *tw, double rtol, double sign);
+void phys_twin_init(phys_twin *tw, double rtol, int N, double sign);
 void phys_twin_point(phys_twin *tw, double t, const phys_out *a, const phys_track *ta, const phys_out *b,
                      const phys_track *tb);
 double phys_twin_tol(const phys_twin *tw, double theta);

@@ -8,7 +8,7 @@
  *     control absorbs the jumps, which move dg/dt by dOmega x only, at a few rejected steps.
  *     1.3 leaves room for those (measured: see the printout);
  *  2. the small changes are still integrated to the tolerance: theta_stop of the last
- *     avalanche agrees with the same scene at rtol 1e-9 to 10 rtol |theta| + 1e-7 rad, the
+ *     avalanche agrees with the same scene at rtol 1e-9 to 10 rtol (|theta| + 3 / N) rad, the
  *     bound test_phys_comm_step.c derives for two runs of one scene (2.3e-4 deg here). A
  *     restart at every step missed it: 6e-4 deg;
  *  3. large jumps (0 <-> 0.1 rad/s every 0.5 s, 60 s) still restart, and are integrated to
@@ -21,9 +21,10 @@
 #define T_SMALL 30.0 /* s: three avalanches at 0.02 rad/s */
 #define T_LARGE 60.0 /* s: long enough that skipping the restarts shows (below) */
 
-/* Runs one scene and returns theta_stop [rad] of its last avalanche and its CVODE steps. */
+/* Runs one scene and returns theta_stop [rad] of its last avalanche and its CVODE steps; the
+ * tolerance of a comparison with it at rtol 1e-6 (phys_twin_tol) goes to *tol when tol is not NULL. */
 static int run(fmu_api *api, const char *name, double rtol, double h, int small, double *theta_stop, long *steps,
-               long *aval)
+               long *aval, double *tol)
 {
     phys_inst s;
     const double w0 = small ? 0.02 : 0.1;
@@ -44,6 +45,11 @@ static int run(fmu_api *api, const char *name, double rtol, double h, int small,
     *theta_stop = y.theta_stop;
     *steps = y.steps;
     *aval = y.avalanches;
+    if (tol) {
+        phys_twin tw;
+        phys_twin_init(&tw, 1e-6, (int)phys_param(&s, "N"), 1.0);
+        *tol = phys_twin_tol(&tw, y.theta_stop);
+    }
     const int failed = s.failed;
     phys_close(&s);
     return failed;
@@ -54,12 +60,13 @@ int main(int argc, char **argv)
     fmu_api api;
     if (phys_load(&api, argc, argv)) return 2;
     const double w0 = phys_wall();
-    double ts_c, ts_s, ts_r, tl_s, tl_r;
+    double ts_c, ts_s, ts_r, tl_s, tl_r, tol_s, tol_l;
     long st_c, st_s, st_r, st_ls, st_lr, a_c, a_s, a_r, a_ls, a_lr;
-    if (run(&api, "constant", 1e-6, 1e-3, 2, &ts_c, &st_c, &a_c) || run(&api, "small", 1e-6, 1e-3, 1, &ts_s, &st_s, &a_s) ||
-        run(&api, "small_ref", 1e-9, 1e-3, 1, &ts_r, &st_r, &a_r) ||
-        run(&api, "large", 1e-6, 1e-2, 0, &tl_s, &st_ls, &a_ls) ||
-        run(&api, "large_ref", 1e-9, 1e-2, 0, &tl_r, &st_lr, &a_lr)) {
+    if (run(&api, "constant", 1e-6, 1e-3, 2, &ts_c, &st_c, &a_c, NULL) ||
+        run(&api, "small", 1e-6, 1e-3, 1, &ts_s, &st_s, &a_s, NULL) ||
+        run(&api, "small_ref", 1e-9, 1e-3, 1, &ts_r, &st_r, &a_r, &tol_s) ||
+        run(&api, "large", 1e-6, 1e-2, 0, &tl_s, &st_ls, &a_ls, NULL) ||
+        run(&api, "large_ref", 1e-9, 1e-2, 0, &tl_r, &st_lr, &a_lr, &tol_l)) {
         CHECK_MSG(0, "a run failed");
         return test_done("test_phys_controller");
     }
@@ -69,7 +76,6 @@ int main(int argc, char **argv)
               a_r);
     CHECK_MSG(st_s <= 1.3 * st_c, "small input changes cost %ld steps against %ld at constant Omega (limit 1.3 times)",
               st_s, st_c);
-    const double tol_s = 10.0 * 1e-6 * fabs(ts_r) + 1e-7, tol_l = 10.0 * 1e-6 * fabs(tl_r) + 1e-7;
     printf("small changes: theta_stop %.9f deg at rtol 1e-6, %.9f deg at 1e-9 (difference %.2e deg, bound %.2e)\n",
            ts_s * DEG, ts_r * DEG, (ts_s - ts_r) * DEG, tol_s * DEG);
     CHECK_MSG(fabs(ts_s - ts_r) <= tol_s, "small changes integrated to %.3g rad only (bound %.3g)", fabs(ts_s - ts_r),

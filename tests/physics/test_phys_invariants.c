@@ -208,8 +208,9 @@ int main(int argc, char **argv)
     const double h_rms = sqrt(fmax(h2, 0.0) / (2.0 * R));
     printf("final surface: rms h = %.3f mm (from the torque)\n", h_rms * 1e3);
     CHECK_MSG(h_rms > 1e-4, "the surface is flat (rms h = %.3g m): the invariants were not put to the test", h_rms);
-    printf("max |mass| over the first 25 avalanches: %.1f u R^2; final mass %+.3g m2 = %+.1f u R^2\n",
-           max_mass_25 / (U * R * R), y.mass, y.mass / (U * R * R));
+    if (max_mass_25 >= 0.0) /* only a run of more than 25 avalanches has it */
+        printf("max |mass| over the first 25 avalanches: %.1f u R^2\n", max_mass_25 / (U * R * R));
+    printf("final mass %+.3g m2 = %+.1f u R^2\n", y.mass, y.mass / (U * R * R));
     printf("%ld avalanches by t = %.2f s, %ld CVODE steps; max |mass| while flowing %.3g m2 = %.2f u R^2 "
            "(tolerance %.0f u R^2), at rest %.3g m2 = %.3f u R^2 (tolerance %.0f u R^2); max |moment| = %.3g m3 = "
            "%.1f u R^3 (tolerance %.2g m3)\n",

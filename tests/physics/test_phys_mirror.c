@@ -49,7 +49,7 @@ int main(int argc, char **argv)
     phys_track_init(&tp, OMEGA, theta_start, 0.0, theta_0);
     phys_track_init(&tu, omega_ulp, theta_start, 0.0, theta_0);
     phys_twin ulp;
-    phys_twin_init(&ulp, rtol, 1.0);
+    phys_twin_init(&ulp, rtol, (int)phys_param(&p, "N"), 1.0);
     phys_out yp, ym, yu;
     double max_theta = 0.0, t_max = 0.0, max_td = 0.0, max_q = 0.0, qmax = 0.0, tdmax = 0.0, t_part = -1.0;
     double stop_pos[4] = {0}, stop_neg[4] = {0};

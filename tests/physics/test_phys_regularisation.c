@@ -15,9 +15,9 @@
  * communication point), so the 0.1 s communication step does not enter.
  *
  * The bound has a floor as well as a ceiling: |d| must also exceed what two error-controlled
- * runs differ by when nothing but the solver's step sequence differs, 10 rtol |theta| + 1e-7
+ * runs differ by when nothing but the solver's step sequence differs, 10 rtol (|theta| + 3 / N)
  * rad (derived in test_phys_comm_step.c: a few rtol |theta| of global error per run, plus the
- * atol of the g_i seen through theta; phys_twin_tol) = 3.9e-6 + 1e-7 rad = 2.3e-4 deg here.
+ * atol of the g_i seen through theta; phys_twin_tol) = 3.9e-6 + 1.5e-7 rad = 2.3e-4 deg here.
  * Without the floor a model that ignores u_reg (a hard-coded eps) passes with d = 0; the
  * measured d (7.7e-4 to 7.9e-4 deg) is 3.4 times the floor, so a difference that large is
  * the regularisation's and not the solver's, and shows that u_reg reaches the model. The
@@ -42,6 +42,7 @@ enum { NAV = 3 };
 typedef struct {
     double theta_stop[NAV + 1], t_rel[NAV + 1], t_stop[NAV + 1];
     double rtol;
+    int N;
     long steps;
 } run_result;
 
@@ -52,6 +53,7 @@ static int run(fmu_api *api, double u_reg, run_result *r)
     if (phys_open(&s, api, "reg", "Omega", OMEGA, "u_reg", u_reg, NULL)) return 1;
     const double theta_start = phys_param(&s, "theta_start");
     r->rtol = phys_param(&s, "rtol");
+    r->N = (int)phys_param(&s, "N");
     phys_out y, prev;
     phys_read(&s, &y);
     int flowing_prev = 0;
@@ -89,8 +91,9 @@ int main(int argc, char **argv)
                k, a.theta_stop[k] * DEG, b.theta_stop[k] * DEG, d, k == 1 ? " (not in the criterion)" : "",
                a.t_stop[k] - a.t_rel[k], b.t_stop[k] - b.t_rel[k]);
         if (k >= 2) {
-            const double floor_deg =
-                (10.0 * fmax(a.rtol, b.rtol) * fmax(fabs(a.theta_stop[k]), fabs(b.theta_stop[k])) + 1e-7) * DEG;
+            phys_twin tw;
+            phys_twin_init(&tw, fmax(a.rtol, b.rtol), a.N < b.N ? a.N : b.N, 1.0);
+            const double floor_deg = phys_twin_tol(&tw, fmax(fabs(a.theta_stop[k]), fabs(b.theta_stop[k]))) * DEG;
             CHECK_MSG(fabs(d) < TOL_DEG, "avalanche %d: theta_stop moves by %.4f deg when u_reg halves", k, d);
             CHECK_MSG(fabs(d) > floor_deg,
                       "avalanche %d: theta_stop moves by only %.2e deg when u_reg halves, within the solver's "
