@@ -113,6 +113,21 @@ drumsim_broken(zip64_no_locator "end of central directory record at offset [0-9]
   run ${_fix}/zip64_no_locator.fmu)
 drumsim_broken(zip64_bad_locator "zip64 end of central directory locator at offset [0-9]+ points to offset 16, where there is no zip64 end of central directory record"
   run ${_fix}/zip64_bad_locator.fmu)
+# An end record in the archive comment must not steer the checks off the central directory that
+# libzip reads (bypass passed them), nor a comment that merely looks like one refuse a valid
+# archive; Go's longer zip64 extra fields are valid (both were refused).
+drumsim_broken(bypass "entries 'modelDescription.xml' and 'resources/data.bin' overlap"
+  run ${_fix}/bypass.fmu)
+add_test(NAME drumsim_info_comment_sig COMMAND ${_expect} ok "angle +30 deg" ${_drumsim} info ${_fix}/comment_sig.fmu)
+add_test(NAME drumsim_info_zip64_long_extra
+         COMMAND ${_expect} ok "angle +30 deg" ${_drumsim} info ${_fix}/zip64_long_extra.fmu)
+# The cases too large to commit: a declared central directory of 2 GiB, a FIFO, 65539 entries.
+if(DRUMSIM_PYTHON3)
+  add_test(NAME drumsim_hostile_archives
+           COMMAND ${DRUMSIM_PYTHON3} ${_src}/hostile_archives.py ${_drumsim} ${_fix}/make_zip_fixtures.py
+                   ${CMAKE_CURRENT_BINARY_DIR}/work_hostile)
+  set_tests_properties(drumsim_hostile_archives PROPERTIES TIMEOUT 180)
+endif()
 drumsim_broken(symlink "'resources/link' is a symbolic link"
   run ${_fix}/symlink.fmu)
 drumsim_broken(md_malformed "modelDescription.xml line [0-9]+: malformed XML"

@@ -269,25 +269,39 @@ static int check_entries(zip_t *za, zip_int64_t n, char *err)
     return 0;
 }
 
+/* libzip's entry i, as zip_cdir's reading of the central directory must find it. */
+static int libzip_agrees(void *ctx, size_t i, const char *name, size_t nl, uint64_t csize, uint64_t size)
+{
+    zip_stat_t st;
+    if (zip_stat_index(ctx, (zip_uint64_t)i, ZIP_FL_ENC_RAW, &st) != 0) return 0;
+    const zip_uint64_t want = ZIP_STAT_NAME | ZIP_STAT_SIZE | ZIP_STAT_COMP_SIZE;
+    return (st.valid & want) == want && strlen(st.name) == nl && memcmp(st.name, name, nl) == 0 &&
+           st.comp_size == csize && st.size == size;
+}
+
 /* drumsim's own reading of the archive's end records and central directory (zip_cdir.h): -1 with
- * err when it finds them damaged. With n >= 0 (libzip opened the archive and counts n entries) it
- * also checks where each entry's header and data lie, the consistency checks libzip makes only
- * with ZIP_CHECKCONS: a compressed size past the end of the file was accepted. */
-static int check_cdir(const char *path, zip_int64_t n, char *err)
+ * err when it finds them damaged. With za (libzip opened the archive) it reads the central
+ * directory libzip reads and checks where each entry's header and data lie, which libzip does not:
+ * a compressed size past the end of the file, or entries overlapping, were accepted. */
+static int check_cdir(const char *path, zip_t *za, char *err)
 {
     struct stat st;
-    int fd = open(path, O_RDONLY | O_CLOEXEC);
+    /* O_NONBLOCK: a FIFO put in the file's place since the caller's stat must not hang us */
+    int fd = open(path, O_RDONLY | O_CLOEXEC | O_NONBLOCK);
     if (fd < 0 || fstat(fd, &st) != 0) {
         ds_fail(err, "cannot open FMU '%s': %s", path, strerror(errno));
         if (fd >= 0) close(fd);
         return -1;
     }
+    if (!S_ISREG(st.st_mode)) {
+        close(fd);
+        return ds_fail(err, "'%s' is not a regular file: expected an .fmu file", path);
+    }
     zcd_archive z;
-    int rc = zcd_read(fd, (uint64_t)st.st_size, &z, err);
-    if (rc == 0 && n >= 0 && z.n != (size_t)n)
-        rc = ds_fail(err, "libzip counts %lld entries, drumsim's reading of the central directory %zu: expected the "
-                     "same count", (long long)n, z.n);
-    if (rc == 0 && n >= 0) rc = zcd_check_data(fd, (uint64_t)st.st_size, &z, err);
+    zcd_listing libzip = {0, libzip_agrees, za};
+    if (za) libzip.n = (size_t)zip_get_num_entries(za, 0);
+    int rc = zcd_read(fd, (uint64_t)st.st_size, za ? &libzip : NULL, &z, err);
+    if (rc == 0 && za) rc = zcd_check_data(fd, (uint64_t)st.st_size, &z, err);
     zcd_free(&z);
     close(fd);
     return rc;
@@ -298,7 +312,7 @@ static int check_cdir(const char *path, zip_int64_t n, char *err)
 static int refused(const char *path, int code, char *err)
 {
     char why[DS_ERRLEN];
-    if (check_cdir(path, -1, why) != 0) return ds_fail(err, "'%s' is not a readable zip archive: %s", path, why);
+    if (check_cdir(path, NULL, why) != 0) return ds_fail(err, "'%s' is not a readable zip archive: %s", path, why);
     return ds_fail(err, "'%s' is not a readable zip archive: %s (expected an FMU, which is a zip file)", path,
                    zip_error_text(code, why, sizeof why));
 }
@@ -316,16 +330,20 @@ int fmu_archive_open(const char *path, fmu_archive *a, char *err)
         a->dir = ds_strdup(path);
         return 0;
     }
+    if (!S_ISREG(st.st_mode)) /* a FIFO or a device: libzip would refuse it, zip_cdir block on it */
+        return ds_fail(err, "'%s' is neither a regular file nor a folder: expected an .fmu file or an unpacked FMU",
+                       path);
     int code = 0;
-    /* No ZIP_CHECKCONS: common writers (libarchive, as in cmake -E tar) emit data descriptors that
-     * it calls inconsistent. A truncated archive still fails here (no end record), damaged data
-     * fails its CRC when read, the names we trust come from the central directory, and
-     * check_cdir refuses entries whose header or data the file cannot hold where it says. */
+    /* No ZIP_CHECKCONS: it refuses valid archives (Info-ZIP's streamed ones, with data
+     * descriptors), and does not check what check_cdir checks (entries that overlap). A truncated
+     * archive still fails here (no end record), damaged data fails its CRC when read, the names
+     * we trust come from the central directory, and check_cdir refuses entries whose header or
+     * data the file cannot hold where it says. */
     zip_t *za = zip_open(path, ZIP_RDONLY, &code);
     if (!za) return refused(path, code, err);
     zip_int64_t n = zip_get_num_entries(za, 0);
     char e2[DS_ERRLEN];
-    if (n < 0 || check_entries(za, n, e2) != 0 || check_cdir(path, n, e2) != 0) {
+    if (n < 0 || check_entries(za, n, e2) != 0 || check_cdir(path, za, e2) != 0) {
         if (n < 0) ds_fail(err, "'%s': cannot count the archive's entries", path);
         else ds_fail(err, "%s: %s", path, e2);
         zip_discard(za);

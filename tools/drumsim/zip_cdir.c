@@ -1,6 +1,7 @@
 /* zip_cdir.c: see zip_cdir.h. */
 #include "zip_cdir.h"
 
+#include "fmu_archive.h"
 #include "util.h"
 
 #include <errno.h>
@@ -44,6 +45,8 @@ static int read_fail(char *err, uint64_t off, size_t n)
 
 typedef struct {
     uint64_t n, size, offset; /* entries, bytes and start of the central directory */
+    uint64_t pos, rec;        /* the end record's offset; that of the record that placed it */
+    int zip64;                /* placed by a zip64 end record */
 } cd_place;
 
 /* Where the end record at pos (rec, EOCD_LEN bytes) places the central directory: through the
@@ -53,6 +56,8 @@ static int place_cd(int fd, uint64_t pos, const unsigned char *rec, cd_place *c,
     c->n = le16(rec + 10);
     c->size = le32(rec + 12);
     c->offset = le32(rec + 16);
+    c->pos = c->rec = pos;
+    c->zip64 = 0;
     uint64_t end = pos; /* the central directory ends before this */
     unsigned char loc[LOC64_LEN], r64[EOCD64_LEN];
     if (pos >= LOC64_LEN && read_at(fd, pos - LOC64_LEN, loc, LOC64_LEN) == 0 && le32(loc) == 0x07064b50) {
@@ -65,65 +70,42 @@ static int place_cd(int fd, uint64_t pos, const unsigned char *rec, cd_place *c,
         c->n = le64(r64 + 32);
         c->size = le64(r64 + 40);
         c->offset = le64(r64 + 48);
-        end = at;
+        c->rec = end = at;
+        c->zip64 = 1;
     }
+    const char *which = c->zip64 ? "zip64 end of central directory record" : "end of central directory record";
     if (c->size > end || c->offset > end - c->size) {
         int marked = le16(rec + 10) == M16 || le32(rec + 12) == M32 || le32(rec + 16) == M32;
-        if (marked && end == pos)
+        if (marked && !c->zip64)
             return ds_fail(err, "the end of central directory record at offset %llu marks its entry count, size or "
                            "offset as zip64 (0xFFFF, 0xFFFFFFFF) but no zip64 end of central directory locator "
                            "precedes it: expected that locator (drumsim reads intact zip64 archives)",
                            (unsigned long long)pos);
-        return ds_fail(err, "the end of central directory record at offset %llu places the central directory's %llu "
-                       "bytes at offset %llu, past the record: expected the central directory before it",
-                       (unsigned long long)end, (unsigned long long)c->size, (unsigned long long)c->offset);
+        return ds_fail(err, "the %s at offset %llu places the central directory's %llu bytes at offset %llu, past "
+                       "the record: expected the central directory before it",
+                       which, (unsigned long long)end, (unsigned long long)c->size, (unsigned long long)c->offset);
     }
     if (c->n > c->size / CDH_LEN)
-        return ds_fail(err, "the end of central directory record declares %llu entries, more than its central "
-                       "directory of %llu bytes holds: expected at most %llu (%d bytes each at least)",
-                       (unsigned long long)c->n, (unsigned long long)c->size,
+        return ds_fail(err, "the %s at offset %llu declares %llu entries, more than its central directory of %llu "
+                       "bytes holds: expected at most %llu (%d bytes each at least)",
+                       which, (unsigned long long)c->rec, (unsigned long long)c->n, (unsigned long long)c->size,
                        (unsigned long long)(c->size / CDH_LEN), CDH_LEN);
+    if (c->n > DS_ZIP_MAX_ENTRIES)
+        return ds_fail(err, "the %s at offset %llu declares %llu entries: expected at most %d", which,
+                       (unsigned long long)c->rec, (unsigned long long)c->n, DS_ZIP_MAX_ENTRIES);
     unsigned char sig[4];
     if (c->n > 0 && (read_at(fd, c->offset, sig, 4) != 0 || le32(sig) != 0x02014b50))
-        return ds_fail(err, "the end of central directory record at offset %llu places the central directory at "
-                       "offset %llu, where no central directory header is: expected one there",
-                       (unsigned long long)pos, (unsigned long long)c->offset);
+        return ds_fail(err, "the %s at offset %llu places the central directory at offset %llu, where no central "
+                       "directory header is: expected one there",
+                       which, (unsigned long long)c->rec, (unsigned long long)c->offset);
     return 0;
 }
 
-/* Finds the end record, searching back from the end of the file over the longest comment. */
-static int find_end(int fd, uint64_t file_size, cd_place *c, char *err)
-{
-    if (file_size < EOCD_LEN)
-        return ds_fail(err, "it has %llu bytes, fewer than the %d of an end of central directory record: expected "
-                       "a zip archive", (unsigned long long)file_size, EOCD_LEN);
-    size_t tail = file_size < EOCD_LEN + MAX_COMMENT ? (size_t)file_size : EOCD_LEN + MAX_COMMENT;
-    uint64_t base = file_size - tail;
-    unsigned char *buf = ds_malloc(tail);
-    int rc = -1, tried = 0;
-    if (read_at(fd, base, buf, tail) != 0) {
-        read_fail(err, base, tail);
-        goto done;
-    }
-    for (size_t i = tail - EOCD_LEN + 1; rc != 0 && i-- > 0;) {
-        if (memcmp(buf + i, "PK\5\6", 4) != 0) continue;
-        /* A comment may hold the signature too: the first record that places a central
-         * directory is the one, and the last one in the file names the error. */
-        char e2[DS_ERRLEN];
-        rc = place_cd(fd, base + i, buf + i, c, tried ? e2 : err);
-        tried = 1;
-    }
-    if (!tried)
-        ds_fail(err, "no end of central directory record in its last %zu bytes: expected one, since every "
-                "zip archive ends with that record", tail);
-done:
-    free(buf);
-    return rc;
-}
-
 /* Replaces the fields an entry marks as zip64 (0xFFFFFFFF; its disk number 0xFFFF) by their values
- * in its zip64 extra field (id 1), which holds exactly those, in this order (APPNOTE 4.5.3). */
-static int zip64_fields(zcd_entry *e, unsigned disk, const unsigned char *x, size_t xl, size_t i, char *err)
+ * in its zip64 extra field (id 1), which holds those, in this order (APPNOTE 4.5.3); some writers
+ * (Go's archive/zip) store all three sizes whichever are marked, so more bytes are fine. */
+static int zip64_fields(zcd_entry *e, const char *name, unsigned disk, const unsigned char *x, size_t xl, size_t i,
+                        char *err)
 {
     uint64_t *f[3] = {&e->size, &e->csize, &e->offset};
     static const char *const what[4] = {"size", "compressed size", "local header offset", "disk number"};
@@ -153,11 +135,11 @@ static int zip64_fields(zcd_entry *e, unsigned disk, const unsigned char *x, siz
     if (!data)
         return ds_fail(err, "central directory entry %zu '%s' marks its %s as zip64 (0xFFFFFFFF) but has no zip64 "
                        "extra field with %s: expected that field (drumsim reads intact zip64 archives)",
-                       i + 1, ds_clip(e->name, 80), names, k > 1 ? "their values" : "its value");
-    if (dl != need)
+                       i + 1, ds_clip(name, 80), names, k > 1 ? "their values" : "its value");
+    if (dl < need)
         return ds_fail(err, "central directory entry %zu '%s' marks its %s as zip64 (0xFFFFFFFF), so its zip64 "
-                       "extra field should hold %zu bytes, but it holds %zu: expected exactly the marked fields",
-                       i + 1, ds_clip(e->name, 80), names, need, dl);
+                       "extra field should hold %zu bytes, but it holds %zu: expected at least the marked fields",
+                       i + 1, ds_clip(name, 80), names, need, dl);
     size_t q = 0;
     for (int j = 0; j < 3; j++)
         if (*f[j] == M32) {
@@ -167,58 +149,122 @@ static int zip64_fields(zcd_entry *e, unsigned disk, const unsigned char *x, siz
     return 0;
 }
 
-static int read_entries(int fd, const cd_place *c, zcd_archive *z, char *err)
+/* Reads the entries of the central directory c places, one header at a time. Beyond the declared
+ * count, entries are read on while headers follow, without zip64 records only: Info-ZIP writes
+ * the count of an archive of more than 65535 entries modulo 65536, and libzip reads them all. */
+static int read_entries(int fd, const cd_place *c, const zcd_listing *listing, zcd_archive *z, char *err)
 {
-    unsigned char *cd = ds_malloc((size_t)c->size);
-    if (read_at(fd, c->offset, cd, (size_t)c->size) != 0) {
-        free(cd);
-        return read_fail(err, c->offset, (size_t)c->size);
-    }
-    z->entries = ds_calloc((size_t)c->n, sizeof *z->entries);
+    memset(z, 0, sizeof *z);
+    z->cd_offset = c->offset;
+    z->cd_size = c->size;
+    z->eocd = c->pos;
+    const char *which = c->zip64 ? "zip64 end of central directory record" : "end of central directory record";
+    const uint64_t end = c->offset + c->size; /* place_cd: no wrap */
+    size_t cap = c->n > 0 ? (size_t)c->n : 4;
+    z->entries = ds_calloc(cap, sizeof *z->entries);
+    unsigned char h[CDH_LEN];
+    unsigned char *var = ds_malloc(2 * 65535 + 1); /* a name and an extra field */
+    uint64_t p = c->offset;
     int rc = 0;
-    size_t p = 0, left = (size_t)c->size;
-    for (size_t i = 0; i < c->n && rc == 0; i++) {
-        const unsigned char *h = cd + p;
-        if (left < CDH_LEN || le32(h) != 0x02014b50) {
+    for (size_t i = 0; rc == 0; i++) {
+        const int declared = i < c->n;
+        if (!declared) {
+            if (c->zip64 || end - p < CDH_LEN || i >= DS_ZIP_MAX_ENTRIES) break;
+            if (read_at(fd, p, h, CDH_LEN) != 0 || le32(h) != 0x02014b50) break;
+        } else if (end - p < CDH_LEN || read_at(fd, p, h, CDH_LEN) != 0 || le32(h) != 0x02014b50) {
             rc = ds_fail(err, "central directory entry %zu of %llu has no header at offset %llu: expected the "
                          "entries one after the other in the central directory's %llu bytes",
-                         i + 1, (unsigned long long)c->n, (unsigned long long)(c->offset + p),
-                         (unsigned long long)c->size);
+                         i + 1, (unsigned long long)c->n, (unsigned long long)p, (unsigned long long)c->size);
             break;
         }
         size_t nl = le16(h + 28), xl = le16(h + 30), cl = le16(h + 32);
-        if (left - CDH_LEN < nl + xl + cl) {
-            rc = ds_fail(err, "central directory entry %zu of %llu (name, extra field and comment of %zu bytes) runs "
-                         "past the central directory's end at offset %llu: expected it to fit",
-                         i + 1, (unsigned long long)c->n, nl + xl + cl,
-                         (unsigned long long)(c->offset + c->size));
+        if (end - p - CDH_LEN < nl + xl + cl) {
+            rc = ds_fail(err, "central directory entry %zu (name, extra field and comment of %zu bytes) runs past "
+                         "the central directory's end at offset %llu: expected it to fit",
+                         i + 1, nl + xl + cl, (unsigned long long)end);
             break;
         }
+        if (read_at(fd, p + CDH_LEN, var, nl + xl) != 0) {
+            rc = read_fail(err, p + CDH_LEN, nl + xl);
+            break;
+        }
+        var[nl + xl] = '\0';
+        if (z->n == cap) {
+            cap *= 2;
+            z->entries = ds_realloc(z->entries, cap * sizeof *z->entries);
+        }
         zcd_entry *e = &z->entries[z->n++];
-        e->name = ds_strndup((const char *)h + CDH_LEN, nl);
+        char save = var[nl];
+        var[nl] = '\0';
+        e->name = ds_strndup((const char *)var, nl < ZCD_NAME_MAX ? nl : ZCD_NAME_MAX);
+        var[nl] = save;
         e->csize = le32(h + 20);
         e->size = le32(h + 24);
         e->offset = le32(h + 42);
-        rc = zip64_fields(e, le16(h + 34), h + CDH_LEN + nl, xl, i, err);
+        rc = zip64_fields(e, e->name, le16(h + 34), var + nl, xl, i, err);
+        if (rc == 0 && listing &&
+            (i >= listing->n || !listing->agrees(listing->ctx, i, (const char *)var, nl, e->csize, e->size)))
+            rc = ds_fail(err, "the %s at offset %llu places a central directory whose entry %zu '%s' (%llu "
+                         "compressed bytes, %llu bytes) is not libzip's entry %zu: expected the central "
+                         "directory libzip reads", which, (unsigned long long)c->rec, i + 1, ds_clip(e->name, 80),
+                         (unsigned long long)e->csize, (unsigned long long)e->size, i + 1);
         p += CDH_LEN + nl + xl + cl;
-        left -= CDH_LEN + nl + xl + cl;
     }
-    free(cd);
+    free(var);
+    if (rc == 0 && z->n > c->n && (z->n & 0xFFFFu) != c->n)
+        rc = ds_fail(err, "the %s at offset %llu declares %llu entries and its central directory holds %zu: "
+                     "expected that count, or the count modulo 65536 for more than 65535 entries",
+                     which, (unsigned long long)c->rec, (unsigned long long)c->n, z->n);
+    if (rc == 0 && listing && z->n != listing->n)
+        rc = ds_fail(err, "the %s at offset %llu places a central directory of %zu entries, libzip reads %zu: "
+                     "expected the central directory libzip reads", which, (unsigned long long)c->rec, z->n,
+                     listing->n);
+    if (rc == 0 && !listing && p != end)
+        rc = ds_fail(err, "the %s at offset %llu declares %llu entries in %llu bytes, but they end at offset %llu, "
+                     "%llu bytes before the central directory's end: expected the entries to fill it",
+                     which, (unsigned long long)c->rec, (unsigned long long)c->n, (unsigned long long)c->size,
+                     (unsigned long long)p, (unsigned long long)(end - p));
+    if (rc != 0) zcd_free(z);
     return rc;
 }
 
-int zcd_read(int fd, uint64_t file_size, zcd_archive *z, char *err)
+/* Finds the end record, searching back from the end of the file over the longest comment, and
+ * reads the central directory it places (zcd_read says which record is taken). */
+static int find_end(int fd, uint64_t file_size, const zcd_listing *listing, zcd_archive *z, char *err)
+{
+    if (file_size < EOCD_LEN)
+        return ds_fail(err, "it has %llu bytes, fewer than the %d of an end of central directory record: expected "
+                       "a zip archive", (unsigned long long)file_size, EOCD_LEN);
+    size_t tail = file_size < EOCD_LEN + MAX_COMMENT ? (size_t)file_size : EOCD_LEN + MAX_COMMENT;
+    uint64_t base = file_size - tail;
+    unsigned char *buf = ds_malloc(tail);
+    int rc = -1, tried = 0;
+    if (read_at(fd, base, buf, tail) != 0) {
+        read_fail(err, base, tail);
+        goto done;
+    }
+    for (size_t i = tail - EOCD_LEN + 1; rc != 0 && i-- > 0;) {
+        if (memcmp(buf + i, "PK\5\6", 4) != 0) continue;
+        /* the last record in the file names the error when none is taken */
+        char e2[DS_ERRLEN];
+        char *e = tried ? e2 : err;
+        cd_place c;
+        rc = place_cd(fd, base + i, buf + i, &c, e);
+        if (rc == 0) rc = read_entries(fd, &c, listing, z, e);
+        tried = 1;
+    }
+    if (!tried)
+        ds_fail(err, "no end of central directory record in its last %zu bytes: expected one, since every "
+                "zip archive ends with that record", tail);
+done:
+    free(buf);
+    return rc;
+}
+
+int zcd_read(int fd, uint64_t file_size, const zcd_listing *listing, zcd_archive *z, char *err)
 {
     memset(z, 0, sizeof *z);
-    cd_place c;
-    if (find_end(fd, file_size, &c, err) != 0) return -1;
-    z->cd_offset = c.offset;
-    z->cd_size = c.size;
-    if (read_entries(fd, &c, z, err) != 0) {
-        zcd_free(z);
-        return -1;
-    }
-    return 0;
+    return find_end(fd, file_size, listing, z, err) == 0 ? 0 : -1;
 }
 
 void zcd_free(zcd_archive *z)

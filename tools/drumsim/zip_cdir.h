@@ -11,24 +11,40 @@
 #include <stdint.h>
 
 typedef struct {
-    char *name;                    /* the raw name, NUL-terminated (for messages) */
+    char *name;                    /* the raw name, clipped to ZCD_NAME_MAX bytes (for messages) */
     uint64_t size, csize, offset;  /* uncompressed and compressed size, local header offset */
 } zcd_entry;
+
+#define ZCD_NAME_MAX 200
 
 typedef struct {
     zcd_entry *entries;
     size_t n;
     uint64_t cd_offset, cd_size; /* where the central directory lies */
+    uint64_t eocd;               /* the offset of the end record that places it */
 } zcd_archive;
 
-/* Reads the central directory of the file_size bytes open at fd. 0, or -1 with err naming the
- * record, the entry and the value that is wrong and what was expected. */
-int zcd_read(int fd, uint64_t file_size, zcd_archive *z, char *err);
+/* What another reader (libzip) found: n entries, and agrees(ctx, i, ...) 1 when its entry i has
+ * this raw name (nl bytes), compressed size and size. */
+typedef struct {
+    size_t n;
+    int (*agrees)(void *ctx, size_t i, const char *name, size_t nl, uint64_t csize, uint64_t size);
+    void *ctx;
+} zcd_listing;
+
+/* Reads the central directory of the file_size bytes open at fd. A comment may hold what looks
+ * like an end record: with a listing, the record taken is the one whose central directory is the
+ * listing's, so that drumsim checks what libzip unpacks; without one (libzip refused the archive,
+ * and only the message is at stake), the last one in the file that places a readable central
+ * directory. 0, or -1 with err naming the record, the entry and the value that is wrong and what
+ * was expected. At most DS_ZIP_MAX_ENTRIES entries are read, one at a time, so a central
+ * directory's declared size costs no memory. */
+int zcd_read(int fd, uint64_t file_size, const zcd_listing *listing, zcd_archive *z, char *err);
 void zcd_free(zcd_archive *z);
 
 /* Checks that every entry's local header and compressed data lie before the central directory,
- * apart from every other entry's, as libzip does not without ZIP_CHECKCONS (which fmu_archive
- * cannot use). -1 with err naming the entry, its offset and size and what they run into. */
+ * apart from every other entry's, which libzip does not check (not even with ZIP_CHECKCONS).
+ * -1 with err naming the entry, its offset and size and what they run into. */
 int zcd_check_data(int fd, uint64_t file_size, const zcd_archive *z, char *err);
 
 #endif

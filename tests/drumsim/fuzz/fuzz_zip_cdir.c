@@ -21,7 +21,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     }
     zcd_archive z;
     char err[DS_ERRLEN];
-    if (zcd_read(fd, size, &z, err) != 0 || zcd_check_data(fd, size, &z, err) != 0) {
+    if (zcd_read(fd, size, NULL, &z, err) != 0 || zcd_check_data(fd, size, &z, err) != 0) {
         if (!err[0] || strchr(err, '\n')) __builtin_trap(); /* one line, always */
     }
     zcd_free(&z);
