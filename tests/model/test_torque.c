@@ -24,7 +24,7 @@
  * sampled surface carries a small mass, and a state the model can hold has none (fact 2; the
  * model shifts it out when a pile comes to rest, drum_remove_mass_defect in src/drum_rhs.c):
  * the test subtracts the discrete mean m = -A dx^2/(8 R^2), which changes dx sum h_i^2 by
- * 2 m (dx sum h_i) + 2R m^2 = -A^2 dx^4/(32 R^3). In all,
+ * -2 m (dx sum h_i) + 2R m^2 = -A^2 dx^4/(32 R^3). In all,
  *     dx sum h_i^2 = A^2 [ 2R/5 - dx^2/(2R) + 21 dx^4/(160 R^3) - dx^4/(32 R^3) ]
  *                  = A^2 [ 2R/5 - dx^2/(2R) + dx^4/(10 R^3) ],
  * so T - T_closed = rho_b g W sin(theta) A^2 [ dx^2/(4R) - dx^4/(20 R^3) ] =: E_disc, exactly up

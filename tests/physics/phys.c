@@ -154,7 +154,8 @@ void phys_twin_init(phys_twin *tw, double rtol, int N, double sign)
 
 double phys_twin_tol(const phys_twin *tw, double theta)
 {
-    return 10.0 * tw->rtol * (fabs(theta) + 3.0 / tw->N);
+    /* no grid read (N <= 0): a zero tolerance fails the comparisons rather than passing them all */
+    return tw->N > 0 ? 10.0 * tw->rtol * (fabs(theta) + 3.0 / tw->N) : 0.0;
 }
 
 void phys_twin_point(phys_twin *tw, double t, const phys_out *a, const phys_track *ta, const phys_out *b,

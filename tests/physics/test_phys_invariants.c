@@ -72,7 +72,9 @@
  *    integral((K_2H - K_H) f''), where K_2H - K_H = tau H / 2 (mirrored in the second half)
  *    >= K_H pointwise. So wherever f'' keeps its sign over a double panel, |error| <=
  *    (H/2) |f0 - 2 f1 + f2|, and summed over the double panels that is the bound B_q; for
- *    smooth f it is 3 times the error (the kernels' integrals are H^3/2 and H^3/6). The
+ *    smooth f it is 3 times the error (the kernels' integrals are H^3/2 and H^3/6). On the few
+ *    double panels where f'' changes sign it is not a strict bound, only the same estimate
+ *    (measured at worst 0.34 of B_q overall). The
  *    argument needs f' continuous and f'' piecewise continuous, which holds inside an
  *    avalanche: the right-hand side is continuous there (the friction is regularised, and the
  *    upwind switch at U = 0 multiplies a vanishing advection term, src/drum_rhs.c); the first
