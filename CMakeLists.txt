@@ -11,14 +11,7 @@ add_compile_options(-Wall -Wextra -Werror)
 
 option(DRUMFMU_SANITIZE "Build host tools and tests with ASan and UBSan" OFF)
 
-# SUNDIALS is linked statically so the .fmu runs where SUNDIALS is not installed.
-set(_sundials_libs cvode nvecserial sunmatrixband sunlinsolband sunlinsolspgmr sunnonlinsolnewton)
-set(SUNDIALS_STATIC_LIBS "")
-foreach(_l IN LISTS _sundials_libs)
-  find_library(SUNDIALS_${_l}_A NAMES libsundials_${_l}.a REQUIRED)
-  list(APPEND SUNDIALS_STATIC_LIBS ${SUNDIALS_${_l}_A})
-endforeach()
-find_path(SUNDIALS_INCLUDE_DIR cvode/cvode.h REQUIRED)
+include(cmake/drum_model.cmake)
 
 enable_testing()
 add_subdirectory(src)
