@@ -141,6 +141,11 @@ drum_status drum_solver_advance(drum *m, double t_end, double *t_reached, int *s
 void drum_solver_counters(const drum *m, long *steps, long *rhs, long *jac);
 int drum_solver_reinit(drum *m);
 
+/* drum_outputs.c: the outputs of m's state, uncached (drum_state_load asks them of a state it
+ * has not taken yet) */
+void drum_outputs_of(const drum *m, double out[DRUM_Y_COUNT]);
+const char *drum_output_name(drum_output_id id);
+
 /* drum.c */
 void drum_logf(const drum *m, drum_log_kind kind, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));

@@ -4,7 +4,7 @@
 #include <math.h>
 #include <string.h>
 
-static void compute(const drum *m, double out[DRUM_Y_COUNT])
+void drum_outputs_of(const drum *m, double out[DRUM_Y_COUNT])
 {
     const drum_const *c = &m->c;
     const int N = c->N;
@@ -44,10 +44,23 @@ static void compute(const drum *m, double out[DRUM_Y_COUNT])
     out[DRUM_Y_jac_evals] = (double)j;
 }
 
+const char *drum_output_name(drum_output_id id)
+{
+    /* the FMU's variable names (modelDescription/), for messages */
+    static const char *const names[DRUM_Y_COUNT] = {
+        [DRUM_Y_theta] = "theta",         [DRUM_Y_flux] = "flux",           [DRUM_Y_torque] = "torque",
+        [DRUM_Y_theta_dot] = "theta_dot", [DRUM_Y_flowing] = "flowing",     [DRUM_Y_avalanches] = "avalanches",
+        [DRUM_Y_theta_stop] = "theta_stop", [DRUM_Y_depth] = "depth",       [DRUM_Y_mass] = "mass",
+        [DRUM_Y_moment] = "moment",       [DRUM_Y_steps] = "steps",         [DRUM_Y_rhs_evals] = "rhs_evals",
+        [DRUM_Y_jac_evals] = "jac_evals",
+    };
+    return (int)id >= 0 && id < DRUM_Y_COUNT ? names[id] : "?";
+}
+
 void drum_outputs(drum *m, double out[DRUM_Y_COUNT])
 {
     if (!m->out_valid) {
-        compute(m, m->out_cache);
+        drum_outputs_of(m, m->out_cache);
         m->out_valid = 1;
     }
     memcpy(out, m->out_cache, sizeof m->out_cache);

@@ -134,29 +134,76 @@ drum_status drum_state_load(drum *m, const unsigned char *buf, size_t len)
         }
     const double t = get_f64(&b), omega = get_f64(&b), theta_stop = get_f64(&b);
     const long av = (long)get_u64(&b), s = (long)get_u64(&b), r = (long)get_u64(&b), j = (long)get_u64(&b);
-    if (!isfinite(t) || !isfinite(omega)) {
-        drum_logf(m, DRUM_LOG_ERROR, "drum state holds a non-finite time or Omega");
+    if (!isfinite(t) || !isfinite(omega) || !(fabs(theta_stop) < M_PI / 2)) {
+        drum_logf(m, DRUM_LOG_ERROR, "drum state holds t = %g s, Omega = %g rad/s, theta_stop = %g rad: "
+                  "t and Omega must be finite, abs(theta_stop) below 90 deg", t, omega, theta_stop);
         return DRUM_ERROR;
     }
     if (av < 0 || s < 0 || r < 0 || j < 0) {
         drum_logf(m, DRUM_LOG_ERROR, "drum state holds negative counters");
         return DRUM_ERROR;
     }
-    /* Read into place only once every value is known to be finite (theta first). */
-    const unsigned char *values = b;
     const double theta = get_f64(&b);
-    int finite = fabs(theta) < M_PI / 2;
-    for (uint32_t k = 1; k < 2 * N; k++) finite = finite && isfinite(get_f64(&b));
-    if (!finite) {
-        drum_logf(m, DRUM_LOG_ERROR, "drum state holds a non-finite surface or velocity, or abs(theta) >= 90 deg");
+    if (!(fabs(theta) < M_PI / 2)) {
+        drum_logf(m, DRUM_LOG_ERROR, "drum state holds theta = %g rad: abs(theta) must be below 90 deg", theta);
         return DRUM_ERROR;
     }
-    b = values;
+    /* Read into a candidate first: the instance takes the state only once all of it is known
+     * to be good, so that a refused state leaves it as it was. */
+    double *h = malloc(sizeof(double) * N), *U = malloc(sizeof(double) * (N + 1u));
+    if (!h || !U) {
+        free(h);
+        free(U);
+        drum_logf(m, DRUM_LOG_ERROR, "out of memory reading a drum state of N = %u cells", N);
+        return DRUM_ERROR;
+    }
+    int finite = 1;
+    for (uint32_t i = 0; i < N; i++) {
+        h[i] = get_f64(&b);
+        finite = finite && isfinite(h[i]);
+    }
+    U[0] = U[N] = 0.0;
+    for (uint32_t k = 1; k < N; k++) {
+        U[k] = get_f64(&b);
+        finite = finite && isfinite(U[k]);
+    }
+    drum cand = *m; /* shares the constants and the grid; only read below */
+    cand.h = h;
+    cand.U = U;
+    cand.theta = theta;
+    cand.t = t;
+    cand.omega = omega;
+    cand.regime = (drum_regime)regime;
+    cand.avalanches = av;
+    cand.theta_stop = theta_stop;
+    cand.tot_steps = s;
+    cand.tot_rhs = r;
+    cand.tot_jac = j;
+    /* Finite values can still overflow what is made of them (h = 1e185 gave torque = inf, as
+     * fmi2OK); a state the model reached has finite outputs, so one that has not is refused. */
+    double y[DRUM_Y_COUNT];
+    int bad_output = -1;
+    if (finite) {
+        drum_outputs_of(&cand, y);
+        for (int i = 0; i < DRUM_Y_COUNT && bad_output < 0; i++)
+            if (!isfinite(y[i])) bad_output = i;
+    }
+    if (!finite || bad_output >= 0) {
+        free(h);
+        free(U);
+        if (!finite)
+            drum_logf(m, DRUM_LOG_ERROR, "drum state holds a non-finite surface height or velocity");
+        else
+            drum_logf(m, DRUM_LOG_ERROR, "drum state gives the non-finite output %s = %g: its values are out of range",
+                      drum_output_name((drum_output_id)bad_output), y[bad_output]);
+        return DRUM_ERROR;
+    }
     m->out_valid = 0;
-    m->theta = get_f64(&b);
-    for (uint32_t i = 0; i < N; i++) m->h[i] = get_f64(&b);
-    for (uint32_t k = 1; k < N; k++) m->U[k] = get_f64(&b);
-    m->U[0] = m->U[N] = 0.0;
+    memcpy(m->h, h, sizeof(double) * N);
+    memcpy(m->U, U, sizeof(double) * (N + 1u));
+    free(h);
+    free(U);
+    m->theta = theta;
     m->t = t;
     m->omega = omega;
     m->avalanches = av;
