@@ -89,16 +89,24 @@ double drum_total_flux(const drum *m, const double *U, double cos_theta)
 
 int drum_rhs(sunrealtype t, N_Vector y, N_Vector ydot, void *user)
 {
-    (void)t;
     drum *m = user;
     const drum_const *c = &m->c;
     const int N = c->N;
     const double *Y = N_VGetArrayPointer(y);
     double *Yd = N_VGetArrayPointer(ydot);
     const double theta = drum_theta_of(m, Y);
-    /* Past 90 deg (an absurd drum rate) or with a non-finite state the model has no meaning:
-     * a recoverable failure makes CVODE try a shorter step, then give up with a discard. */
-    if (!(fabs(theta) < 0.5 * M_PI)) return 1;
+    /* With a non-finite state (a step too long) a recoverable failure makes CVODE try a shorter
+     * step. Past 90 deg (an absurd drum rate) the model has no meaning, and a shorter step does
+     * not help: theta runs into 90 deg, CVODE shrinks its steps below an ulp of t, and it took
+     * all max_steps steps so (500000, 17 s of one fmi2DoStep at N = 200 and Omega = 1000 rad/s)
+     * before the discard. An unrecoverable failure ends the CVode call at once, as the same
+     * discard (drum_solver.c: CV_RHSFUNC_FAIL is recoverable at the FMU's level). */
+    if (isnan(theta)) return 1;
+    if (!(fabs(theta) < 0.5 * M_PI)) {
+        drum_logf(m, DRUM_LOG_WARNING, "theta reached 90 deg at t = %.17g s (Omega = %g rad/s): a pile this "
+                  "steep is beyond what the model describes", t, m->omega);
+        return -1;
+    }
     const double ct = cos(theta);
     const double drive = tan(theta) - theta; /* tan(theta) - s_j = drive - (g_j - g_{j-1}) / dx */
     const double dcoef = c->D_coef0 * pow(ct, -0.2);
