@@ -18,6 +18,7 @@
  * an instance made with the same parameters (the FMU builds that instance first). */
 #include "drum_internal.h"
 
+#include <float.h>
 #include <math.h>
 #include <stdint.h>
 #include <stdlib.h>
@@ -148,6 +149,20 @@ drum_status drum_state_load(drum *m, const unsigned char *buf, size_t len)
         drum_logf(m, DRUM_LOG_ERROR, "drum state holds theta = %g rad: abs(theta) must be below 90 deg", theta);
         return DRUM_ERROR;
     }
+    /* At rest the pile turns with the drum and is released on reaching +-theta_start
+     * (drum_advance), so a resting pile steeper than that is none the model can be in: with
+     * Omega = 0 it would stay so for ever, else be released at once at the wrong angle. The
+     * rest motion theta = rest_theta + Omega (t - rest_t) of a step that ends on the release
+     * time can round past theta_start by a few ulps of theta_start and of Omega t; 8 of each
+     * are allowed, but never more than 1e-6 rad, which Omega t reaches at 5.6e8 rad (18 years
+     * at 1 rad/s), so that a forged Omega t of 1e308 cannot allow any theta. */
+    const double theta_start = m->p[DRUM_P_theta_start];
+    const double slack = fmin(8.0 * DBL_EPSILON * (theta_start + fabs(omega) * fabs(t)), 1e-6);
+    if (regime == REGIME_REST && !(fabs(theta) <= theta_start + slack)) {
+        drum_logf(m, DRUM_LOG_ERROR, "drum state holds a pile at rest at theta = %.17g rad, steeper than "
+                  "theta_start = %.17g rad, where it is released", theta, theta_start);
+        return DRUM_ERROR;
+    }
     /* Read into a candidate first: the instance takes the state only once all of it is known
      * to be good, so that a refused state leaves it as it was. */
     double *h = malloc(sizeof(double) * N), *U = malloc(sizeof(double) * (N + 1u));
@@ -167,6 +182,11 @@ drum_status drum_state_load(drum *m, const unsigned char *buf, size_t len)
         U[k] = get_f64(&b);
         finite = finite && isfinite(U[k]);
     }
+    /* At rest every face is still: drum_enter_rest sets U = 0 exactly. Velocities there would
+     * not show in the outputs, but would start the next avalanche. */
+    uint32_t moving = 0;
+    for (uint32_t k = 1; k < N && finite && regime == REGIME_REST && !moving; k++)
+        if (U[k] != 0.0) moving = k;
     drum cand = *m; /* shares the constants and the grid; only read below */
     cand.h = h;
     cand.U = U;
@@ -183,19 +203,22 @@ drum_status drum_state_load(drum *m, const unsigned char *buf, size_t len)
      * fmi2OK); a state the model reached has finite outputs, so one that has not is refused. */
     double y[DRUM_Y_COUNT];
     int bad_output = -1;
-    if (finite) {
+    if (finite && !moving) {
         drum_outputs_of(&cand, y);
         for (int i = 0; i < DRUM_Y_COUNT && bad_output < 0; i++)
             if (!isfinite(y[i])) bad_output = i;
     }
-    if (!finite || bad_output >= 0) {
+    if (!finite)
+        drum_logf(m, DRUM_LOG_ERROR, "drum state holds a non-finite surface height or velocity");
+    else if (moving)
+        drum_logf(m, DRUM_LOG_ERROR, "drum state holds a pile at rest with U_%u = %g m/s: at rest every face is still",
+                  moving, U[moving]);
+    else if (bad_output >= 0)
+        drum_logf(m, DRUM_LOG_ERROR, "drum state gives the non-finite output %s = %g: its values are out of range",
+                  drum_output_name((drum_output_id)bad_output), y[bad_output]);
+    if (!finite || moving || bad_output >= 0) {
         free(h);
         free(U);
-        if (!finite)
-            drum_logf(m, DRUM_LOG_ERROR, "drum state holds a non-finite surface height or velocity");
-        else
-            drum_logf(m, DRUM_LOG_ERROR, "drum state gives the non-finite output %s = %g: its values are out of range",
-                      drum_output_name((drum_output_id)bad_output), y[bad_output]);
         return DRUM_ERROR;
     }
     m->out_valid = 0;

@@ -9,6 +9,7 @@
  * Fields are addressed through the layout documented in src/drum_state.c. */
 #include "drum.h"
 
+#include <float.h>
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -43,18 +44,20 @@ static void logger(void *ctx, drum_log_kind kind, const char *message)
     snprintf(l->last, sizeof l->last, "%s", message);
 }
 
-static drum *instance(log_seen *l)
+static drum *instance_at(double t0, log_seen *l)
 {
     double p[DRUM_P_COUNT];
     drum_params_default(p);
     p[DRUM_P_N] = N;
-    drum *m = drum_create(p, 0.0, logger, l);
+    drum *m = drum_create(p, t0, logger, l);
     if (!m) {
         printf("FAIL: no instance at N = %d\n", N);
         exit(1);
     }
     return m;
 }
+
+static drum *instance(log_seen *l) { return instance_at(0.0, l); }
 
 static unsigned char *save(const drum *m)
 {
@@ -157,6 +160,67 @@ static void h_cm(unsigned char *b)
     for (unsigned i = 0; i < N; i++) put_f64(b, OFF_H(i), (i < N / 2 ? -0.01 : 0.01) * (i % 2 ? 1 : -1));
 }
 
+static double theta_start(void) { return drum_param_table()[DRUM_P_theta_start].start; }
+/* At rest the pile turns with the drum between -theta_start and theta_start */
+static void rest_beyond(unsigned char *b) { put_f64(b, OFF_THETA, theta_start() + 0.1); }
+static void rest_beyond_neg(unsigned char *b) { put_f64(b, OFF_THETA, -theta_start() - 0.1); }
+static void rest_beyond_1e9(unsigned char *b) { put_f64(b, OFF_THETA, theta_start() + 1e-9); }
+/* legal: the release angle itself, and two ulps past it, which the rest motion's rounding can
+ * leave (drum_advance at a step ending on the release time) */
+static void rest_at_start(unsigned char *b) { put_f64(b, OFF_THETA, theta_start()); }
+static void rest_2ulp(unsigned char *b) { put_f64(b, OFF_THETA, nextafter(nextafter(theta_start(), 1.0), 1.0)); }
+/* Omega t overflowing must not widen the rounding allowance past theta_start */
+static void rest_beyond_huge_omega(unsigned char *b)
+{
+    put_f64(b, OFF_OMEGA, 1e300);
+    put_f64(b, OFF_T, 1e300);
+    put_f64(b, OFF_THETA, theta_start() + 0.1);
+}
+static void rest_moving(unsigned char *b) { put_f64(b, OFF_U(4), 1e-3); }
+/* legal: a flowing pile may be steeper than theta_start (continuous flow at a high rate) */
+static void flowing_steep(unsigned char *b) { put_f64(b, OFF_THETA, theta_start() + 0.1); }
+
+/* States the model saves on the release time itself, where the rest motion rounds to either side
+ * of theta_start: all must load. Over a sweep of drum rates, and of start times up to 1e7 s
+ * (where an ulp of t is 2e-9 s), some end past theta_start, so the rounding allowance is
+ * exercised, not just assumed. */
+static void rest_on_release_time(void)
+{
+    int past = 0, refused = 0;
+    double worst = 0.0, worst_units = 0.0;
+    for (int k = 0; k < 400; k++) {
+        log_seen l = {0};
+        const double t0 = (k % 4) * 3.3e6;
+        drum *m = instance_at(t0, &l);
+        const double omega = (k % 2 ? -1.0 : 1.0) * (0.01 + 0.0025 * k);
+        drum_set_omega(m, omega);
+        const double th0 = drum_param_table()[DRUM_P_theta_0].start;
+        const double target = omega > 0.0 ? theta_start() : -theta_start();
+        const double t_rel = t0 + (target - th0) / omega; /* as drum_advance forms it, rest_t = t0 */
+        drum_advance(m, t_rel);
+        double y[DRUM_Y_COUNT];
+        drum_outputs(m, y);
+        if (y[DRUM_Y_flowing] == 0.0) {
+            const double over = fabs(y[DRUM_Y_theta]) - theta_start();
+            /* in units of the loader's allowance, 8 eps (theta_start + |Omega t|) */
+            const double units = over / (8.0 * DBL_EPSILON * (theta_start() + fabs(omega) * fabs(drum_time(m))));
+            past += over > 0.0;
+            if (over > worst) worst = over;
+            if (units > worst_units) worst_units = units;
+            unsigned char *b = save(m);
+            log_seen l2 = {0};
+            drum *m2 = instance(&l2);
+            if (drum_state_load(m2, b, state_len) != DRUM_OK) refused++, printf("  refused: %s\n", l2.last);
+            drum_free(m2);
+            free(b);
+        }
+        drum_free(m);
+    }
+    printf("%s: 400 states at rest on the release time, %d past theta_start (by up to %.3g rad, %.3g of the "
+           "allowance), %d refused\n", refused ? "FAIL" : "ok", past, worst, worst_units, refused);
+    if (refused) failures++;
+}
+
 int main(void)
 {
     make_real_states();
@@ -168,6 +232,15 @@ int main(void)
     expect("theta_stop = NaN", S_STOPPED, theta_stop_nan, 0, "theta_stop");
     expect("theta_stop = inf", S_FLOWING, theta_stop_inf, 0, "theta_stop");
     expect("at rest, h = +-1 cm", S_STOPPED, h_cm, 1, "");
+    expect("at rest, theta = theta_start + 0.1", S_STOPPED, rest_beyond, 0, "theta_start");
+    expect("at rest, theta = -theta_start - 0.1", S_START, rest_beyond_neg, 0, "theta_start");
+    expect("at rest, theta = theta_start + 1e-9", S_STOPPED, rest_beyond_1e9, 0, "theta_start");
+    expect("at rest, theta = theta_start + 0.1, Omega = t = 1e300", S_STOPPED, rest_beyond_huge_omega, 0, "theta_start");
+    expect("at rest, theta = theta_start", S_STOPPED, rest_at_start, 1, "");
+    expect("at rest, theta = theta_start + 2 ulp", S_STOPPED, rest_2ulp, 1, "");
+    expect("at rest, U_4 = 1 mm/s", S_STOPPED, rest_moving, 0, "at rest");
+    expect("flowing, theta = theta_start + 0.1", S_FLOWING, flowing_steep, 1, "");
+    rest_on_release_time();
     if (failures) printf("%d failure(s)\n", failures);
     return failures != 0;
 }
