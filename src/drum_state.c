@@ -26,6 +26,7 @@
 
 #define STATE_VERSION 1u
 #define HEADER_BYTES 16u
+#define COUNT_MAX (UINT64_C(1) << 53)
 
 static size_t size_for(int N)
 {
@@ -134,16 +135,25 @@ drum_status drum_state_load(drum *m, const unsigned char *buf, size_t len)
             return DRUM_ERROR;
         }
     const double t = get_f64(&b), omega = get_f64(&b), theta_stop = get_f64(&b);
-    const long av = (long)get_u64(&b), s = (long)get_u64(&b), r = (long)get_u64(&b), j = (long)get_u64(&b);
+    uint64_t count[4];
+    for (int k = 0; k < 4; k++) count[k] = get_u64(&b);
     if (!isfinite(t) || !isfinite(omega) || !(fabs(theta_stop) < M_PI / 2)) {
         drum_logf(m, DRUM_LOG_ERROR, "drum state holds t = %g s, Omega = %g rad/s, theta_stop = %g rad: "
                   "t and Omega must be finite, abs(theta_stop) below 90 deg", t, omega, theta_stop);
         return DRUM_ERROR;
     }
-    if (av < 0 || s < 0 || r < 0 || j < 0) {
-        drum_logf(m, DRUM_LOG_ERROR, "drum state holds negative counters");
-        return DRUM_ERROR;
-    }
+    /* A count beyond 2^53 is no longer exact in the double output that reports it, and no run
+     * gets there (9e15 CVODE steps). Nearer 2^63 the next release or step would overflow the
+     * signed counters: avalanches = 2^63 - 1 loaded, and the release after it was undefined
+     * behaviour (UBSan: 9223372036854775807 + 1 in drum_release). */
+    static const char *const count_name[4] = {"avalanches", "steps", "rhs_evals", "jac_evals"};
+    for (int k = 0; k < 4; k++)
+        if (count[k] > COUNT_MAX) {
+            drum_logf(m, DRUM_LOG_ERROR, "drum state holds the counter %s = %llu, beyond 2^53 (or negative)",
+                      count_name[k], (unsigned long long)count[k]);
+            return DRUM_ERROR;
+        }
+    const long av = (long)count[0], s = (long)count[1], r = (long)count[2], j = (long)count[3];
     const double theta = get_f64(&b);
     if (!(fabs(theta) < M_PI / 2)) {
         drum_logf(m, DRUM_LOG_ERROR, "drum state holds theta = %g rad: abs(theta) must be below 90 deg", theta);

@@ -76,6 +76,11 @@ static void put_f64(unsigned char *b, size_t at, double v)
     for (int k = 0; k < 8; k++) b[at + k] = (unsigned char)(u >> (8 * k));
 }
 
+static void put_u64(unsigned char *b, size_t at, uint64_t v)
+{
+    for (int k = 0; k < 8; k++) b[at + k] = (unsigned char)(v >> (8 * k));
+}
+
 static double output(drum *m, drum_output_id id)
 {
     double y[DRUM_Y_COUNT];
@@ -221,6 +226,13 @@ static void rest_on_release_time(void)
     if (refused) failures++;
 }
 
+/* Counters the next release or CVODE step would overflow (signed, so undefined behaviour), and
+ * the largest count a double output still reports exactly, which must load. */
+static void avalanches_max(unsigned char *b) { put_u64(b, OFF_COUNT(0), INT64_MAX); }
+static void steps_max(unsigned char *b) { put_u64(b, OFF_COUNT(1), INT64_MAX - 10); }
+static void jac_2p53p1(unsigned char *b) { put_u64(b, OFF_COUNT(3), (UINT64_C(1) << 53) + 1); }
+static void avalanches_2p53(unsigned char *b) { put_u64(b, OFF_COUNT(0), UINT64_C(1) << 53); }
+
 int main(void)
 {
     make_real_states();
@@ -240,6 +252,10 @@ int main(void)
     expect("at rest, theta = theta_start + 2 ulp", S_STOPPED, rest_2ulp, 1, "");
     expect("at rest, U_4 = 1 mm/s", S_STOPPED, rest_moving, 0, "at rest");
     expect("flowing, theta = theta_start + 0.1", S_FLOWING, flowing_steep, 1, "");
+    expect("avalanches = 2^63 - 1", S_START, avalanches_max, 0, "counter");
+    expect("steps = 2^63 - 11, flowing", S_FLOWING, steps_max, 0, "counter");
+    expect("jac_evals = 2^53 + 1", S_FLOWING, jac_2p53p1, 0, "counter");
+    expect("avalanches = 2^53", S_STOPPED, avalanches_2p53, 1, "");
     rest_on_release_time();
     if (failures) printf("%d failure(s)\n", failures);
     return failures != 0;
