@@ -220,7 +220,12 @@ drum_status drum_solver_advance(drum *m, double t_end, double *t_reached, int *s
     int flag = CVode(m->cvode, t_end, m->y, &tret, CV_NORMAL);
     account(m);
     *t_reached = tret;
-    drum_solver_to_pile(m);
+    /* A failure before the first step leaves the pile holding the state at m->t, and that is
+     * kept: CVODE's y is then its history with the failed prediction taken back, y + h f - h f,
+     * which loses y where h f is large. A loaded flowing state with U_4 = 1e150 m/s came back
+     * from its discard with theta moved from 0.6117 to 0.6044 rad and the mass from -6e-19 to
+     * 1e-10 m2, another with theta_dot = NaN. */
+    if (flag >= 0 || tret > m->t) drum_solver_to_pile(m);
     if (flag == CV_SUCCESS) {
         *t_reached = t_end;
         return DRUM_OK;

@@ -76,6 +76,15 @@ static void put_f64(unsigned char *b, size_t at, double v)
     for (int k = 0; k < 8; k++) b[at + k] = (unsigned char)(u >> (8 * k));
 }
 
+static double get_f64(const unsigned char *b, size_t at)
+{
+    uint64_t u = 0;
+    for (int k = 0; k < 8; k++) u |= (uint64_t)b[at + k] << (8 * k);
+    double v;
+    memcpy(&v, &u, 8);
+    return v;
+}
+
 static void put_u64(unsigned char *b, size_t at, uint64_t v)
 {
     for (int k = 0; k < 8; k++) b[at + k] = (unsigned char)(v >> (8 * k));
@@ -233,6 +242,41 @@ static void steps_max(unsigned char *b) { put_u64(b, OFF_COUNT(1), INT64_MAX - 1
 static void jac_2p53p1(unsigned char *b) { put_u64(b, OFF_COUNT(3), (UINT64_C(1) << 53) + 1); }
 static void avalanches_2p53(unsigned char *b) { put_u64(b, OFF_COUNT(0), UINT64_C(1) << 53); }
 
+/* A state the loader takes although CVODE cannot make a step from it (U_4 = 1e150 m/s drives
+ * theta to 90 deg in the first trial step): the discard must leave it as it was loaded, byte for
+ * byte, time included, with finite outputs. */
+static void discard_keeps_state(void)
+{
+    unsigned char *b = malloc(state_len);
+    memcpy(b, real[S_FLOWING], state_len);
+    put_f64(b, OFF_U(4), 1e150);
+    log_seen l = {0};
+    drum *m = instance(&l);
+    if (drum_state_load(m, b, state_len) != DRUM_OK) {
+        FAIL("flowing, U_4 = 1e150: refused (%s)", l.last);
+    } else {
+        const double t = drum_time(m);
+        const drum_status st = drum_advance(m, t + 0.05);
+        unsigned char *after = save(m);
+        size_t differ = state_len;
+        for (size_t k = OFF_T; k < state_len && differ == state_len; k++)
+            if (after[k] != b[k] && !(k >= OFF_COUNT(1) && k < OFF_THETA)) differ = k; /* solver counts move */
+        double y[DRUM_Y_COUNT];
+        drum_outputs(m, y);
+        int finite = 1;
+        for (int i = 0; i < DRUM_Y_COUNT; i++) finite = finite && isfinite(y[i]);
+        if (st != DRUM_DISCARD) FAIL("flowing, U_4 = 1e150: the step returned %d, not a discard", (int)st);
+        else if (differ != state_len)
+            FAIL("flowing, U_4 = 1e150: the discard changed the state from byte %zu on (theta %.17g, was %.17g)", differ,
+                 y[DRUM_Y_theta], get_f64(b, OFF_THETA));
+        else if (!finite) FAIL("flowing, U_4 = 1e150: outputs not finite after the discard");
+        else printf("ok: flowing, U_4 = 1e150: taken, and its discarded step left it as loaded\n");
+        free(after);
+    }
+    drum_free(m);
+    free(b);
+}
+
 int main(void)
 {
     make_real_states();
@@ -257,6 +301,7 @@ int main(void)
     expect("jac_evals = 2^53 + 1", S_FLOWING, jac_2p53p1, 0, "counter");
     expect("avalanches = 2^53", S_STOPPED, avalanches_2p53, 1, "");
     rest_on_release_time();
+    discard_keeps_state();
     if (failures) printf("%d failure(s)\n", failures);
     return failures != 0;
 }
