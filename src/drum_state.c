@@ -188,9 +188,12 @@ drum_status drum_state_load(drum *m, const unsigned char *buf, size_t len)
         finite = finite && isfinite(h[i]);
     }
     U[0] = U[N] = 0.0;
+    /* U^2 must be finite too: the depth D(U) takes the fifth root of U^2 + u_reg^2 with
+     * drum_root5, which is valid for finite arguments only (U_13 = -1.1e227 loaded, and gave
+     * finite but meaningless outputs, theta_dot = 6.7e288, then a NaN after its discard). */
     for (uint32_t k = 1; k < N; k++) {
         U[k] = get_f64(&b);
-        finite = finite && isfinite(U[k]);
+        finite = finite && isfinite(U[k] * U[k]);
     }
     /* At rest every face is still: drum_enter_rest sets U = 0 exactly. Velocities there would
      * not show in the outputs, but would start the next avalanche. */
@@ -219,7 +222,8 @@ drum_status drum_state_load(drum *m, const unsigned char *buf, size_t len)
             if (!isfinite(y[i])) bad_output = i;
     }
     if (!finite)
-        drum_logf(m, DRUM_LOG_ERROR, "drum state holds a non-finite surface height or velocity");
+        drum_logf(m, DRUM_LOG_ERROR, "drum state holds a non-finite surface height, or a velocity that is "
+                  "not finite or beyond 1.3e154 m/s (whose square overflows)");
     else if (moving)
         drum_logf(m, DRUM_LOG_ERROR, "drum state holds a pile at rest with U_%u = %g m/s: at rest every face is still",
                   moving, U[moving]);

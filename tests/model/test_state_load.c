@@ -164,8 +164,13 @@ static void expect(const char *what, int from, forgery forge, int must_load, con
 static void as_saved(unsigned char *b) { (void)b; }
 /* a finite height whose square overflows: torque = inf */
 static void h_huge(unsigned char *b) { put_f64(b, OFF_H(3), -9.8e184); }
-/* a finite centre velocity whose flux overflows */
+/* a finite centre velocity whose flux overflows (its square too, which is what the loader checks) */
 static void u_huge(unsigned char *b) { put_f64(b, OFF_U(N / 2), 1e250); }
+/* a velocity whose square overflows: D(U) = ... (U^2 + u_reg^2)^(1/5) is then garbage, finite
+ * (drum_root5 is valid for finite arguments), and so were the outputs made of it */
+static void u_square_overflows(unsigned char *b) { put_f64(b, OFF_U(5), -1.1e227); }
+/* legal: the largest such velocity whose square is finite */
+static void u_square_finite(unsigned char *b) { put_f64(b, OFF_U(5), 1e154); }
 static void theta_stop_nan(unsigned char *b) { put_f64(b, OFF_THETA_STOP, NAN); }
 static void theta_stop_inf(unsigned char *b) { put_f64(b, OFF_THETA_STOP, INFINITY); }
 /* legal: a surface a centimetre high, which the model can hold (tests/model/test_torque.c) */
@@ -284,7 +289,9 @@ int main(void)
     expect("a state flowing", S_FLOWING, as_saved, 1, "");
     expect("a state at rest after an avalanche", S_STOPPED, as_saved, 1, "");
     expect("at rest, h_3 = -9.8e184", S_STOPPED, h_huge, 0, "torque");
-    expect("flowing, U at the centre = 1e250", S_FLOWING, u_huge, 0, "flux");
+    expect("flowing, U at the centre = 1e250", S_FLOWING, u_huge, 0, "velocity");
+    expect("flowing, U_5 = -1.1e227", S_FLOWING, u_square_overflows, 0, "velocity");
+    expect("flowing, U_5 = 1e154", S_FLOWING, u_square_finite, 1, "");
     expect("theta_stop = NaN", S_STOPPED, theta_stop_nan, 0, "theta_stop");
     expect("theta_stop = inf", S_FLOWING, theta_stop_inf, 0, "theta_stop");
     expect("at rest, h = +-1 cm", S_STOPPED, h_cm, 1, "");
