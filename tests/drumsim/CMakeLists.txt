@@ -234,9 +234,11 @@ else()
   message(STATUS "drumsim: no venv with fmpy and pythonfmu at ${DRUMFMU_PYTHON}: the fmpy agreement and plot tests are not registered")
 endif()
 
-# ---- libFuzzer: the parsers, a short bounded run each, seeded from corpus/ (committed)
-set(_fuzzers fuzz_scene fuzz_csv fuzz_model_description fuzz_zip_cdir)
-set(_corpora scene csv model_description zip_cdir)
+# ---- libFuzzer: the parsers and the model's state loader, a short bounded run each, seeded from
+# corpus/ (committed). fuzz_state runs fuzz_drum_state, the model's drum_state_load, hence no drumsim_ prefix.
+set(_fuzzers fuzz_scene fuzz_csv fuzz_model_description fuzz_zip_cdir fuzz_drum_state)
+set(_corpora scene csv model_description zip_cdir drum_state)
+set(_fuzz_tests drumsim_fuzz_scene drumsim_fuzz_csv drumsim_fuzz_model_description drumsim_fuzz_zip_cdir fuzz_state)
 if(CMAKE_C_COMPILER_ID MATCHES "Clang")
   add_subdirectory(fuzz)
   set(_fuzz_bin ${CMAKE_CURRENT_BINARY_DIR}/fuzz)
@@ -248,23 +250,30 @@ else()
     set(_fuzz_bin ${CMAKE_CURRENT_BINARY_DIR}/fuzz-clang)
     add_test(NAME drumsim_fuzz_build
              COMMAND sh -c "'${CMAKE_COMMAND}' -S '${_src}/fuzz' -B '${_fuzz_bin}' -DCMAKE_C_COMPILER='${DRUMSIM_CLANG}' -DCMAKE_BUILD_TYPE=RelWithDebInfo >'${_fuzz_bin}.log' 2>&1 && '${CMAKE_COMMAND}' --build '${_fuzz_bin}' -j2 >>'${_fuzz_bin}.log' 2>&1 || { cat '${_fuzz_bin}.log'; exit 1; }")
-    set_tests_properties(drumsim_fuzz_build PROPERTIES FIXTURES_SETUP drumsim_fuzzers TIMEOUT 600)
+    set_tests_properties(drumsim_fuzz_build PROPERTIES FIXTURES_SETUP drumsim_fuzzers TIMEOUT 600 LABELS fuzz)
     set(_fuzz_fixture drumsim_fuzzers)
   else()
     message(STATUS "drumsim: no clang: the libFuzzer runs are not registered")
   endif()
 endif()
 if(DEFINED _fuzz_bin)
-  foreach(_f _c IN ZIP_LISTS _fuzzers _corpora)
-    add_test(NAME drumsim_${_f}
+  foreach(_f _c _t IN ZIP_LISTS _fuzzers _corpora _fuzz_tests)
+    add_test(NAME ${_t}
              COMMAND sh ${_src}/run_fuzz.sh ${_fuzz_bin}/${_f} ${CMAKE_CURRENT_BINARY_DIR}/fuzz-scratch/${_c}
                      ${_src}/corpus/${_c})
-    set_tests_properties(drumsim_${_f} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+    set_tests_properties(${_t} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 LABELS fuzz)
     if(_fuzz_fixture)
-      set_tests_properties(drumsim_${_f} PROPERTIES FIXTURES_REQUIRED ${_fuzz_fixture})
+      set_tests_properties(${_t} PROPERTIES FIXTURES_REQUIRED ${_fuzz_fixture})
     endif()
   endforeach()
 endif()
+# The state seeds are states the model saved (drum_state_seeds write corpus/drum_state makes them
+# again); this checks, with or without clang, that they still load, so that a change of the
+# format cannot leave fuzz_state passing on seeds refused at the header.
+add_executable(drum_state_seeds fuzz/drum_state_seeds.c)
+target_link_libraries(drum_state_seeds PRIVATE drum_model)
+add_test(NAME fuzz_state_seeds COMMAND drum_state_seeds check ${_src}/corpus/drum_state)
+set_tests_properties(fuzz_state_seeds PROPERTIES LABELS fuzz TIMEOUT 60)
 
 # ---- the same drumsim tests again, built with -DDRUMFMU_SANITIZE=ON (ASan + UBSan) in a second
 # build tree. By hand: cmake -S . -B build-asan -DDRUMFMU_SANITIZE=ON && cmake --build build-asan

@@ -1,4 +1,5 @@
-# libFuzzer targets for drumsim's parsers (scene, CSV, modelDescription.xml, a zip's central directory). Built either as part
+# libFuzzer targets for drumsim's parsers (scene, CSV, modelDescription.xml, a zip's central directory) and for the
+# model's state loader (drum_state_load, fed the bytes a master gives fmi2DeSerializeFMUstate). Built either as part
 # of the main tree when its compiler supports -fsanitize=fuzzer (clang), or as a project of its own:
 #   cmake -S tests/drumsim/fuzz -B build-fuzz -DCMAKE_C_COMPILER=clang && cmake --build build-fuzz
 # which is what the drumsim_fuzz_build test does when the main compiler is gcc.
@@ -8,6 +9,7 @@ if(CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
   set(CMAKE_C_STANDARD 11)
   add_compile_options(-Wall -Wextra -Werror)
   get_filename_component(_top ${CMAKE_CURRENT_SOURCE_DIR}/../../.. ABSOLUTE)
+  include(${_top}/cmake/drum_model.cmake)
 else()
   set(_top ${PROJECT_SOURCE_DIR})
 endif()
@@ -28,17 +30,24 @@ if(DRUMSIM_HAS_LIBFUZZER)
   set(_ds ${_top}/tools/drumsim)
   set(_parsers util.c diag.c numparse.c units.c model_description.c validate.c csv.c input_signal.c scene.c zip_cdir.c)
   list(TRANSFORM _parsers PREPEND ${_ds}/)
-  set(_fuzz_flags -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+  set(_instrument -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
   add_library(drumsim_fuzz_parsers STATIC ${_parsers})
   target_include_directories(drumsim_fuzz_parsers PUBLIC ${_ds} ${_top}/include)
-  target_compile_options(drumsim_fuzz_parsers PUBLIC -fsanitize=fuzzer-no-link,address,undefined
-                         -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+  target_compile_options(drumsim_fuzz_parsers PUBLIC ${_instrument})
   target_link_libraries(drumsim_fuzz_parsers PUBLIC PkgConfig::FUZZ_LIBXML2 m)
-  foreach(_f fuzz_scene fuzz_csv fuzz_model_description fuzz_zip_cdir)
+  # The model, compiled again from the main tree's list with the same instrumentation (SUNDIALS is
+  # linked as installed, uninstrumented: the fuzzer is after the model's own reading of the bytes).
+  add_library(drum_fuzz_model STATIC ${DRUM_MODEL_SOURCES})
+  target_include_directories(drum_fuzz_model PUBLIC ${_top}/include PRIVATE ${SUNDIALS_INCLUDE_DIR})
+  target_compile_options(drum_fuzz_model PRIVATE ${DRUM_MODEL_COMPILE_OPTIONS} PUBLIC ${_instrument})
+  target_link_libraries(drum_fuzz_model PUBLIC ${SUNDIALS_STATIC_LIBS} m)
+  set(_targets fuzz_scene fuzz_csv fuzz_model_description fuzz_zip_cdir fuzz_drum_state)
+  set(_libs drumsim_fuzz_parsers drumsim_fuzz_parsers drumsim_fuzz_parsers drumsim_fuzz_parsers drum_fuzz_model)
+  foreach(_f _lib IN ZIP_LISTS _targets _libs)
     add_executable(${_f} ${_f}.c)
-    target_compile_options(${_f} PRIVATE ${_fuzz_flags})
+    target_compile_options(${_f} PRIVATE -fsanitize=fuzzer)
     target_link_options(${_f} PRIVATE -fsanitize=fuzzer,address,undefined)
-    target_link_libraries(${_f} PRIVATE drumsim_fuzz_parsers)
+    target_link_libraries(${_f} PRIVATE ${_lib})
   endforeach()
 else()
   message(STATUS "drumsim fuzz: ${CMAKE_C_COMPILER_ID} does not support -fsanitize=fuzzer: no fuzz targets")
