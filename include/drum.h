@@ -116,7 +116,9 @@ double drum_time(const drum *m);
 void drum_outputs(drum *m, double y[DRUM_Y_COUNT]);
 
 /* Serialized state: a versioned, explicit byte format (no pointers), see src/drum_state.c.
- * Loading re-initialises the solver from the stored state; it may change N. */
+ * Loading re-initialises the solver from the stored state. It loads only into an instance
+ * made with the state's parameters, N included, and only a state the model could be in;
+ * anything else is refused with DRUM_ERROR, logged, and leaves the instance as it was. */
 size_t drum_state_size(const drum *m);
 drum_status drum_state_save(const drum *m, unsigned char *buf, size_t len);
 drum_status drum_state_load(drum *m, const unsigned char *buf, size_t len);
