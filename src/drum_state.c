@@ -18,6 +18,7 @@
  * an instance made with the same parameters (the FMU builds that instance first). */
 #include "drum_internal.h"
 
+#include <float.h>
 #include <math.h>
 #include <stdint.h>
 #include <stdlib.h>
@@ -25,6 +26,7 @@
 
 #define STATE_VERSION 1u
 #define HEADER_BYTES 16u
+#define COUNT_MAX (UINT64_C(1) << 53)
 
 static size_t size_for(int N)
 {
@@ -133,30 +135,112 @@ drum_status drum_state_load(drum *m, const unsigned char *buf, size_t len)
             return DRUM_ERROR;
         }
     const double t = get_f64(&b), omega = get_f64(&b), theta_stop = get_f64(&b);
-    const long av = (long)get_u64(&b), s = (long)get_u64(&b), r = (long)get_u64(&b), j = (long)get_u64(&b);
-    if (!isfinite(t) || !isfinite(omega)) {
-        drum_logf(m, DRUM_LOG_ERROR, "drum state holds a non-finite time or Omega");
+    uint64_t count[4];
+    for (int k = 0; k < 4; k++) count[k] = get_u64(&b);
+    if (!isfinite(t) || !isfinite(omega) || !(fabs(theta_stop) < M_PI / 2)) {
+        drum_logf(m, DRUM_LOG_ERROR, "drum state holds t = %g s, Omega = %g rad/s, theta_stop = %g rad: "
+                  "t and Omega must be finite, abs(theta_stop) below 90 deg", t, omega, theta_stop);
         return DRUM_ERROR;
     }
-    if (av < 0 || s < 0 || r < 0 || j < 0) {
-        drum_logf(m, DRUM_LOG_ERROR, "drum state holds negative counters");
-        return DRUM_ERROR;
-    }
-    /* Read into place only once every value is known to be finite (theta first). */
-    const unsigned char *values = b;
+    /* A count beyond 2^53 is no longer exact in the double output that reports it, and no run
+     * gets there (9e15 CVODE steps). Nearer 2^63 the next release or step would overflow the
+     * signed counters: avalanches = 2^63 - 1 loaded, and the release after it was undefined
+     * behaviour (UBSan: 9223372036854775807 + 1 in drum_release). */
+    static const char *const count_name[4] = {"avalanches", "steps", "rhs_evals", "jac_evals"};
+    for (int k = 0; k < 4; k++)
+        if (count[k] > COUNT_MAX) {
+            drum_logf(m, DRUM_LOG_ERROR, "drum state holds the counter %s = %llu, beyond 2^53 (or negative)",
+                      count_name[k], (unsigned long long)count[k]);
+            return DRUM_ERROR;
+        }
+    const long av = (long)count[0], s = (long)count[1], r = (long)count[2], j = (long)count[3];
     const double theta = get_f64(&b);
-    int finite = fabs(theta) < M_PI / 2;
-    for (uint32_t k = 1; k < 2 * N; k++) finite = finite && isfinite(get_f64(&b));
-    if (!finite) {
-        drum_logf(m, DRUM_LOG_ERROR, "drum state holds a non-finite surface or velocity, or abs(theta) >= 90 deg");
+    if (!(fabs(theta) < M_PI / 2)) {
+        drum_logf(m, DRUM_LOG_ERROR, "drum state holds theta = %g rad: abs(theta) must be below 90 deg", theta);
         return DRUM_ERROR;
     }
-    b = values;
+    /* At rest the pile turns with the drum and is released on reaching +-theta_start
+     * (drum_advance), so a resting pile steeper than that is none the model can be in: with
+     * Omega = 0 it would stay so for ever, else be released at once at the wrong angle. The
+     * rest motion theta = rest_theta + Omega (t - rest_t) of a step that ends on the release
+     * time can round past theta_start by a few ulps of theta_start and of Omega t; 8 of each
+     * are allowed, but never more than 1e-6 rad, which Omega t reaches at 5.6e8 rad (18 years
+     * at 1 rad/s), so that a forged Omega t of 1e308 cannot allow any theta. */
+    const double theta_start = m->p[DRUM_P_theta_start];
+    const double slack = fmin(8.0 * DBL_EPSILON * (theta_start + fabs(omega) * fabs(t)), 1e-6);
+    if (regime == REGIME_REST && !(fabs(theta) <= theta_start + slack)) {
+        drum_logf(m, DRUM_LOG_ERROR, "drum state holds a pile at rest at theta = %.17g rad, steeper than "
+                  "theta_start = %.17g rad, where it is released", theta, theta_start);
+        return DRUM_ERROR;
+    }
+    /* Read into a candidate first: the instance takes the state only once all of it is known
+     * to be good, so that a refused state leaves it as it was. */
+    double *h = malloc(sizeof(double) * N), *U = malloc(sizeof(double) * (N + 1u));
+    if (!h || !U) {
+        free(h);
+        free(U);
+        drum_logf(m, DRUM_LOG_ERROR, "out of memory reading a drum state of N = %u cells", N);
+        return DRUM_ERROR;
+    }
+    int finite = 1;
+    for (uint32_t i = 0; i < N; i++) {
+        h[i] = get_f64(&b);
+        finite = finite && isfinite(h[i]);
+    }
+    U[0] = U[N] = 0.0;
+    /* U^2 must be finite too: the depth D(U) takes the fifth root of U^2 + u_reg^2 with
+     * drum_root5, which is valid for finite arguments only (U_13 = -1.1e227 loaded, and gave
+     * finite but meaningless outputs, theta_dot = 6.7e288, then a NaN after its discard). */
+    for (uint32_t k = 1; k < N; k++) {
+        U[k] = get_f64(&b);
+        finite = finite && isfinite(U[k] * U[k]);
+    }
+    /* At rest every face is still: drum_enter_rest sets U = 0 exactly. Velocities there would
+     * not show in the outputs, but would start the next avalanche. */
+    uint32_t moving = 0;
+    for (uint32_t k = 1; k < N && finite && regime == REGIME_REST && !moving; k++)
+        if (U[k] != 0.0) moving = k;
+    drum cand = *m; /* shares the constants and the grid; only read below */
+    cand.h = h;
+    cand.U = U;
+    cand.theta = theta;
+    cand.t = t;
+    cand.omega = omega;
+    cand.regime = (drum_regime)regime;
+    cand.avalanches = av;
+    cand.theta_stop = theta_stop;
+    cand.tot_steps = s;
+    cand.tot_rhs = r;
+    cand.tot_jac = j;
+    /* Finite values can still overflow what is made of them (h = 1e185 gave torque = inf, as
+     * fmi2OK); a state the model reached has finite outputs, so one that has not is refused. */
+    double y[DRUM_Y_COUNT];
+    int bad_output = -1;
+    if (finite && !moving) {
+        drum_outputs_of(&cand, y);
+        for (int i = 0; i < DRUM_Y_COUNT && bad_output < 0; i++)
+            if (!isfinite(y[i])) bad_output = i;
+    }
+    if (!finite)
+        drum_logf(m, DRUM_LOG_ERROR, "drum state holds a non-finite surface height, or a velocity that is "
+                  "not finite or beyond 1.3e154 m/s (whose square overflows)");
+    else if (moving)
+        drum_logf(m, DRUM_LOG_ERROR, "drum state holds a pile at rest with U_%u = %g m/s: at rest every face is still",
+                  moving, U[moving]);
+    else if (bad_output >= 0)
+        drum_logf(m, DRUM_LOG_ERROR, "drum state gives the non-finite output %s = %g: its values are out of range",
+                  drum_output_name((drum_output_id)bad_output), y[bad_output]);
+    if (!finite || moving || bad_output >= 0) {
+        free(h);
+        free(U);
+        return DRUM_ERROR;
+    }
     m->out_valid = 0;
-    m->theta = get_f64(&b);
-    for (uint32_t i = 0; i < N; i++) m->h[i] = get_f64(&b);
-    for (uint32_t k = 1; k < N; k++) m->U[k] = get_f64(&b);
-    m->U[0] = m->U[N] = 0.0;
+    memcpy(m->h, h, sizeof(double) * N);
+    memcpy(m->U, U, sizeof(double) * (N + 1u));
+    free(h);
+    free(U);
+    m->theta = theta;
     m->t = t;
     m->omega = omega;
     m->avalanches = av;
