@@ -49,6 +49,11 @@ typedef struct {
     int zip64;                /* placed by a zip64 end record */
 } cd_place;
 
+static const char *record_name(const cd_place *c)
+{
+    return c->zip64 ? "zip64 end of central directory record" : "end of central directory record";
+}
+
 /* Where the end record at pos (rec, EOCD_LEN bytes) places the central directory: through the
  * zip64 end record when a zip64 locator precedes it (as libzip reads it), else as it says. */
 static int place_cd(int fd, uint64_t pos, const unsigned char *rec, cd_place *c, char *err)
@@ -73,7 +78,7 @@ static int place_cd(int fd, uint64_t pos, const unsigned char *rec, cd_place *c,
         c->rec = end = at;
         c->zip64 = 1;
     }
-    const char *which = c->zip64 ? "zip64 end of central directory record" : "end of central directory record";
+    const char *which = record_name(c);
     if (c->size > end || c->offset > end - c->size) {
         int marked = le16(rec + 10) == M16 || le32(rec + 12) == M32 || le32(rec + 16) == M32;
         if (marked && !c->zip64)
@@ -158,12 +163,12 @@ static int read_entries(int fd, const cd_place *c, const zcd_listing *listing, z
     z->cd_offset = c->offset;
     z->cd_size = c->size;
     z->eocd = c->pos;
-    const char *which = c->zip64 ? "zip64 end of central directory record" : "end of central directory record";
+    const char *which = record_name(c);
     const uint64_t end = c->offset + c->size; /* place_cd: no wrap */
     size_t cap = c->n > 0 ? (size_t)c->n : 4;
     z->entries = ds_calloc(cap, sizeof *z->entries);
     unsigned char h[CDH_LEN];
-    unsigned char *var = ds_malloc(2 * 65535 + 1); /* a name and an extra field */
+    unsigned char *var = ds_malloc(2 * 65535); /* a name and an extra field */
     uint64_t p = c->offset;
     int rc = 0;
     for (size_t i = 0; rc == 0; i++) {
@@ -188,16 +193,12 @@ static int read_entries(int fd, const cd_place *c, const zcd_listing *listing, z
             rc = read_fail(err, p + CDH_LEN, nl + xl);
             break;
         }
-        var[nl + xl] = '\0';
         if (z->n == cap) {
             cap *= 2;
             z->entries = ds_realloc(z->entries, cap * sizeof *z->entries);
         }
         zcd_entry *e = &z->entries[z->n++];
-        char save = var[nl];
-        var[nl] = '\0';
         e->name = ds_strndup((const char *)var, nl < ZCD_NAME_MAX ? nl : ZCD_NAME_MAX);
-        var[nl] = save;
         e->csize = le32(h + 20);
         e->size = le32(h + 24);
         e->offset = le32(h + 42);
