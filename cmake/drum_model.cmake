@@ -14,7 +14,9 @@ find_path(SUNDIALS_INCLUDE_DIR cvode/cvode.h REQUIRED)
 
 set(DRUM_MODEL_SOURCES
   drum_params.c
+  drum_log.c
   drum.c
+  drum_proj.c
   drum_rhs.c
   drum_solver.c
   drum_outputs.c

@@ -29,9 +29,11 @@ typedef enum {
     DRUM_P_N,           /* number of cells, even [1] */
     DRUM_P_rtol,        /* CVODE relative tolerance [1] */
     DRUM_P_u_reg,       /* velocity scale of the friction regularisation [m/s] */
-    DRUM_P_max_steps,   /* CVODE steps allowed per CVode call: per communication step, or per
-                           avalanche where one ends inside it [1] */
-    DRUM_P_solver,      /* solver variant, see drum_solver_variant [1] */
+    DRUM_P_max_steps,   /* integrator steps allowed within one drum_advance, whichever
+                           integrator runs; past it the advance is discarded [1] */
+    DRUM_P_solver,      /* integrator of the flowing regime, see drum_solver [1] */
+    DRUM_P_cfl,         /* projection stepper: Courant number of its time step [1] */
+    DRUM_P_order,       /* projection stepper: order of the advection term, 1 or 2 [1] */
     DRUM_P_COUNT
 } drum_param_id;
 
@@ -47,23 +49,20 @@ typedef enum {
     DRUM_Y_depth,       /* layer depth D at x = 0 [m] */
     DRUM_Y_mass,        /* integral(h dx) [m2], 0 to round-off */
     DRUM_Y_moment,      /* integral(x h dx) [m3], 0 to round-off */
-    DRUM_Y_steps,       /* CVODE steps taken so far */
-    DRUM_Y_rhs_evals,   /* right-hand-side evaluations so far */
+    DRUM_Y_steps,       /* integrator steps taken so far (both integrators) */
+    DRUM_Y_rhs_evals,   /* right-hand-side (or projection flux) evaluations so far */
     DRUM_Y_jac_evals,   /* Jacobian evaluations so far */
     DRUM_Y_COUNT
 } drum_output_id;
 
-/* Solver variants (DRUM_P_solver), for the work-precision study of docs/accuracy.md. */
+/* The integrator of the flowing regime (DRUM_P_solver; docs/model.md, "Regimes and
+ * integrators"), the values of the FMU's parameter solver. */
 typedef enum {
-    DRUM_SOLVER_BDF_BAND = 0,     /* BDF, Newton, banded direct LU from both ends (exact Omega -> -Omega
-                                     symmetry); theta's coupling left out of the matrix */
-    DRUM_SOLVER_BDF_BAND_EXACT,   /* the same with theta's rank-one coupling added exactly (Sherman-Morrison) */
-    DRUM_SOLVER_BDF_GMRES,        /* BDF, Newton-Krylov (GMRES) preconditioned by the banded matrix */
-    DRUM_SOLVER_ADAMS,            /* Adams-Moulton with fixed-point iteration (non-stiff) */
-    DRUM_SOLVER_BDF_BAND_PLAIN,   /* as the default, banded LU in the natural order: faster, mirror
-                                     symmetric only to the tolerance */
-    DRUM_SOLVER_COUNT
-} drum_solver_variant;
+    DRUM_SOLVER_AUTO = 1,         /* the projection stepper while faces arrest, CVODE once every face
+                                     has slid for a while (continuous flow) */
+    DRUM_SOLVER_PROJECTION = 2,   /* the projection stepper only: exact Coulomb friction */
+    DRUM_SOLVER_CVODE = 3,        /* CVODE only: BDF with regularised friction (the cross-check) */
+} drum_solver;
 
 typedef enum { DRUM_OK = 0, DRUM_WARNING = 1, DRUM_DISCARD = 2, DRUM_ERROR = 3 } drum_status;
 
@@ -104,7 +103,6 @@ drum_status drum_restart(drum *m, double t0);
 /* Drum rate [rad/s]; held constant until the next call. Non-finite values are refused;
  * DRUM_WARNING when the rate leaves the model's validity (logged once). */
 drum_status drum_set_omega(drum *m, double omega);
-double drum_get_omega(const drum *m);
 
 /* Advances to t_end >= drum_time(m). On DRUM_DISCARD/DRUM_ERROR the model stays at the
  * last time it reached (drum_time) with a consistent state. */

@@ -183,7 +183,7 @@
       <Real unit="m/s" min="1e-09" max="0.01" start="0.0001"/>
     </ScalarVariable>
     <ScalarVariable name="max_steps" valueReference="23" causality="parameter" variability="fixed" initial="exact"
-      description="Integrator steps allowed within one communication step">
+      description="Integrator steps allowed within one communication step, whichever integrator runs; past it the step is discarded">
       <Integer min="1" max="1000000000" start="500000"/>
     </ScalarVariable>
 
@@ -209,10 +209,18 @@
       <Integer/>
     </ScalarVariable>
 
-    <!-- numerical variant, index 30 -->
+    <!-- integrator and projection stepper, indices 30 to 32 -->
     <ScalarVariable name="solver" valueReference="29" causality="parameter" variability="fixed" initial="exact"
-      description="Solver variant: 0 BDF with banded Newton in a mirror-adapted basis (default), 1 the same with the theta coupling exact, 2 BDF with GMRES preconditioned by the band, 3 Adams with fixed-point iteration, 4 BDF with the band LU in natural order (faster, mirror symmetric only to the tolerance)">
-      <Integer min="0" max="4" start="0"/>
+      description="Integrator of the flowing regime: 1 auto (the projection stepper while faces arrest, CVODE once every face has slid for a dwell time), 2 projection (explicit transport, exact Coulomb friction, only), 3 cvode (BDF with the friction regularised over u_reg, only)">
+      <Integer min="1" max="3" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="cfl" valueReference="30" causality="parameter" variability="fixed" initial="exact"
+      description="Projection stepper: Courant number of its time step, dt = cfl dx / (fastest wave speed)">
+      <Real min="0" max="1" start="0.4"/>
+    </ScalarVariable>
+    <ScalarVariable name="order" valueReference="31" causality="parameter" variability="fixed" initial="exact"
+      description="Projection stepper: spatial order of the advection term, 1 upwind, 2 minmod-limited MUSCL">
+      <Integer min="1" max="2" start="2"/>
     </ScalarVariable>
   </ModelVariables>
 

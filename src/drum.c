@@ -1,24 +1,14 @@
-/* Life cycle of a drum instance and the two regimes of MODEL.md 4.3.1: at rest the pile
- * turns with the drum and no solver runs; at theta_start the flow is released and CVODE
- * integrates until every face is at rest again. */
+/* Life cycle of a drum instance and its regimes (docs/model.md, "Regimes and integrators"):
+ * at rest the pile turns with the drum and no solver runs; at theta_start the flow is
+ * released and the projection stepper (drum_proj.c) or CVODE (drum_solver.c) integrates it
+ * until every face is at rest again. With solver = auto, CVODE takes over once every face
+ * has slid faster than u_hi for a dwell time (continuous flow, where its steps are long)
+ * and hands back as soon as one face is slower than u_lo (an arrest coming). */
 #include "drum_internal.h"
 
 #include <math.h>
-#include <stdarg.h>
-#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-
-void drum_logf(const drum *m, drum_log_kind kind, const char *fmt, ...)
-{
-    if (!m->log) return;
-    char buf[512];
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(buf, sizeof buf, fmt, ap);
-    va_end(ap);
-    m->log(m->log_ctx, kind, buf);
-}
 
 static void derive_constants(drum *m)
 {
@@ -35,6 +25,14 @@ static void derive_constants(drum *m)
     c->I0 = p[DRUM_P_I0];
     c->eps = p[DRUM_P_u_reg];
     c->u_stop = 2.0 * c->eps;
+    /* Above u_reg the regularised law is the exact one (sigma = +-1, D off by (u_reg/U)^2 / 5),
+     * so CVODE integrates the same model as the projection stepper while every face is faster
+     * than u_lo; u_hi > u_lo keeps the switch from chattering. The dwell, 20 free-fall times
+     * sqrt(R/g) (2.4 s at the defaults), is four times the longest avalanche measured at the
+     * defaults (docs/benchmarks.md), so an avalanche never gets there. */
+    c->u_hi = 5.0 * c->eps;
+    c->u_lo = 3.0 * c->eps;
+    c->dwell = (int)p[DRUM_P_solver] == DRUM_SOLVER_AUTO ? 8.0 * sqrt(c->R / c->g) : INFINITY;
     /* eq. 82: U = (4/35) K D^(5/2), K = delta I0 sqrt(g cos theta) / (d dmu) */
     c->D_coef0 = pow(35.0 * c->d * c->dmu / (4.0 * c->delta * c->I0 * sqrt(c->g)), 0.4);
     /* Exactly antisymmetric centres, so that sum_i x_i = 0 to round-off. */
@@ -48,6 +46,9 @@ static void derive_constants(drum *m)
 
 void drum_enter_rest(drum *m)
 {
+    m->ts = m->t;
+    m->pj_valid = 0;
+    m->pj_c = NAN;
     /* the creep below u_stop is the regularisation's, not motion */
     for (int j = 0; j <= m->c.N; j++) m->U[j] = 0.0;
     /* the rounding defect of integral(h dx) that CVODE's updates leave, taken out once per
@@ -63,9 +64,15 @@ void drum_enter_rest(drum *m)
     }
 }
 
-void drum_release(drum *m)
+static void release(drum *m)
 {
     m->regime = REGIME_FLOWING;
+    m->integ = (int)m->p[DRUM_P_solver] == DRUM_SOLVER_CVODE ? INTEG_CVODE : INTEG_PROJ;
+    m->ts = m->t;
+    m->pj_valid = 0;
+    m->pj_c = NAN;
+    m->dwell_t = NAN;
+    m->pj_moved = 0;
     m->avalanches++;
     m->need_reinit = 1;
     drum_logf(m, DRUM_LOG_EVENT, "release %ld at t = %.9g s, theta = %.6f deg", m->avalanches, m->t,
@@ -82,6 +89,9 @@ drum_status drum_restart(drum *m, double t0)
     m->avalanches = 0;
     m->theta_stop = m->p[DRUM_P_theta_0];
     m->tot_steps = m->tot_rhs = m->tot_jac = 0;
+    m->pj_steps = m->pj_evals = m->pj_redone = 0;
+    m->integ = INTEG_PROJ;
+    m->dwell_t = NAN;
     drum_enter_rest(m);
     return drum_solver_reinit(m) == 0 ? DRUM_OK : DRUM_ERROR;
 }
@@ -94,7 +104,12 @@ static void free_storage(drum *m)
     free(m->U);
     free(m->Dw);
     free(m->Qw);
-    m->x = m->h = m->U = m->Dw = m->Qw = NULL;
+    free(m->pj_h);
+    free(m->pj_U);
+    free(m->pj_phi);
+    free(m->pj_psi);
+    free(m->pj_Uh);
+    m->x = m->h = m->U = m->Dw = m->Qw = m->pj_h = m->pj_U = m->pj_phi = m->pj_psi = m->pj_Uh = NULL;
 }
 
 /* Allocates everything that depends on the parameters; the state is left zero. */
@@ -108,7 +123,13 @@ static drum_status build(drum *m, const double p[DRUM_P_COUNT])
     m->U = calloc((size_t)N + 1, sizeof(double));
     m->Dw = malloc(sizeof(double) * (size_t)(N + 1));
     m->Qw = malloc(sizeof(double) * (size_t)(N + 1));
-    if (!m->x || !m->h || !m->U || !m->Dw || !m->Qw) {
+    m->pj_h = malloc(sizeof(double) * (size_t)N);
+    m->pj_U = malloc(sizeof(double) * (size_t)(N + 1));
+    m->pj_phi = malloc(sizeof(double) * (size_t)(N + 1));
+    m->pj_psi = malloc(sizeof(double) * (size_t)N);
+    m->pj_Uh = malloc(sizeof(double) * (size_t)(N + 1));
+    if (!m->x || !m->h || !m->U || !m->Dw || !m->Qw || !m->pj_h || !m->pj_U || !m->pj_phi || !m->pj_psi ||
+        !m->pj_Uh) {
         drum_logf(m, DRUM_LOG_ERROR, "out of memory for N = %d cells", N);
         return DRUM_ERROR;
     }
@@ -187,6 +208,16 @@ drum_status drum_set_omega(drum *m, double omega)
     }
     const int warned = check_validity(m, omega);
     m->out_valid = 0;
+    /* Inside a projection step the stored state is at ts < t: the step to t is taken with
+     * the old rate before the new one applies (and it may end at rest). */
+    if (omega != m->omega && m->regime == REGIME_FLOWING && m->integ == INTEG_PROJ) {
+        const double t_now = m->t;
+        if (drum_proj_settle(m)) {
+            drum_enter_rest(m);
+            m->theta = m->rest_theta + m->omega * (t_now - m->rest_t);
+            m->t = m->ts = t_now;
+        }
+    }
     if (m->regime == REGIME_REST && omega != m->omega) {
         m->rest_t = m->t;
         m->rest_theta = m->theta;
@@ -207,8 +238,27 @@ drum_status drum_set_omega(drum *m, double omega)
     return warned ? DRUM_WARNING : DRUM_OK;
 }
 
-double drum_get_omega(const drum *m) { return m->omega; }
 double drum_time(const drum *m) { return m->t; }
+
+static void to_cvode(drum *m)
+{
+    m->integ = INTEG_CVODE;
+    m->need_reinit = 1;
+    drum_logf(m, DRUM_LOG_EVENT, "continuous flow at t = %.9g s: every face has slid faster than %g m/s "
+              "for %g s, CVODE takes over", m->t, m->c.u_hi, m->c.dwell);
+}
+
+static void to_projection(drum *m)
+{
+    m->integ = INTEG_PROJ;
+    m->pj_moved = 1;
+    m->ts = m->t;
+    m->pj_valid = 0;
+    m->pj_c = NAN;
+    m->dwell_t = NAN;
+    drum_logf(m, DRUM_LOG_EVENT, "a face slower than %g m/s at t = %.9g s: the projection stepper takes over",
+              m->c.u_lo, m->t);
+}
 
 drum_status drum_advance(drum *m, double t_end)
 {
@@ -218,36 +268,52 @@ drum_status drum_advance(drum *m, double t_end)
     }
     double *theta = &m->theta;
     m->out_valid = 0;
+    /* the work of one advance is bounded, whichever integrator does it */
+    long budget = (long)m->p[DRUM_P_max_steps];
     while (m->t < t_end) {
         if (m->regime == REGIME_REST) {
-            /* Solid-body rotation only moves theta (MODEL.md section 4, fact 1). The flow is
-             * released at abs(theta) = theta_start (MODEL.md 4.3.1); a face is then past the
-             * Coulomb limit, since integral(h) = integral(x h) = 0 make some slope <= 0 (and
-             * some >= 0), so tan(theta_start) - slope > mu1 there (theta_start > theta1). */
+            /* Solid-body rotation only moves theta (docs/model.md, fact 1). The flow is
+             * released at abs(theta) = theta_start; a face is then past the Coulomb limit,
+             * since integral(h) = integral(x h) = 0 make some slope <= 0 (and some >= 0), so
+             * tan(theta_start) - slope > mu1 there (theta_start > theta1). */
             const double w = m->omega;
             const double target = w > 0.0 ? m->p[DRUM_P_theta_start] : -m->p[DRUM_P_theta_start];
             const double t_rel = (w != 0.0) ? m->rest_t + (target - m->rest_theta) / w : INFINITY;
             if (!(t_rel < t_end)) {
                 *theta = m->rest_theta + w * (t_end - m->rest_t);
-                m->t = t_end;
+                m->t = m->ts = t_end;
                 break;
             }
             if (t_rel > m->t) {
                 *theta = target;
                 m->t = t_rel;
             }
-            drum_release(m);
-        } else {
-            double t_reached;
-            int stopped;
-            drum_status st = drum_solver_advance(m, t_end, &t_reached, &stopped);
+            release(m);
+        } else if (m->integ == INTEG_PROJ) {
+            drum_proj_event ev;
+            const drum_status st = drum_proj_advance(m, t_end, &budget, &ev);
             if (st != DRUM_OK) {
-                if (t_reached > m->t) m->t = t_reached;
+                if (budget <= 0)
+                    drum_logf(m, DRUM_LOG_WARNING, "max_steps = %.0f projection steps taken by t = %.17g s, short "
+                              "of t = %.17g s: the step is discarded there", m->p[DRUM_P_max_steps], m->t, t_end);
                 m->out_valid = 0;
                 return st;
             }
-            m->t = t_reached;
-            if (stopped) drum_enter_rest(m);
+            if (ev == PROJ_STOPPED) drum_enter_rest(m);
+            else if (ev == PROJ_DWELLED) to_cvode(m);
+        } else {
+            double t_reached;
+            drum_cv_event ev;
+            const drum_status st = drum_solver_advance(m, t_end, &budget, &t_reached, &ev);
+            if (st != DRUM_OK) {
+                if (t_reached > m->t) m->t = t_reached;
+                m->ts = m->t;
+                m->out_valid = 0;
+                return st;
+            }
+            m->t = m->ts = t_reached;
+            if (ev == CV_EV_STOPPED) drum_enter_rest(m);
+            else if (ev == CV_EV_SLOW) to_projection(m);
         }
     }
     m->out_valid = 0; /* a logger that read the outputs during an event filled the cache */

@@ -4,6 +4,8 @@
 
 #include "drum.h"
 
+#include <math.h>
+
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
@@ -28,6 +30,21 @@
 #define BAND_HALF 2
 
 typedef enum { REGIME_REST = 0, REGIME_FLOWING = 1 } drum_regime;
+/* CVODE's linear-algebra variants: the product uses VAR_BAND_MIRROR; the others serve the
+ * work-precision study (drum_variants.c, docs/accuracy.md) and are reached only through
+ * drum_study_create (drum_study.h). */
+typedef enum {
+    VAR_BAND_MIRROR = 0, /* BDF, Newton, banded direct LU from both ends (exact mirror symmetry);
+                           theta's coupling left out of the matrix */
+    VAR_BAND_EXACT,      /* the same with theta's rank-one coupling added (Sherman-Morrison) */
+    VAR_GMRES,       /* BDF, Newton-Krylov (GMRES) preconditioned by the band */
+    VAR_ADAMS,          /* Adams-Moulton with fixed-point iteration (non-stiff) */
+    VAR_BAND_PLAIN,      /* banded LU in the natural order: mirror symmetric only to the tolerance */
+    VAR_COUNT
+} drum_cv_variant;
+
+/* Who integrates while the pile flows (docs/model.md, "Regimes and integrators"). */
+typedef enum { INTEG_PROJ = 0, INTEG_CVODE = 1 } drum_integ;
 
 /* Constants derived from the parameters once, so the right-hand side does no trig
  * beyond theta's own. */
@@ -38,11 +55,33 @@ typedef struct {
     double g, d, I0;
     double eps;            /* u_reg: velocity scale of the regularisation [m/s] */
     double u_stop;         /* all faces slower than this (and statically stable): rest */
+    double u_hi, u_lo;     /* auto: CVODE takes over when every face is faster than u_hi, hands
+                              back when one is slower than u_lo (drum.c) */
+    double dwell;          /* auto: ... for this long [s] */
     double D_coef0;        /* D(U) = D_coef0 (cos theta)^(-1/5) (U^2 + eps^2)^(1/5), eq. 82 */
 } drum_const;
 
+/* The coefficients that depend on theta, computed once per evaluation. */
+typedef struct {
+    double ct, st, tt;     /* cos, sin, tan of theta */
+    double G;              /* (5/7) g cos(theta), the momentum balance's gravity */
+    double dcoef;          /* D_coef0 (cos theta)^(-1/5): D = dcoef |U|^(2/5) */
+} drum_frame;
+
+static inline drum_frame drum_frame_of(const drum_const *c, double theta)
+{
+    drum_frame f;
+    f.ct = cos(theta);
+    f.st = sin(theta);
+    f.tt = f.st / f.ct;
+    f.G = (5.0 / 7.0) * c->g * f.ct;
+    f.dcoef = c->D_coef0 * pow(f.ct, -0.2);
+    return f;
+}
+
 struct drum {
     double p[DRUM_P_COUNT];
+    drum_cv_variant cv_variant;
     drum_const c;
     drum_logger log;
     void *log_ctx;
@@ -59,7 +98,7 @@ struct drum {
     double *h;             /* N cells */
     double *U;             /* N+1 faces, U[0] = U[N] = 0 */
     double *x;             /* cell centres, N, exactly antisymmetric */
-    double *Dw, *Qw;       /* work: D and Q on the N+1 faces, filled by drum_rhs */
+    double *Dw, *Qw;       /* work on the N+1 faces: D and Q (drum_rhs), wave speed and Q (drum_proj) */
     N_Vector y;            /* CVODE's unknowns, length 2N-1 */
     long avalanches;
     double theta_stop;
@@ -84,6 +123,19 @@ struct drum {
      * advanced by differences read after each CVode call, from zero after each ReInit. */
     long tot_steps, tot_rhs, tot_jac;
     long seen_steps, seen_rhs, seen_jac;
+
+    /* Flowing: who integrates, and the projection stepper (drum_proj.c). */
+    drum_integ integ;
+    double ts;             /* time of the stored state h, U, theta (= t but inside a projection step) */
+    double dwell_t;        /* since when every face slides faster than u_hi (auto), or NAN */
+    int pj_valid, pj_stop; /* the look-ahead step from ts is computed; it ends at rest */
+    double pj_dt, pj_theta, pj_alpha, pj_umin;
+    double pj_cend, pj_cnext; /* wave speed at the end of the last step computed, of the look-ahead */
+    double pj_c;           /* wave speed of the stored state; NAN: not known */
+    int pj_moved;          /* a face has moved since the release */
+    int pj_moves;          /* one moves at the end of the look-ahead step */
+    double *pj_h, *pj_U, *pj_Uh, *pj_phi, *pj_psi;
+    long pj_steps, pj_evals, pj_redone;
 };
 
 /* The regularised sign of the Coulomb term (drum_rhs.c explains the choice). */
@@ -131,13 +183,22 @@ SUNLinearSolver drum_direct_ls(SUNContext ctx, drum_ls_head *content,
                                int (*setup)(SUNLinearSolver, SUNMatrix),
                                int (*solve)(SUNLinearSolver, SUNMatrix, N_Vector, N_Vector, sunrealtype));
 
+/* drum_proj.c */
+typedef enum { PROJ_RUNNING = 0, PROJ_STOPPED, PROJ_DWELLED } drum_proj_event;
+drum_status drum_proj_lookahead(drum *m);
+drum_status drum_proj_advance(drum *m, double t_end, long *budget, drum_proj_event *ev);
+int drum_proj_settle(drum *m);
+double drum_proj_cmin(const drum *m);
+
 /* drum_mirror_ls.c */
 SUNLinearSolver drum_mirror_ls_create(drum *m);
 
 /* drum_solver.c */
 drum_status drum_solver_create(drum *m);
 void drum_solver_free(drum *m);
-drum_status drum_solver_advance(drum *m, double t_end, double *t_reached, int *stopped);
+/* What ended a CVode call short of t_end. */
+typedef enum { CV_EV_NONE = 0, CV_EV_STOPPED, CV_EV_SLOW } drum_cv_event;
+drum_status drum_solver_advance(drum *m, double t_end, long *budget, double *t_reached, drum_cv_event *ev);
 void drum_solver_counters(const drum *m, long *steps, long *rhs, long *jac);
 int drum_solver_reinit(drum *m);
 
@@ -146,10 +207,11 @@ int drum_solver_reinit(drum *m);
 void drum_outputs_of(const drum *m, double out[DRUM_Y_COUNT]);
 const char *drum_output_name(drum_output_id id);
 
-/* drum.c */
+/* drum_log.c */
 void drum_logf(const drum *m, drum_log_kind kind, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));
+
+/* drum.c */
 void drum_enter_rest(drum *m);
-void drum_release(drum *m);
 
 #endif

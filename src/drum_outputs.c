@@ -4,15 +4,16 @@
 #include <math.h>
 #include <string.h>
 
-void drum_outputs_of(const drum *m, double out[DRUM_Y_COUNT])
+/* The outputs of a pile state (h, U, theta), flowing or not. */
+static void outputs_of_state(const drum *m, const double *hh, const double *UU, double theta, int flowing,
+                             double out[DRUM_Y_COUNT])
 {
     const drum_const *c = &m->c;
     const int N = c->N;
-    const double theta = m->theta;
-    const double ct = cos(theta), st = sin(theta);
+    const drum_frame f = drum_frame_of(c, theta);
     double mass = 0.0, moment = 0.0, h2 = 0.0;
     for (int i = 0; i < N; i++) {
-        const double h = m->h[i];
+        const double h = hh[i];
         mass += h;
         moment += m->x[i] * h;
         h2 += h * h;
@@ -20,28 +21,48 @@ void drum_outputs_of(const drum *m, double out[DRUM_Y_COUNT])
     mass *= c->dx;
     moment *= c->dx;
     h2 *= c->dx;
-    const int flowing = m->regime == REGIME_FLOWING;
-    const double F = flowing ? drum_total_flux(m, m->U, ct) : 0.0;
-    const double U0 = m->U[N / 2];
+    const double F = flowing ? drum_total_flux(m, UU, f.ct) : 0.0;
+    const double U0 = UU[N / 2];
+    /* the depth of eq. 82 as the integrator sees it: regularised under CVODE, exact under
+     * the projection stepper */
+    const double D0 = !flowing ? 0.0 : m->integ == INTEG_CVODE ? drum_D(c, f.ct, U0) : f.dcoef * pow(fabs(U0), 0.4);
 
     out[DRUM_Y_theta] = theta;
-    out[DRUM_Y_flux] = flowing ? U0 * drum_D(c, ct, U0) : 0.0;
+    out[DRUM_Y_flux] = U0 * D0;
     /* bed weight times the horizontal offset of its centroid */
     out[DRUM_Y_torque] = m->p[DRUM_P_rho_b] * c->g * m->p[DRUM_P_W] *
-                         ((2.0 / 3.0) * c->R * c->R * c->R * st - ct * moment - 0.5 * st * h2);
+                         ((2.0 / 3.0) * c->R * c->R * c->R * f.st - f.ct * moment - 0.5 * f.st * h2);
     out[DRUM_Y_theta_dot] = m->omega - F / c->M2;
     out[DRUM_Y_flowing] = flowing;
     out[DRUM_Y_avalanches] = (double)m->avalanches;
     out[DRUM_Y_theta_stop] = m->theta_stop;
     /* unregularised D(U) of eq. 82 */
-    out[DRUM_Y_depth] = flowing ? c->D_coef0 * pow(ct, -0.2) * pow(fabs(U0), 0.4) : 0.0;
+    out[DRUM_Y_depth] = flowing ? f.dcoef * pow(fabs(U0), 0.4) : 0.0;
     out[DRUM_Y_mass] = mass;
     out[DRUM_Y_moment] = moment;
     long s, r, j;
     drum_solver_counters(m, &s, &r, &j);
-    out[DRUM_Y_steps] = (double)s;
-    out[DRUM_Y_rhs_evals] = (double)r;
+    out[DRUM_Y_steps] = (double)(s + m->pj_steps);
+    out[DRUM_Y_rhs_evals] = (double)(r + m->pj_evals);
     out[DRUM_Y_jac_evals] = (double)j;
+}
+
+void drum_outputs_of(const drum *m, double out[DRUM_Y_COUNT])
+{
+    const int flowing = m->regime == REGIME_FLOWING;
+    outputs_of_state(m, m->h, m->U, m->theta, flowing, out);
+    /* Inside a projection step (drum_proj.c): the outputs interpolate linearly between the
+     * stored state at ts and the look-ahead step's end, which drum_advance computed. */
+    if (!flowing || m->integ != INTEG_PROJ || !(m->t > m->ts) || !m->pj_valid) return;
+    const double t_next = m->pj_stop ? m->ts + m->pj_alpha * m->pj_dt : m->ts + m->pj_dt;
+    const double w = (m->t - m->ts) / (t_next - m->ts);
+    double nx[DRUM_Y_COUNT];
+    outputs_of_state(m, m->pj_h, m->pj_U, m->pj_theta, !m->pj_stop, nx);
+    if (m->pj_stop) nx[DRUM_Y_theta] = m->theta + m->omega * (t_next - m->ts);
+    static const drum_output_id cont[] = {DRUM_Y_theta, DRUM_Y_flux, DRUM_Y_torque, DRUM_Y_theta_dot,
+                                          DRUM_Y_depth, DRUM_Y_mass, DRUM_Y_moment};
+    for (size_t k = 0; k < sizeof cont / sizeof cont[0]; k++)
+        out[cont[k]] = (1.0 - w) * out[cont[k]] + w * nx[cont[k]];
 }
 
 const char *drum_output_name(drum_output_id id)

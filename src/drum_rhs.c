@@ -146,7 +146,7 @@ int drum_rhs(sunrealtype t, N_Vector y, N_Vector ydot, void *user)
  * G tan^2(theta) dx |x_k| / M2 ~ 0.1 /s, against the friction stiffness
  * G mu1 sigma'(0) / eps ~ 1e5 /s on the diagonal. Leaving it out changes no solution,
  * only the Newton convergence rate; the invariants do not depend on it (see
- * drum_internal.h). The variant DRUM_SOLVER_BDF_BAND_EXACT adds it (drum_variants.c);
+ * drum_internal.h). The variant VAR_BAND_EXACT adds it (drum_variants.c);
  * docs/accuracy.md compares the two. */
 int drum_jac(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix J, void *user,
              N_Vector t1, N_Vector t2, N_Vector t3)
@@ -195,11 +195,11 @@ int drum_jac(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix J, void *user,
         SM_ELEMENT_B(J, col, IDX_G(j)) = -G * inv_dx;
         SM_ELEMENT_B(J, col, IDX_G(j - 1)) = G * inv_dx;
     }
-    if ((int)m->p[DRUM_P_solver] == DRUM_SOLVER_BDF_BAND_EXACT) drum_dtheta_column(m, Y);
+    if (m->cv_variant == VAR_BAND_EXACT) drum_dtheta_column(m, Y);
     return 0;
 }
 
-/* One root: positive once every face is slower than u_stop AND every face passes the
+/* Two roots. The first: positive once every face is slower than u_stop AND every face passes the
  * static Coulomb test abs(tan(theta) - s_j) <= mu1 (MODEL.md 4.3.1: "every face at
  * rest"). Its rise through zero ends the avalanche. */
 int drum_root(sunrealtype t, N_Vector y, sunrealtype *g, void *user)
@@ -212,15 +212,18 @@ int drum_root(sunrealtype t, N_Vector y, sunrealtype *g, void *user)
     const double theta = drum_theta_of(m, Y);
     const double drive = tan(theta) - theta;
     const double inv_dx = 1.0 / c->dx;
-    double umax = 0.0, amax = 0.0;
+    double umax = 0.0, amax = 0.0, umin = INFINITY;
     for (int j = 1; j < N; j++) {
         const double U = fabs(Y[IDX_U(j)]);
         const double a = fabs(drive - (Y[IDX_G(j)] - Y[IDX_G(j - 1)]) * inv_dx);
         if (U > umax) umax = U;
+        if (U < umin) umin = U;
         if (a > amax) amax = a;
     }
     const double g_vel = (c->u_stop - umax) / c->u_stop;
     const double g_static = (c->mu1 - amax) / c->mu1;
     g[0] = g_vel < g_static ? g_vel : g_static;
+    /* auto: the slowest face falls below u_lo, an arrest is coming (drum.c) */
+    g[1] = (int)m->p[DRUM_P_solver] == DRUM_SOLVER_AUTO ? (umin - c->u_lo) / c->u_lo : 1.0;
     return 0;
 }

@@ -27,7 +27,7 @@ static int error_weights(N_Vector y, N_Vector ewt, void *data)
 
 /* CVODE failures after which a shorter step or another state may succeed: the FMU answers
  * them with fmi2Discard, the others with fmi2Error. */
-static int recoverable(int flag)
+static int discard_worthy(int flag)
 {
     switch (flag) {
     case CV_TOO_MUCH_WORK:
@@ -48,7 +48,7 @@ static int recoverable(int flag)
 static void err_handler(int code, const char *module, const char *function, char *msg, void *data)
 {
     drum *m = data;
-    drum_logf(m, code < 0 && !recoverable(code) ? DRUM_LOG_ERROR : DRUM_LOG_WARNING, "%s %s (%d): %s", module,
+    drum_logf(m, code < 0 && !discard_worthy(code) ? DRUM_LOG_ERROR : DRUM_LOG_WARNING, "%s %s (%d): %s", module,
               function, code, msg);
 }
 
@@ -100,8 +100,8 @@ drum_status drum_solver_create(drum *m)
     const double atol_u = fmin(rtol * uscale, 0.1 * m->c.eps);
     for (int j = 1; j < m->c.N; j++) a[IDX_U(j)] = atol_u;
 
-    const int variant = (int)m->p[DRUM_P_solver];
-    m->cvode = CVodeCreate(variant == DRUM_SOLVER_ADAMS ? CV_ADAMS : CV_BDF, m->sunctx);
+    const int variant = m->cv_variant;
+    m->cvode = CVodeCreate(variant == VAR_ADAMS ? CV_ADAMS : CV_BDF, m->sunctx);
     if (!m->cvode) {
         drum_logf(m, DRUM_LOG_ERROR, "CVodeCreate failed: out of memory");
         return DRUM_ERROR;
@@ -112,12 +112,12 @@ drum_status drum_solver_create(drum *m)
         failed(m, "CVodeWFtolerances", CVodeWFtolerances(m->cvode, error_weights)))
         return DRUM_ERROR;
     m->A = SUNBandMatrix(n, BAND_HALF, BAND_HALF, m->sunctx);
-    m->jac_c = variant == DRUM_SOLVER_BDF_BAND_EXACT ? N_VClone(m->y) : NULL;
-    if (!m->A || (variant == DRUM_SOLVER_BDF_BAND_EXACT && !m->jac_c)) {
+    m->jac_c = variant == VAR_BAND_EXACT ? N_VClone(m->y) : NULL;
+    if (!m->A || (variant == VAR_BAND_EXACT && !m->jac_c)) {
         drum_logf(m, DRUM_LOG_ERROR, "band matrix of size %d: out of memory", n);
         return DRUM_ERROR;
     }
-    if (variant == DRUM_SOLVER_BDF_BAND) {
+    if (variant == VAR_BAND_MIRROR) {
         m->LS = drum_mirror_ls_create(m);
         if (!m->LS) {
             drum_logf(m, DRUM_LOG_ERROR, "band solver of size %d: out of memory", n);
@@ -131,14 +131,14 @@ drum_status drum_solver_create(drum *m)
         drum_logf(m, DRUM_LOG_ERROR, "setting up solver variant %d failed", variant);
         return DRUM_ERROR;
     }
-    if (failed(m, "CVodeRootInit", CVodeRootInit(m->cvode, 1, drum_root)) ||
-        failed(m, "CVodeSetMaxNumSteps", CVodeSetMaxNumSteps(m->cvode, (long)m->p[DRUM_P_max_steps])) ||
+    if (failed(m, "CVodeRootInit", CVodeRootInit(m->cvode, 2, drum_root)) ||
         /* BDF orders 3 to 5 are not A-stable; the avalanche fronts are advection dominated. */
-        (variant != DRUM_SOLVER_ADAMS &&
+        (variant != VAR_ADAMS &&
          failed(m, "CVodeSetStabLimDet", CVodeSetStabLimDet(m->cvode, SUNTRUE))))
         return DRUM_ERROR;
-    int dir = 1;
-    if (failed(m, "CVodeSetRootDirection", CVodeSetRootDirection(m->cvode, &dir))) return DRUM_ERROR;
+    /* the stop root rises through zero; the slow-face root (auto only) falls through it */
+    int dir[2] = {1, -1};
+    if (failed(m, "CVodeSetRootDirection", CVodeSetRootDirection(m->cvode, dir))) return DRUM_ERROR;
     /* The stop root starts negative at a release (U = 0 but faces past Coulomb); a zero
      * there is not an event. */
     if (failed(m, "CVodeSetNoInactiveRootWarn", CVodeSetNoInactiveRootWarn(m->cvode))) return DRUM_ERROR;
@@ -172,14 +172,14 @@ void drum_solver_counters(const drum *m, long *steps, long *rhs, long *jac)
 static void account(drum *m)
 {
     long s = 0, r = 0, j = 0, lr = 0;
-    const int variant = (int)m->p[DRUM_P_solver];
-    const int uses_ls = variant != DRUM_SOLVER_ADAMS;
+    const int variant = m->cv_variant;
+    const int uses_ls = variant != VAR_ADAMS;
     /* GMRES builds its banded Jacobians in the preconditioner set-up: those count */
     if (failed(m, "CVodeGetNumSteps", CVodeGetNumSteps(m->cvode, &s)) ||
         failed(m, "CVodeGetNumRhsEvals", CVodeGetNumRhsEvals(m->cvode, &r)) ||
-        (uses_ls && variant != DRUM_SOLVER_BDF_GMRES &&
+        (uses_ls && variant != VAR_GMRES &&
          failed(m, "CVodeGetNumJacEvals", CVodeGetNumJacEvals(m->cvode, &j))) ||
-        (variant == DRUM_SOLVER_BDF_GMRES &&
+        (variant == VAR_GMRES &&
          failed(m, "CVodeGetNumPrecEvals", CVodeGetNumPrecEvals(m->cvode, &j))) ||
         /* GMRES' difference-quotient products are right-hand sides too */
         (uses_ls && failed(m, "CVodeGetNumLinRhsEvals", CVodeGetNumLinRhsEvals(m->cvode, &lr))))
@@ -208,17 +208,26 @@ int drum_solver_reinit(drum *m)
     return 0;
 }
 
-/* Integrates the flowing regime towards t_end. Returns DRUM_OK with *t_reached = t_end,
- * or with *t_reached < t_end and *stopped = 1 when the pile came to rest there, or a
- * failure with *t_reached the last time CVODE reached. */
-drum_status drum_solver_advance(drum *m, double t_end, double *t_reached, int *stopped)
+/* Integrates the flowing regime towards t_end with at most *budget steps (taken off it).
+ * Returns DRUM_OK with *t_reached = t_end, or with *t_reached < t_end and *ev saying what
+ * ended the call there (the pile came to rest, or a face slowed below u_lo), or a failure
+ * with *t_reached the last time CVODE reached. */
+drum_status drum_solver_advance(drum *m, double t_end, long *budget, double *t_reached, drum_cv_event *ev)
 {
-    *stopped = 0;
+    *ev = CV_EV_NONE;
     *t_reached = m->t;
+    if (*budget <= 0) {
+        drum_logf(m, DRUM_LOG_WARNING, "max_steps = %.0f integrator steps taken by t = %.17g s, short of "
+                  "t = %.17g s: the step is discarded there", m->p[DRUM_P_max_steps], m->t, t_end);
+        return DRUM_DISCARD;
+    }
     if (m->need_reinit && drum_solver_reinit(m) != 0) return DRUM_ERROR;
+    if (failed(m, "CVodeSetMaxNumSteps", CVodeSetMaxNumSteps(m->cvode, *budget))) return DRUM_ERROR;
+    const long steps_before = m->tot_steps;
     sunrealtype tret = m->t;
     int flag = CVode(m->cvode, t_end, m->y, &tret, CV_NORMAL);
     account(m);
+    *budget -= m->tot_steps - steps_before;
     *t_reached = tret;
     /* A failure before the first step leaves the pile holding the state at m->t, and that is
      * kept: CVODE's y is then its history with the failed prediction taken back, y + h f - h f,
@@ -231,12 +240,16 @@ drum_status drum_solver_advance(drum *m, double t_end, double *t_reached, int *s
         return DRUM_OK;
     }
     if (flag == CV_ROOT_RETURN) {
-        *stopped = 1;
+        int found[2] = {0, 0};
+        if (failed(m, "CVodeGetRootInfo", CVodeGetRootInfo(m->cvode, found))) return DRUM_ERROR;
+        *ev = found[0] ? CV_EV_STOPPED : CV_EV_SLOW;
+        /* the next CVODE run starts afresh from the pile state */
+        m->need_reinit = 1;
         return DRUM_OK;
     }
     /* CVODE leaves y at tret, its last successful internal time: restart from there. */
     m->need_reinit = 1;
-    const drum_status st = recoverable(flag) ? DRUM_DISCARD : DRUM_ERROR;
+    const drum_status st = discard_worthy(flag) ? DRUM_DISCARD : DRUM_ERROR;
     /* A discard is recoverable (a shorter step, other tolerances): a warning, not an error. */
     char what[160];
     snprintf(what, sizeof what, "CVode failed at t = %.17g (asked for t = %.17g)", tret, t_end);

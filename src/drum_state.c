@@ -3,7 +3,7 @@
  *
  *   offset  size      field
  *   0       4         magic "DRMS"
- *   4       4         format version (u32) = 1
+ *   4       4         format version (u32) = 2
  *   8       4         N (u32)
  *   12      4         regime (u32): 0 at rest, 1 flowing
  *   16      8 P       parameters in drum_param_id order (f64), P = DRUM_P_COUNT
@@ -12,9 +12,19 @@
  *   ...     8         theta (f64)
  *   ...     8 N       h_0 .. h_{N-1} (f64)
  *   ...     8 (N-1)   U_1 .. U_{N-1} (f64)
+ *   ...     8         integrator while flowing (u64): 0 projection, 1 CVODE
+ *   ...     8 x 2     ts, the time of the stored h, U, theta (f64; below t only inside a
+ *                     projection step), and the auto switch's dwell start (f64, NaN: none)
+ *   ...     8 x 3     projection steps, flux evaluations, redone steps (i64)
+ *   ...     8         the stored state's wave speed as the step that made it computed it
+ *                     (f64; NaN: not known, computed from U), which sets the next step
+ *   ...     8         whether a face has moved since the release (u64: 0 or 1)
  *
- * CVODE's history is not part of the state: loading re-initialises the solver from y, so
- * a restored run continues identically every time it is restored. A state loads only into
+ * The projection stepper is a one-step method: its state is all of it, and a restored run
+ * continues bit-identical to the run that was never interrupted (the look-ahead step from
+ * ts is recomputed, the same to the bit). CVODE's history is not part of the state: loading
+ * re-initialises it from y, so a restored CVODE run continues identically every time it is
+ * restored, but not identically to the uninterrupted run. A state loads only into
  * an instance made with the same parameters (the FMU builds that instance first). */
 #include "drum_internal.h"
 
@@ -24,13 +34,13 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define STATE_VERSION 1u
+#define STATE_VERSION 2u
 #define HEADER_BYTES 16u
 #define COUNT_MAX (UINT64_C(1) << 53)
 
 static size_t size_for(int N)
 {
-    return HEADER_BYTES + 8u * (DRUM_P_COUNT + 3u + 4u + 2u * (size_t)N);
+    return HEADER_BYTES + 8u * (DRUM_P_COUNT + 3u + 4u + 2u * (size_t)N + 8u);
 }
 
 size_t drum_state_size(const drum *m) { return size_for(m->c.N); }
@@ -98,6 +108,14 @@ drum_status drum_state_save(const drum *m, unsigned char *buf, size_t len)
     b = put_f64(b, m->theta);
     for (int i = 0; i < N; i++) b = put_f64(b, m->h[i]);
     for (int j = 1; j < N; j++) b = put_f64(b, m->U[j]);
+    b = put_u64(b, (uint64_t)m->integ);
+    b = put_f64(b, m->ts);
+    b = put_f64(b, m->dwell_t);
+    b = put_u64(b, (uint64_t)m->pj_steps);
+    b = put_u64(b, (uint64_t)m->pj_evals);
+    b = put_u64(b, (uint64_t)m->pj_redone);
+    b = put_f64(b, m->pj_c);
+    b = put_u64(b, (uint64_t)m->pj_moved);
     return DRUM_OK;
 }
 
@@ -112,8 +130,9 @@ drum_status drum_state_load(drum *m, const unsigned char *buf, size_t len)
     const uint32_t N = get_u32(&b);
     const uint32_t regime = get_u32(&b);
     if (version != STATE_VERSION) {
-        drum_logf(m, DRUM_LOG_ERROR, "drum state format version %u, this model reads version %u", version,
-                  STATE_VERSION);
+        drum_logf(m, DRUM_LOG_ERROR, "drum state format version %u, this model reads version %u only%s", version,
+                  STATE_VERSION, version < STATE_VERSION ? " (an older build's state: it lacks the integrator "
+                  "in charge and the projection stepper's time, and cannot be continued exactly)" : "");
         return DRUM_ERROR;
     }
     if (N < 4 || N > 100000 || len != size_for((int)N) || regime > 1) {
@@ -195,6 +214,36 @@ drum_status drum_state_load(drum *m, const unsigned char *buf, size_t len)
         U[k] = get_f64(&b);
         finite = finite && isfinite(U[k] * U[k]);
     }
+    const uint64_t integ = get_u64(&b);
+    const double ts = get_f64(&b), dwell_t = get_f64(&b);
+    uint64_t pj[3];
+    for (int k = 0; k < 3; k++) pj[k] = get_u64(&b);
+    const double pj_c = get_f64(&b);
+    const uint64_t moved = get_u64(&b);
+    const int solver = (int)m->p[DRUM_P_solver];
+    const char *bad_integ = NULL;
+    if (integ > INTEG_CVODE) bad_integ = "an unknown integrator";
+    else if (regime == REGIME_FLOWING && integ == INTEG_CVODE && solver == DRUM_SOLVER_PROJECTION)
+        bad_integ = "CVODE in charge, with solver = projection";
+    else if (regime == REGIME_FLOWING && integ == INTEG_PROJ && solver == DRUM_SOLVER_CVODE)
+        bad_integ = "the projection stepper in charge, with solver = cvode";
+    else if (!(ts <= t) || !isfinite(ts) || ((regime == REGIME_REST || integ == INTEG_CVODE) && ts != t))
+        bad_integ = "a step time ts after t, or ts != t where no projection step is under way";
+    else if (!isnan(dwell_t) && !(dwell_t <= ts))
+        bad_integ = "a dwell start after ts";
+    else if (!isnan(pj_c) && !(pj_c >= 0.0 && pj_c < INFINITY))
+        bad_integ = "a negative or infinite wave speed";
+    else if (moved > 1)
+        bad_integ = "a moved flag other than 0 or 1";
+    for (int k = 0; k < 3 && !bad_integ; k++)
+        if (pj[k] > COUNT_MAX) bad_integ = "a projection counter beyond 2^53";
+    if (bad_integ) {
+        drum_logf(m, DRUM_LOG_ERROR, "drum state holds %s (integrator %llu, t = %.17g s, ts = %.17g s)", bad_integ,
+                  (unsigned long long)integ, t, ts);
+        free(h);
+        free(U);
+        return DRUM_ERROR;
+    }
     /* At rest every face is still: drum_enter_rest sets U = 0 exactly. Velocities there would
      * not show in the outputs, but would start the next avalanche. */
     uint32_t moving = 0;
@@ -212,11 +261,30 @@ drum_status drum_state_load(drum *m, const unsigned char *buf, size_t len)
     cand.tot_steps = s;
     cand.tot_rhs = r;
     cand.tot_jac = j;
+    cand.integ = (drum_integ)integ;
+    cand.ts = ts;
+    cand.dwell_t = dwell_t;
+    cand.pj_steps = (long)pj[0];
+    cand.pj_evals = (long)pj[1];
+    cand.pj_redone = (long)pj[2];
+    cand.pj_valid = 0;
+    cand.pj_c = pj_c;
+    cand.pj_moved = (int)moved;
     /* Finite values can still overflow what is made of them (h = 1e185 gave torque = inf, as
      * fmi2OK); a state the model reached has finite outputs, so one that has not is refused. */
     double y[DRUM_Y_COUNT];
     int bad_output = -1;
-    if (finite && !moving) {
+    /* Inside a projection step the outputs need the step from ts, which must reach t. It is
+     * computed into the instance's look-ahead buffers, which the instance recomputes below if
+     * the state is refused. */
+    int beyond_step = 0;
+    const int mid_step = regime == REGIME_FLOWING && integ == INTEG_PROJ && t > ts;
+    if (finite && !moving && mid_step) {
+        const drum_status la = drum_proj_lookahead(&cand);
+        const double t_next = cand.pj_stop ? ts + cand.pj_alpha * cand.pj_dt : ts + cand.pj_dt;
+        beyond_step = la != DRUM_OK || !(t <= t_next);
+    }
+    if (finite && !moving && !beyond_step) {
         drum_outputs_of(&cand, y);
         for (int i = 0; i < DRUM_Y_COUNT && bad_output < 0; i++)
             if (!isfinite(y[i])) bad_output = i;
@@ -227,12 +295,23 @@ drum_status drum_state_load(drum *m, const unsigned char *buf, size_t len)
     else if (moving)
         drum_logf(m, DRUM_LOG_ERROR, "drum state holds a pile at rest with U_%u = %g m/s: at rest every face is still",
                   moving, U[moving]);
+    else if (beyond_step)
+        drum_logf(m, DRUM_LOG_ERROR, "drum state holds t = %.17g s beyond the projection step from ts = %.17g s",
+                  t, ts);
     else if (bad_output >= 0)
         drum_logf(m, DRUM_LOG_ERROR, "drum state gives the non-finite output %s = %g: its values are out of range",
                   drum_output_name((drum_output_id)bad_output), y[bad_output]);
-    if (!finite || moving || bad_output >= 0) {
+    if (!finite || moving || beyond_step || bad_output >= 0) {
         free(h);
         free(U);
+        if (mid_step) {
+            /* the look-ahead buffers are the instance's: make them its own again */
+            m->pj_valid = 0;
+            const long ev = m->pj_evals, rd = m->pj_redone;
+            if (m->regime == REGIME_FLOWING && m->integ == INTEG_PROJ && m->t > m->ts) (void)drum_proj_lookahead(m);
+            m->pj_evals = ev;
+            m->pj_redone = rd;
+        }
         return DRUM_ERROR;
     }
     m->out_valid = 0;
@@ -248,9 +327,26 @@ drum_status drum_state_load(drum *m, const unsigned char *buf, size_t len)
     m->rest_t = m->t;
     m->rest_theta = m->theta;
     m->theta_stop = theta_stop;
+    m->integ = (drum_integ)integ;
+    m->ts = ts;
+    m->dwell_t = dwell_t;
+    m->pj_valid = cand.pj_valid;
+    m->pj_stop = cand.pj_stop;
+    m->pj_dt = cand.pj_dt;
+    m->pj_theta = cand.pj_theta;
+    m->pj_alpha = cand.pj_alpha;
+    m->pj_umin = cand.pj_umin;
+    m->pj_cend = cand.pj_cend;
+    m->pj_cnext = cand.pj_cnext;
+    m->pj_c = cand.pj_c;
+    m->pj_moved = cand.pj_moved;
+    m->pj_moves = cand.pj_moves;
     if (drum_solver_reinit(m) != 0) return DRUM_ERROR;
     m->tot_steps = s;
     m->tot_rhs = r;
     m->tot_jac = j;
+    m->pj_steps = (long)pj[0];
+    m->pj_evals = (long)pj[1];
+    m->pj_redone = (long)pj[2];
     return DRUM_OK;
 }

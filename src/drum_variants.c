@@ -1,5 +1,5 @@
 /* The solver variants other than the default, for the work-precision study
- * (docs/accuracy.md). The default, DRUM_SOLVER_BDF_BAND, lives in drum_solver.c.
+ * (docs/accuracy.md). The default, VAR_BAND_MIRROR, lives in drum_solver.c.
  *
  * theta = r^T y with r_k = -dx x_k / M2 on the g entries (drum_internal.h), so the full
  * Jacobian is J = J_band + c r^T, c = df/dtheta. The default leaves c r^T out of the Newton
@@ -132,12 +132,12 @@ static int prec_solve(sunrealtype t, N_Vector y, N_Vector fy, N_Vector r, N_Vect
 int drum_variant_attach(drum *m, int v)
 {
     switch (v) {
-    case DRUM_SOLVER_BDF_BAND_EXACT:
+    case VAR_BAND_EXACT:
         m->LS = smw_create(m);
         if (!m->LS) return -1;
         if (CVodeSetLinearSolver(m->cvode, m->LS, m->A) < 0) return -1;
         return CVodeSetJacFn(m->cvode, drum_jac) < 0 ? -1 : 0;
-    case DRUM_SOLVER_BDF_GMRES:
+    case VAR_GMRES:
         m->Psaved = SUNMatClone(m->A);
         m->Pls = SUNLinSol_Band(m->y, m->A, m->sunctx);
         m->LS = SUNLinSol_SPGMR(m->y, SUN_PREC_LEFT, 0, m->sunctx);
@@ -145,13 +145,13 @@ int drum_variant_attach(drum *m, int v)
         drum_kernels_band(m->A, m->Pls);
         if (CVodeSetLinearSolver(m->cvode, m->LS, NULL) < 0) return -1;
         return CVodeSetPreconditioner(m->cvode, prec_setup, prec_solve) < 0 ? -1 : 0;
-    case DRUM_SOLVER_BDF_BAND_PLAIN:
+    case VAR_BAND_PLAIN:
         m->LS = SUNLinSol_Band(m->y, m->A, m->sunctx);
         if (!m->LS) return -1;
         drum_kernels_band(m->A, m->LS);
         if (CVodeSetLinearSolver(m->cvode, m->LS, m->A) < 0) return -1;
         return CVodeSetJacFn(m->cvode, drum_jac) < 0 ? -1 : 0;
-    case DRUM_SOLVER_ADAMS:
+    case VAR_ADAMS:
         m->NLS = SUNNonlinSol_FixedPoint(m->y, 0, m->sunctx);
         if (!m->NLS) return -1;
         return CVodeSetNonlinearSolver(m->cvode, m->NLS) < 0 ? -1 : 0;

@@ -1,5 +1,5 @@
 /* drum_state_load against forged states. The states start as real ones, saved by the model at
- * rest and while flowing on N = 8; each case changes one field and says whether the loader must
+ * rest and while flowing on N = 16; each case changes one field and says whether the loader must
  * take it or refuse it. A refused state must be refused with a logged error naming what is
  * wrong, and must leave the instance as it was; a taken one must save back to the same bytes.
  * The cases are the values a fuzzer or a review found taken as fmi2OK although the model then
@@ -16,7 +16,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-enum { N = 8 };
+enum { N = 16 };
 
 static int failures;
 #define FAIL(...) do { printf("FAIL: " __VA_ARGS__); printf("\n"); failures++; } while (0)
@@ -30,6 +30,10 @@ static int failures;
 #define OFF_THETA (OFF_T + 56u)
 #define OFF_H(i) (OFF_THETA + 8u + 8u * (i))
 #define OFF_U(j) (OFF_H(N) + 8u * ((j) - 1u))
+#define OFF_INTEG OFF_U(N)
+#define OFF_TS (OFF_INTEG + 8u)
+#define OFF_PJ(k) (OFF_TS + 16u + 8u * (k)) /* projection steps, evaluations, redone */
+#define OFF_PJ_C OFF_PJ(3)
 
 typedef struct {
     int errors;
@@ -169,8 +173,21 @@ static void u_huge(unsigned char *b) { put_f64(b, OFF_U(N / 2), 1e250); }
 /* a velocity whose square overflows: D(U) = ... (U^2 + u_reg^2)^(1/5) is then garbage, finite
  * (drum_root5 is valid for finite arguments), and so were the outputs made of it */
 static void u_square_overflows(unsigned char *b) { put_f64(b, OFF_U(5), -1.1e227); }
+/* A flowing state saved between two projection steps holds the step's start (ts < t), and
+ * the loader makes that step again to reach t: a forged velocity makes it another step, which
+ * need not reach t, and the state is refused. The forgeries meant to be taken are moved to a
+ * step point, ts = t, with the stored state's wave speed left to be computed. */
+static void at_step_point(unsigned char *b)
+{
+    put_f64(b, OFF_TS, get_f64(b, OFF_T));
+    put_f64(b, OFF_PJ_C, NAN);
+}
 /* legal: the largest such velocity whose square is finite */
-static void u_square_finite(unsigned char *b) { put_f64(b, OFF_U(5), 1e154); }
+static void u_square_finite(unsigned char *b)
+{
+    put_f64(b, OFF_U(5), 1e154);
+    at_step_point(b);
+}
 static void theta_stop_nan(unsigned char *b) { put_f64(b, OFF_THETA_STOP, NAN); }
 static void theta_stop_inf(unsigned char *b) { put_f64(b, OFF_THETA_STOP, INFINITY); }
 /* legal: a surface a centimetre high, which the model can hold (tests/model/test_torque.c) */
@@ -255,6 +272,7 @@ static void discard_keeps_state(void)
     unsigned char *b = malloc(state_len);
     memcpy(b, real[S_FLOWING], state_len);
     put_f64(b, OFF_U(4), 1e150);
+    at_step_point(b);
     log_seen l = {0};
     drum *m = instance(&l);
     if (drum_state_load(m, b, state_len) != DRUM_OK) {
@@ -265,7 +283,8 @@ static void discard_keeps_state(void)
         unsigned char *after = save(m);
         size_t differ = state_len;
         for (size_t k = OFF_T; k < state_len && differ == state_len; k++)
-            if (after[k] != b[k] && !(k >= OFF_COUNT(1) && k < OFF_THETA)) differ = k; /* solver counts move */
+            if (after[k] != b[k] && !(k >= OFF_COUNT(1) && k < OFF_THETA) && !(k >= OFF_PJ(0) && k < OFF_PJ(3)))
+                differ = k; /* solver counts move */
         double y[DRUM_Y_COUNT];
         drum_outputs(m, y);
         int finite = 1;

@@ -71,6 +71,35 @@ static int run_explicit(const char *exe, double *theta_stop1, double *torque_end
     return bad;
 }
 
+/* The FMU on the scene with the given integrator; fills the first theta_stop [rad] and the
+ * torque at T_END. The first call also checks the flat pile's torque at t = 0. */
+static int run_fmu(fmu_api *api, const char *name, double solver, double order, double cfl, double *stop1,
+                   double *torque_end)
+{
+    phys_inst s;
+    if (phys_open(&s, api, name, "Omega", 0.02, "solver", solver, "order", order, "cfl", cfl, NULL)) return 1;
+    const double R = phys_param(&s, "R"), W = phys_param(&s, "W"), g = phys_param(&s, "g");
+    const double rho_b = phys_param(&s, "rho_b"), theta_0 = phys_param(&s, "theta_0");
+    phys_out y;
+    phys_read(&s, &y);
+    const double flat = rho_b * g * W * (2.0 / 3.0) * R * R * R * sin(theta_0);
+    printf("%s, t = 0: torque %.15g N m, flat pile (2/3) rho_b g W R^3 sin(theta_0) = %.15g, relative %.2e\n", name,
+           y.torque, flat, (y.torque - flat) / flat);
+    CHECK_MSG(fabs(y.torque - flat) <= 1e-12 * flat, "the flat pile's torque is off by %.2e relative",
+              (y.torque - flat) / flat);
+    *stop1 = NAN;
+    while (s.t < T_END - 0.5 * H) {
+        if (phys_step(&s, H)) break;
+        phys_read(&s, &y);
+        if (isnan(*stop1) && y.avalanches == 1 && !y.flowing) *stop1 = y.theta_stop;
+    }
+    CHECK_MSG(!isnan(*stop1) && y.avalanches == 1 && !y.flowing, "%s: one avalanche that stops before t = %g s expected",
+              name, T_END);
+    *torque_end = y.torque;
+    phys_close(&s);
+    return 0;
+}
+
 int main(int argc, char **argv)
 {
     fmu_api api;
@@ -79,35 +108,32 @@ int main(int argc, char **argv)
         return 2;
     }
     if (phys_load(&api, argc, argv)) return 2;
-    phys_inst s;
-    if (phys_open(&s, &api, "explicit", "Omega", 0.02, NULL)) return test_done("test_phys_explicit");
-    const double R = phys_param(&s, "R"), W = phys_param(&s, "W"), g = phys_param(&s, "g");
-    const double rho_b = phys_param(&s, "rho_b"), theta_0 = phys_param(&s, "theta_0");
-    phys_out y;
-    phys_read(&s, &y);
-    const double flat = rho_b * g * W * (2.0 / 3.0) * R * R * R * sin(theta_0);
-    printf("t = 0: torque %.15g N m, flat pile (2/3) rho_b g W R^3 sin(theta_0) = %.15g, relative %.2e\n", y.torque,
-           flat, (y.torque - flat) / flat);
-    CHECK_MSG(fabs(y.torque - flat) <= 1e-12 * flat, "the flat pile's torque is off by %.2e relative",
-              (y.torque - flat) / flat);
-    double stop1 = NAN;
-    while (s.t < T_END - 0.5 * H) {
-        if (phys_step(&s, H)) break;
-        phys_read(&s, &y);
-        if (isnan(stop1) && y.avalanches == 1 && !y.flowing) stop1 = y.theta_stop;
-    }
-    CHECK_MSG(!isnan(stop1) && y.avalanches == 1 && !y.flowing, "one avalanche that stops before t = %g s expected",
-              T_END);
     double ex_stop1 = NAN, ex_torque = NAN;
     CHECK_MSG(run_explicit(argv[2], &ex_stop1, &ex_torque) == 0, "explicit_ref did not run");
-    const double dstop = (stop1 - ex_stop1) * DEG, dtorque = (y.torque - ex_torque) / ex_torque;
-    printf("first avalanche: theta_stop %.6f deg (FMU), %.6f deg (explicit_ref, CFL 1/128): %+.2e deg, limit 3e-3\n",
+    /* CVODE (solver = cvode): the same semi-discrete model with regularised friction */
+    double stop1, torque;
+    if (run_fmu(&api, "explicit_cvode", 3.0, 2.0, 0.4, &stop1, &torque)) return test_done("test_phys_explicit");
+    double dstop = (stop1 - ex_stop1) * DEG, dtorque = (torque - ex_torque) / ex_torque;
+    printf("first avalanche: theta_stop %.6f deg (FMU, cvode), %.6f deg (explicit_ref, CFL 1/128): %+.2e deg, limit 3e-3\n",
            stop1 * DEG, ex_stop1 * DEG, dstop);
-    printf("t = %g s, at rest: torque %.9g N m (FMU), %.9g N m (explicit_ref): relative %+.2e, limit 5e-4\n", T_END,
-           y.torque, ex_torque, dtorque);
-    CHECK_MSG(fabs(dstop) <= 3e-3, "theta_stop differs from the explicit solution by %.3g deg", dstop);
-    CHECK_MSG(fabs(dtorque) <= 5e-4, "the torque at rest differs from the explicit solution's by %.3g", dtorque);
-    phys_close(&s);
+    printf("t = %g s, at rest: torque %.9g N m (FMU, cvode), %.9g N m (explicit_ref): relative %+.2e, limit 5e-4\n",
+           T_END, torque, ex_torque, dtorque);
+    CHECK_MSG(fabs(dstop) <= 3e-3, "cvode: theta_stop differs from the explicit solution by %.3g deg", dstop);
+    CHECK_MSG(fabs(dtorque) <= 5e-4, "cvode: the torque at rest differs from the explicit solution's by %.3g", dtorque);
+    /* The projection stepper at order 1 is explicit_ref's scheme (upwind advection, symplectic
+     * Euler, the same exact friction projection), written anew: at the same CFL 1/128 the two
+     * differ only by where the stop is put inside the last step (explicit_ref: at its end;
+     * the FMU: where the last face's velocity path reaches zero), Omega dt ~ 2e-6 deg, and by
+     * the wall-friction root's last bits. */
+    if (run_fmu(&api, "explicit_proj1", 2.0, 1.0, 0.0078125, &stop1, &torque)) return test_done("test_phys_explicit");
+    dstop = (stop1 - ex_stop1) * DEG;
+    dtorque = (torque - ex_torque) / ex_torque;
+    printf("first avalanche: theta_stop %.9f deg (FMU, projection order 1), %.9f deg (explicit_ref): %+.2e deg, "
+           "limit 1e-5\n", stop1 * DEG, ex_stop1 * DEG, dstop);
+    printf("t = %g s, at rest: torque relative %+.2e, limit 1e-7\n", T_END, dtorque);
+    CHECK_MSG(fabs(dstop) <= 1e-5, "projection order 1: theta_stop differs from the explicit solution by %.3g deg",
+              dstop);
+    CHECK_MSG(fabs(dtorque) <= 1e-7, "projection order 1: the torque at rest differs by %.3g", dtorque);
     fmu_api_unload(&api);
     return test_done("test_phys_explicit");
 }

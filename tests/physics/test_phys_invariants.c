@@ -108,7 +108,7 @@ static void check_theta_motion(fmu_api *api)
     const double OMEGA = 0.05, H = 5e-4, RTOL = 1e-9;
     enum { NAV = 3 };
     phys_inst s;
-    if (phys_open(&s, api, "theta_motion", "Omega", OMEGA, "N", 100.0, "rtol", RTOL, NULL)) return;
+    if (phys_open(&s, api, "theta_motion", "Omega", OMEGA, "N", 100.0, "rtol", RTOL, "solver", 3.0, NULL)) return;
     const double R = phys_param(&s, "R"), dx = 2.0 * R / phys_param(&s, "N"), atol_u = test_atol_u(api, s.c);
     phys_out y;
     phys_read(&s, &y);

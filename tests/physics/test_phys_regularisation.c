@@ -21,8 +21,9 @@
  * Without the floor a model that ignores u_reg (a hard-coded eps) passes with d = 0; the
  * measured d (7.7e-4 to 7.9e-4 deg) is 3.4 times the floor, so a difference that large is
  * the regularisation's and not the solver's, and shows that u_reg reaches the model. The
- * runs set u_reg themselves, so neither bound depends on the FMU's default; a model with
- * exact stick-slip instead of a regularisation would have no u_reg and need another test.
+ * runs set u_reg themselves, so neither bound depends on the FMU's default. The runs use
+ * solver = cvode: the projection stepper (solver = projection, and auto while faces arrest)
+ * has exact stick-slip and no u_reg; test_phys_explicit.c and test_phys_orders.c check it.
  *
  * A third run at u_reg = 2.5e-5 m/s is printed, not asserted: the successive differences
  * d1, d2 and the observed order log2(d1 / d2). Measured while writing this test, theta_stop
@@ -50,7 +51,8 @@ static int run(fmu_api *api, double u_reg, run_result *r)
 {
     const double OMEGA = 0.02, H = 0.1;
     static phys_inst s;
-    if (phys_open(&s, api, "reg", "Omega", OMEGA, "u_reg", u_reg, NULL)) return 1;
+    /* u_reg is CVODE's: the projection stepper has no regularisation */
+    if (phys_open(&s, api, "reg", "Omega", OMEGA, "u_reg", u_reg, "solver", 3.0, NULL)) return 1;
     const double theta_start = phys_param(&s, "theta_start");
     r->rtol = phys_param(&s, "rtol");
     r->N = (int)phys_param(&s, "N");

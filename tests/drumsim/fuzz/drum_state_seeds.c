@@ -78,7 +78,7 @@ static int write_run(const char *dir, const char *tag, int N, double omega)
 
 static int write_all(const char *dir)
 {
-    return write_run(dir, "n8", 8, 0.1) || write_run(dir, "n16_reverse", 16, -0.1);
+    return write_run(dir, "n16", 16, 0.1) || write_run(dir, "n16_reverse", 16, -0.1);
 }
 
 static int check_all(const char *dir)

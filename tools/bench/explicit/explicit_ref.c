@@ -32,7 +32,7 @@
  * and releases at max(theta_start, atan(mu1 + min slope)) for Omega > 0 (mirrored for
  * Omega < 0), the rule of src/drum.c.
  * Prints drum_bench's key=value line (steps = rhs = flux evaluations, jac = 0); see
- * bench_report.h. Usage: explicit_ref [T=600] [h=0.01] [Omega=0.02] [cfl=0.5] [dt=0]
+ * bench_report.h. Usage: explicit_ref [T=600] [h=0.01] [Omega=0.02] [cfl=0.4] [dt=0]
  *        [cmin=...] [wall=1] [Omega2=.. switch=..] [series=FILE] [NAME=VALUE parameters] */
 #include "bench_report.h"
 
@@ -262,8 +262,7 @@ static void ex_counters(void *ctx, double *steps, double *rhs, double *jac)
 static int ex_extra(const char *name, double v, void *ctx)
 {
     ex *m = ctx;
-    if (!strcmp(name, "cfl")) m->cfl = v;
-    else if (!strcmp(name, "dt")) m->dt_fixed = v;
+    if (!strcmp(name, "dt")) m->dt_fixed = v;
     else if (!strcmp(name, "cmin")) m->cmin = v;
     else if (!strcmp(name, "wall")) m->wall_implicit = v != 0.0;
     else return 0;
@@ -275,11 +274,11 @@ int main(int argc, char **argv)
     double p[DRUM_P_COUNT];
     drum_params_default(p);
     static ex m;
-    m.cfl = 0.5;
     m.cmin = NAN;
     m.wall_implicit = 1;
     br_opts o;
     if (br_parse(argc, argv, p, &o, "explicit_ref", ex_extra, &m)) return 2;
+    m.cfl = p[DRUM_P_cfl]; /* the model's parameter, so that cfl=VALUE reaches both codes alike */
     m.N = (int)p[DRUM_P_N];
     if (m.N < 4 || m.N % 2) { fprintf(stderr, "explicit_ref: N must be even and >= 4\n"); return 2; }
     m.R = p[DRUM_P_R];

@@ -1,0 +1,370 @@
+/* The projection stepper: explicit transport with exact Coulomb friction, for the flowing
+ * regime while faces arrest (docs/model.md, "The projection stepper").
+ *
+ * The same semi-discrete model as drum_rhs.c (h in N cells, U on the N-1 inner faces, the
+ * pile frame with M2 = sum x_i^2 dx), without any regularisation. One step of length dt
+ * from (h, U, theta), U first, then h with the new U (symplectic Euler):
+ *   a_j = G (tan(theta) - s_j) - (11/4) U_j (dU/dx)_j,   s_j = (h_j - h_{j-1}) / dx
+ *   V_j = U_j + dt a_j                       (the balance without friction)
+ *   |V_j| <= dt G mu1        -> U_j = 0 exactly: the face sticks (for a face at rest this is
+ *                               the static test |tan(theta) - s_j| <= mu1)
+ *   otherwise U_j = sgn(V_j) u, u + dt G delta D(u) = |V_j| - dt G mu1
+ * i.e. backward Euler of the friction law, Coulomb and wall friction together: D ~ u^(2/5)
+ * makes the wall term infinitely stiff at u -> 0, so only an implicit treatment lets a face
+ * come to rest. With w = u^(1/5) the face equation is w^5 + b w^2 = r, convex and increasing
+ * in w > 0; Newton from w = r^(1/5) (where it is >= 0) decreases monotonically to the root.
+ *   Q_j = U_j D(U_j) = D0 w^7 sgn,   F = dx sum_j Q_j
+ *   h_i -= dt [(Q_{i+1} - Q_i) / dx + x_i F / M2],   theta += dt (Omega - F / M2)
+ * sum_i h_i and sum_i x_i h_i do not change in exact arithmetic (sum x_i = 0 and
+ * -sum_i x_i (Q_{i+1} - Q_i) = F / dx), so both invariants hold to round-off.
+ *
+ * (dU/dx)_j is upwind; with order 2 it is the minmod-limited MUSCL difference
+ *   U_j > 0: (U_j - U_{j-1} + (phi_j - phi_{j-1}) / 2) / dx,
+ *   U_j < 0: (U_{j+1} - U_j - (phi_{j+1} - phi_j) / 2) / dx,  phi_j = minmod(U_j - U_{j-1}, U_{j+1} - U_j)
+ * (phi = 0 on the walls). The slope s_j and the flux difference are centred already, so this
+ * is the one first-order term of the upwind scheme. Every expression is written so that the
+ * mirrored state (x -> -x, U -> -U, theta -> -theta) goes through the same roundings: the
+ * mirror Omega -> -Omega is exact.
+ *
+ * Time step (the CFL bound): dt = cfl dx / max(c, c_min), c = max_j (11/8)|U_j| +
+ * sqrt((11/8)^2 U_j^2 + g cos(theta) D_j), the wave speeds of the (h, U) system. c is taken
+ * from the state the step starts from; a layer that speeds up within the step (out of rest,
+ * U = 0 and c = 0) can leave it with c dt > dx, which breaks the bound: such a step is
+ * rejected and redone with the end state's speed, up to PROJ_REDO times, then refused.
+ * c_min = 0.1 sqrt(g R) bounds the first step out of rest.
+ *
+ * The arrest: when a step ends with every face at U = 0 and statically stable, the pile is
+ * at rest. Its faces stopped inside the step, not at its end; the stop time is put where the
+ * last face's linear velocity path u_j(tau) = U_j + (tau / dt)(V_j - sgn(U_j) dt G mu1 - U_j)
+ * crosses zero. Without that the stop time is quantised by the step (6 ms at N = 200, 1 % of
+ * an avalanche's duration); see docs/accuracy.md.
+ *
+ * The stepper never shortens a step to land on a communication point: it keeps the state
+ * at the last step point ts and the step after it (the look-ahead), and the outputs between
+ * the two are interpolated linearly (drum_outputs.c). The step sequence is therefore a
+ * function of the state alone, and a run is the same for any communication grid, to the bit. */
+#include "drum_internal.h"
+#include "drum_root5.h"
+
+#include <math.h>
+#include <string.h>
+
+#define PROJ_REDO 8
+#define PROJ_CMIN_SCALE 0.1 /* c_min = 0.1 sqrt(g R) */
+#define PROJ_MAX_TURN 0.01  /* rad: the drum's turn in one step, at most */
+
+static inline double minmod(double a, double b)
+{
+    if (a * b <= 0.0) return 0.0;
+    return fabs(a) < fabs(b) ? a : b;
+}
+
+/* w = u^(1/5) > 0 of w^5 + b w^2 = r, r > 0, b > 0, by three steps of Halley's method.
+ * f(w) = w^5 + b w^2 - r is increasing and convex for w > 0, and both r^(1/5) and
+ * sqrt(r / b) lie on the right of its root, so the smaller of them starts on the right too,
+ * at most 15 percent off (where w^3 = b, the two terms equal). Halley's cubic convergence
+ * takes that to 5e-4, 1e-10 and round-off; a fixed count keeps the loop free of
+ * data-dependent branches. */
+static inline double wall_root(double r, double b)
+{
+    double w = fmin(drum_root5(r), sqrt(r / b));
+    for (int it = 0; it < 3; it++) {
+        const double w2 = w * w, w3 = w2 * w, w4 = w2 * w2;
+        const double f = w4 * w + b * w2 - r;
+        const double d1 = 5.0 * w4 + 2.0 * b * w, d2 = 20.0 * w3 + 2.0 * b;
+        w -= 2.0 * f * d1 / (2.0 * d1 * d1 - f * d2);
+    }
+    return w;
+}
+
+/* The fastest wave speed (11/8)|U| + sqrt((11/8)^2 U^2 + g cos(theta) D(U)) of a face,
+ * which grows with |U|: the largest over a field is that of its fastest face. */
+static inline double wave_speed(double u_abs, const drum_frame *f, double g)
+{
+    if (u_abs == 0.0) return 0.0;
+    const double a = 1.375 * u_abs;
+    return a + sqrt(a * a + g * f->ct * f->dcoef * drum_root5(u_abs * u_abs));
+}
+
+/* The wave-speed bound of a velocity field at angle theta. */
+static double max_speed(const drum *m, const double *U, const drum_frame *f)
+{
+    double umax = 0.0;
+    for (int j = 1; j < m->c.N; j++) umax = fmax(umax, fabs(U[j]));
+    return wave_speed(umax, f, m->c.g);
+}
+
+/* The momentum update ("kick") of length dt at the surface (h, theta): U -> Un with the
+ * friction projection; Q gets U D(U) of the new velocities and, with_cw, cw their wave
+ * speeds (0 where a face sticks), for the drift's dissipation. Returns the largest wave speed; *alpha is the fraction of the kick at
+ * which the last face that stuck in it did so, *umin the slowest face after it. */
+static double kick(drum *m, const drum_frame *f, double dt, const double *h, const double *U, double *Un,
+                   int with_cw, double *alpha, double *umin_out)
+{
+    const drum_const *c = &m->c;
+    const int N = c->N;
+    const double inv_dx = 1.0 / c->dx, adv = 2.75 * inv_dx;
+    const double fc = dt * f->G * c->mu1;
+    const double bw = dt * f->G * c->delta * f->dcoef;
+    const double dtG = dt * f->G;
+    const double gc = c->g * f->ct;
+    double *phi = m->pj_phi, *Q = m->Qw, *cw = m->Dw;
+    const int muscl = (int)m->p[DRUM_P_order] == 2;
+
+    phi[0] = phi[N] = 0.0;
+    if (muscl)
+        for (int j = 1; j < N; j++) phi[j] = minmod(U[j] - U[j - 1], U[j + 1] - U[j]);
+    double amax = 0.0, umax = 0.0, umin = INFINITY;
+    Q[0] = Q[N] = cw[0] = cw[N] = 0.0;
+    for (int j = 1; j < N; j++) {
+        const double u = U[j];
+        double dU = 0.0;
+        if (u > 0.0) dU = (u - U[j - 1]) + (muscl ? 0.5 * (phi[j] - phi[j - 1]) : 0.0);
+        else if (u < 0.0) dU = (U[j + 1] - u) - (muscl ? 0.5 * (phi[j + 1] - phi[j]) : 0.0);
+        const double s = (h[j] - h[j - 1]) * inv_dx;
+        const double V = u + (dtG * (f->tt - s) - dt * adv * u * dU);
+        const double r = fabs(V) - fc;
+        if (r <= 0.0) {
+            Un[j] = Q[j] = 0.0;
+            if (with_cw) cw[j] = 0.0;
+            umin = 0.0;
+            /* a face that moved and stuck: where its velocity path reached zero */
+            if (u != 0.0) {
+                const double u1 = u > 0.0 ? V - fc : V + fc;
+                const double a = u * u1 <= 0.0 ? u / (u - u1) : 1.0;
+                if (a > amax) amax = a;
+            }
+            continue;
+        }
+        const double w = wall_root(r, bw);
+        const double w2 = w * w, w5 = w2 * w2 * w;
+        const double un = V > 0.0 ? w5 : -w5;
+        const double D = f->dcoef * w2; /* D0 |U|^(2/5) */
+        Un[j] = un;
+        Q[j] = D * un;
+        if (with_cw) {
+            const double a = 1.375 * w5;
+            cw[j] = a + sqrt(a * a + gc * D);
+        }
+        umax = fmax(umax, w5);
+        umin = fmin(umin, w5);
+    }
+    Un[0] = Un[N] = 0.0;
+    *alpha = amax;
+    *umin_out = umin;
+    return wave_speed(umax, f, c->g);
+}
+
+/* The surface update ("drift") of length dt with the fluxes Q of the last kick:
+ * h -> hn, theta -> *thn. With order 2 the flux of each sliding face carries Rusanov
+ * dissipation on the jump of the limited reconstructions of h, -(c_j / 2)(h^R - h^L): zero
+ * for a linear surface, O(dx^2) where it is smooth, and none at a face that sticks, so that
+ * a pile at rest is exactly at rest. Without it the centred surface update leaves grid-scale
+ * ripples behind the avalanche's fronts, which the arrest freezes into the deposit; at N =
+ * 400 one of them left a face past the Coulomb limit, creeping, and the pile never stopped. */
+static void drift(drum *m, double dt, const double *h, double theta, double *hn, double *thn)
+{
+    const drum_const *c = &m->c;
+    const int N = c->N;
+    const double inv_dx = 1.0 / c->dx;
+    double *Q = m->Qw;
+    if ((int)m->p[DRUM_P_order] == 2) {
+        const double *cw = m->Dw;
+        double *psi = m->pj_psi;
+        psi[0] = psi[N - 1] = 0.0;
+        for (int i = 1; i < N - 1; i++) psi[i] = minmod(h[i] - h[i - 1], h[i + 1] - h[i]);
+        for (int j = 1; j < N; j++)
+            if (cw[j] != 0.0) Q[j] -= 0.5 * cw[j] * ((h[j] - h[j - 1]) - 0.5 * (psi[j] + psi[j - 1]));
+    }
+    /* F in mirror pairs, so that the mirrored state gives -F exactly */
+    double F = 0.0;
+    for (int j = 1; j < N / 2; j++) F += Q[j] + Q[N - j];
+    F += Q[N / 2];
+    F *= c->dx;
+    const double FM = F / c->M2;
+    for (int i = 0; i < N; i++) hn[i] = h[i] - dt * ((Q[i + 1] - Q[i]) * inv_dx + m->x[i] * FM);
+    *thn = theta + dt * (m->omega - FM);
+}
+
+/* One step of length dt from (h, U, theta) into (hn, Un, *thn). Order 1: kick, then drift
+ * with the new velocities (symplectic Euler). Order 2: half kick, drift, half kick
+ * (Stormer-Verlet), second order for the wave coupling of h and U, which is what dominated
+ * the first-order time error (docs/accuracy.md). Returns the largest wave speed the step
+ * met; *alpha is the fraction of the step at which its last arrest happened, *moving
+ * whether any face moves at the end. */
+static double step(drum *m, double dt, const double *h, const double *U, double theta, double *hn, double *Un,
+                   double *thn, double *alpha, int *moving)
+{
+    const drum_frame f = drum_frame_of(&m->c, theta);
+    double a1, a2, umin;
+    m->pj_evals++;
+    if ((int)m->p[DRUM_P_order] == 1) {
+        const double cmax = kick(m, &f, dt, h, U, Un, 0, &a1, &umin);
+        drift(m, dt, h, theta, hn, thn);
+        *alpha = a1;
+        *moving = cmax > 0.0;
+        m->pj_umin = umin;
+        m->pj_cend = cmax;
+        return cmax;
+    }
+    double *Uh = m->pj_Uh;
+    const double c1 = kick(m, &f, 0.5 * dt, h, U, Uh, 1, &a1, &umin);
+    drift(m, dt, h, theta, hn, thn);
+    const drum_frame f2 = drum_frame_of(&m->c, *thn);
+    const double c2 = kick(m, &f2, 0.5 * dt, hn, Uh, Un, 0, &a2, &umin);
+    *alpha = a2 > 0.0 ? 0.5 + 0.5 * a2 : 0.5 * a1;
+    *moving = c2 > 0.0;
+    m->pj_umin = umin;
+    m->pj_cend = c2;
+    return fmax(c1, c2);
+}
+
+static int statically_stable(const drum *m, const double *h, double theta)
+{
+    const double tt = tan(theta), inv_dx = 1.0 / m->c.dx;
+    for (int j = 1; j < m->c.N; j++)
+        if (fabs(tt - (h[j] - h[j - 1]) * inv_dx) > m->c.mu1) return 0;
+    return 1;
+}
+
+double drum_proj_cmin(const drum *m) { return PROJ_CMIN_SCALE * sqrt(m->c.g * m->c.R); }
+
+drum_status drum_proj_lookahead(drum *m)
+{
+    if (m->pj_valid) return DRUM_OK;
+    const drum_const *c = &m->c;
+    const double cfl = m->p[DRUM_P_cfl];
+    /* the stored state's wave speed is known from the step that made it */
+    double speed = m->pj_c;
+    if (isnan(speed)) {
+        const drum_frame f = drum_frame_of(c, m->theta);
+        speed = max_speed(m, m->U, &f);
+    }
+    const double cmin = drum_proj_cmin(m);
+    double dt = cfl * c->dx / fmax(speed, cmin);
+    /* the frame's coefficients are frozen over a step: it turns by at most PROJ_MAX_TURN */
+    if (fabs(m->omega) * dt > PROJ_MAX_TURN) dt = PROJ_MAX_TURN / fabs(m->omega);
+    for (int redo = 0;; redo++) {
+        double alpha;
+        int moving;
+        const double cend = step(m, dt, m->h, m->U, m->theta, m->pj_h, m->pj_U, &m->pj_theta, &alpha, &moving);
+        if (!isfinite(m->pj_theta) || !(fabs(m->pj_theta) < 0.5 * M_PI)) {
+            drum_logf(m, DRUM_LOG_WARNING, "theta reached 90 deg at t = %.17g s (Omega = %g rad/s): a pile this "
+                      "steep is beyond what the model describes", m->ts + dt, m->omega);
+            return DRUM_DISCARD;
+        }
+        /* a step that does not move the clock, or leaves no finite speed, is no step */
+        if (!(m->ts + dt > m->ts) || !(cend < INFINITY)) {
+            drum_logf(m, DRUM_LOG_WARNING, "projection step at t = %.17g s: %s (dt = %g s, c = %g m/s)", m->ts,
+                      cend < INFINITY ? "the CFL bound leaves a step too short to advance the time"
+                                      : "the step leaves velocities whose wave speed overflows", dt, cend);
+            return DRUM_DISCARD;
+        }
+        if (cend * dt <= c->dx) {
+            m->pj_c = speed; /* known from now on; a refused step leaves the state as it was */
+            m->pj_dt = dt;
+            m->pj_cnext = m->pj_cend;
+            /* Rest needs a face to have moved since the release: a pile whose every face holds
+             * at the release turns on with the drum, flowing in name, until one gives (a real
+             * pile is past the limit there, see drum_advance; a loaded one need not be). */
+            m->pj_stop = !moving && m->pj_moved && statically_stable(m, m->pj_h, m->pj_theta);
+            m->pj_moves = moving;
+            m->pj_alpha = alpha;
+            m->pj_valid = 1;
+            return DRUM_OK;
+        }
+        if (redo == PROJ_REDO) {
+            drum_logf(m, DRUM_LOG_WARNING, "projection step at t = %.17g s: the CFL bound c dt <= dx still fails "
+                      "after %d redone steps (c = %g m/s, dt = %g s, dx = %g m)", m->ts, PROJ_REDO, cend, dt, c->dx);
+            return DRUM_DISCARD;
+        }
+        m->pj_redone++;
+        dt = cfl * c->dx / cend;
+    }
+}
+
+/* Takes the look-ahead step: the state moves to ts + dt. */
+static void take_step(drum *m)
+{
+    memcpy(m->h, m->pj_h, sizeof(double) * (size_t)m->c.N);
+    memcpy(m->U, m->pj_U, sizeof(double) * (size_t)(m->c.N + 1));
+    m->theta = m->pj_theta;
+    m->ts += m->pj_dt;
+    m->t = m->ts;
+    m->pj_valid = 0;
+    m->pj_c = m->pj_cnext;
+    m->pj_moved = m->pj_moved || m->pj_moves;
+    m->pj_steps++;
+}
+
+/* The look-ahead step ends at rest: the pile froze at ts + alpha dt with the surface it had
+ * (the step's U are all 0, so h did not move), and theta turns with the drum from there. */
+static void take_stop(drum *m)
+{
+    const double t_stop = m->ts + m->pj_alpha * m->pj_dt;
+    memcpy(m->h, m->pj_h, sizeof(double) * (size_t)m->c.N);
+    memset(m->U, 0, sizeof(double) * (size_t)(m->c.N + 1));
+    m->theta += m->omega * (t_stop - m->ts);
+    m->t = m->ts = t_stop;
+    m->pj_valid = 0;
+    m->pj_steps++;
+}
+
+drum_status drum_proj_advance(drum *m, double t_end, long *budget, drum_proj_event *ev)
+{
+    *ev = PROJ_RUNNING;
+    while (m->t < t_end) {
+        drum_status st = drum_proj_lookahead(m);
+        if (st != DRUM_OK) return st;
+        const double t_next = m->pj_stop ? m->ts + m->pj_alpha * m->pj_dt : m->ts + m->pj_dt;
+        if (t_next > t_end) {
+            m->t = t_end; /* between two steps: the outputs interpolate */
+            return DRUM_OK;
+        }
+        if (*budget <= 0) return DRUM_DISCARD;
+        (*budget)--;
+        if (m->pj_stop) {
+            take_stop(m);
+            *ev = PROJ_STOPPED;
+            return DRUM_OK;
+        }
+        take_step(m);
+        /* every face sliding, for how long (the auto switch to CVODE) */
+        if (!(m->pj_umin >= m->c.u_hi)) m->dwell_t = NAN;
+        else if (isnan(m->dwell_t)) m->dwell_t = m->t;
+        else if (m->t - m->dwell_t >= m->c.dwell) {
+            *ev = PROJ_DWELLED;
+            return DRUM_OK;
+        }
+    }
+    return DRUM_OK;
+}
+
+/* Brings the stored state from ts to t by one step of length t - ts, so that a change of
+ * Omega at t acts from t on. Returns 1 if the pile came to rest inside that step: then the
+ * state is the rest state at the stop time (m->t moved back to it), which the caller turns
+ * into the rest regime and carries to the time it had. */
+int drum_proj_settle(drum *m)
+{
+    if (!(m->t > m->ts)) {
+        m->pj_valid = 0;
+        return 0;
+    }
+    const double dt = m->t - m->ts;
+    double alpha, th;
+    int moving;
+    step(m, dt, m->h, m->U, m->theta, m->pj_h, m->pj_U, &th, &alpha, &moving);
+    m->pj_dt = dt;
+    m->pj_theta = th;
+    m->pj_alpha = alpha;
+    m->pj_cnext = m->pj_cend;
+    m->pj_moves = moving;
+    if (!moving && m->pj_moved && statically_stable(m, m->pj_h, th)) {
+        take_stop(m);
+        return 1;
+    }
+    const double t_now = m->t;
+    take_step(m);
+    m->t = m->ts = t_now;
+    return 0;
+}
