@@ -4,6 +4,22 @@
 
 #include <math.h>
 
+/* A master's communication point is its own clock: t0 + n h, a running sum of the steps, or
+ * integer nanoseconds (libcosim). Each differs from the FMU's time, the previous point plus
+ * the previous step, by a rounding of a few ulps of t, not by a fraction of t. Accepted: 8
+ * ulps of the FMU's time, or up to 1e-12 |t| where that is still below 1e-6 of the step. So a
+ * clock off by a material part of the step is refused instead of the FMU moving the step plus
+ * the offset (1e-12 |t| alone accepted 1.5 ms at t = 1.7e9 s, and a 1 ms step moved 2.5 ms). */
+double fmu_time_tolerance(double now, double h)
+{
+    const double a = fabs(now);
+    const double ulps = 8.0 * (a - nextafter(a, 0.0));
+    return fmax(ulps, fmin(1e-12 * fmax(1.0, a), 1e-6 * h));
+}
+
+/* The margin is for a master's summed communication points, not for a step. */
+double fmu_stop_margin(double t_stop) { return 1e-9 * fmax(1.0, fabs(t_stop)); }
+
 fmi2Status fmi2DoStep(fmi2Component c, fmi2Real t, fmi2Real h, fmi2Boolean noSetFMUStatePriorToCurrentPoint)
 {
     (void)noSetFMUStatePriorToCurrentPoint; /* snapshots are self-contained; nothing to release */
@@ -15,16 +31,25 @@ fmi2Status fmi2DoStep(fmi2Component c, fmi2Real t, fmi2Real h, fmi2Boolean noSet
         if (fmu_log_wanted(s->log_mask, FMU_LOG_FMI_CALLS))
             fmu_log(s, fmi2OK, FMU_LOG_FMI_CALLS, "fmi2DoStep(currentCommunicationPoint = %s, communicationStepSize = %s)",
                     fmu_num(a, t), fmu_num(b, h));
-        if (!(h > 0.0 && isfinite(h))) {
+        if (!isfinite(t)) {
+            fmu_log(s, fmi2Error, FMU_LOG_STATUS_ERROR,
+                    "fmi2DoStep: currentCommunicationPoint = %s must be a finite number (the FMU's time is %s)",
+                    fmu_num(a, t), fmu_num(b, now));
+        } else if (!(h > 0.0 && isfinite(h))) {
             fmu_log(s, fmi2Error, FMU_LOG_STATUS_ERROR,
                     "fmi2DoStep: communicationStepSize = %s must be a finite number > 0", fmu_num(a, h));
-        } else if (!(fabs(t - now) <= 1e-12 * fmax(1.0, fabs(t)))) {
+        } else if (!isfinite(t + h)) {
             fmu_log(s, fmi2Error, FMU_LOG_STATUS_ERROR,
-                    "fmi2DoStep: currentCommunicationPoint = %s is not the FMU's time %s", fmu_num(a, t),
-                    fmu_num(b, now));
-        } else if (s->stop_defined && t + h > s->t_stop + 1e-9 * fmax(1.0, fabs(s->t_stop))) {
-            /* FMI 2.0, fmi2SetupExperiment: computing past a defined stopTime is an error.
-             * The margin is for a master's summed communication points, not for a step. */
+                    "fmi2DoStep: communicationStepSize = %s from currentCommunicationPoint = %s ends beyond the "
+                    "largest double",
+                    fmu_num(a, h), fmu_num(b, t));
+        } else if (!(fabs(t - now) <= fmu_time_tolerance(now, h))) {
+            char c3[FMU_NUM_LEN];
+            fmu_log(s, fmi2Error, FMU_LOG_STATUS_ERROR,
+                    "fmi2DoStep: currentCommunicationPoint = %s is not the FMU's time %s (accepted: within %s)",
+                    fmu_num(a, t), fmu_num(b, now), fmu_num(c3, fmu_time_tolerance(now, h)));
+        } else if (s->stop_defined && t + h > s->t_stop + fmu_stop_margin(s->t_stop)) {
+            /* FMI 2.0, fmi2SetupExperiment: computing past a defined stopTime is an error. */
             fmu_log(s, fmi2Error, FMU_LOG_STATUS_ERROR,
                     "fmi2DoStep: currentCommunicationPoint + communicationStepSize = %s is past stopTime = %s "
                     "given to fmi2SetupExperiment",

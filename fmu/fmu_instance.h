@@ -82,6 +82,10 @@ void fmu_model_drop(fmu *s);
 /* Hands the glue's input values to the model. */
 fmi2Status fmu_model_apply_inputs(fmu *s);
 double fmu_time(const fmu *s);
+/* How far fmi2DoStep's currentCommunicationPoint may lie from the FMU's time now for a step h,
+ * and how far past a defined stopTime a step may end (fmu_cosim.c says why). */
+double fmu_time_tolerance(double now, double h);
+double fmu_stop_margin(double t_stop);
 
 /* fmuResourceLocation (a file: URI) to a plain path without trailing slash. Returns 1 with
  * *path malloc'ed, 0 when uri is not a local file: URI, -1 when out of memory. */

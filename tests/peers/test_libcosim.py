@@ -2,7 +2,8 @@
 through libcosimpy), against fmpy on the same scene: Omega 0.02 rad/s for 30 s at a 0.01 s
 communication step, two avalanches. libcosim keeps time in integer nanoseconds, so its
 communication points differ from fmpy's t0 + n h by a few ulps; the FMU accepts a point
-within 1e-12 relative of its own time, so theta may differ by the time shift times
+within a few ulps of its own time, or 1e-12 relative of it where that is below 1e-6 of the step,
+so theta may differ by the time shift times
 d(theta)/dt (at most about 1 rad/s during an avalanche) plus round-off: 1e-9 rad bounds it
 with a margin of a thousand. Usage: test_libcosim.py RotatingDrum.fmu"""
 import sys
