@@ -22,7 +22,14 @@
  * Get*Status                          x    x    x
  *
  * inst = instantiated, init = initializationMode, done = stepComplete, fail = stepFailed,
- * term = terminated, err = error. Model Exchange functions are never allowed. */
+ * term = terminated, err = error. Model Exchange functions are never allowed.
+ *
+ * FMU_NESTABLE_*: whether the function may run while another fmi2 call on the same instance
+ * is in progress (the host's logger calling back). Only what reads values, status or
+ * serialized bytes may, and fmi2SetDebugLogging, which changes only what is reported: the
+ * outer call is in the middle of changing the instance, holds pointers into it (the model,
+ * an FMU state) and carries on once the logger returns. fmi2GetFMUstate may not either: the
+ * model is then between two communication points, not at one a master could come back to. */
 #ifndef DRUMFMU_FMU_CALLS_H
 #define DRUMFMU_FMU_CALLS_H
 
@@ -68,5 +75,37 @@
 #define FMU_ALLOW_fmi2GetStringStatus FMU_STEPPED
 
 #define FMU_ALLOW_MODEL_EXCHANGE 0u
+
+#define FMU_NESTABLE_fmi2SetDebugLogging 1
+#define FMU_NESTABLE_fmi2FreeInstance 0
+#define FMU_NESTABLE_fmi2SetupExperiment 0
+#define FMU_NESTABLE_fmi2EnterInitializationMode 0
+#define FMU_NESTABLE_fmi2ExitInitializationMode 0
+#define FMU_NESTABLE_fmi2Terminate 0
+#define FMU_NESTABLE_fmi2Reset 0
+#define FMU_NESTABLE_fmi2GetReal 1
+#define FMU_NESTABLE_fmi2GetInteger 1
+#define FMU_NESTABLE_fmi2GetBoolean 1
+#define FMU_NESTABLE_fmi2GetString 1
+#define FMU_NESTABLE_fmi2SetReal 0
+#define FMU_NESTABLE_fmi2SetInteger 0
+#define FMU_NESTABLE_fmi2SetBoolean 0
+#define FMU_NESTABLE_fmi2SetString 0
+#define FMU_NESTABLE_fmi2GetFMUstate 0
+#define FMU_NESTABLE_fmi2SetFMUstate 0
+#define FMU_NESTABLE_fmi2FreeFMUstate 0
+#define FMU_NESTABLE_fmi2SerializedFMUstateSize 1
+#define FMU_NESTABLE_fmi2SerializeFMUstate 1
+#define FMU_NESTABLE_fmi2DeSerializeFMUstate 0
+#define FMU_NESTABLE_fmi2GetDirectionalDerivative 1
+#define FMU_NESTABLE_fmi2SetRealInputDerivatives 0
+#define FMU_NESTABLE_fmi2GetRealOutputDerivatives 1
+#define FMU_NESTABLE_fmi2DoStep 0
+#define FMU_NESTABLE_fmi2CancelStep 0
+#define FMU_NESTABLE_fmi2GetStatus 1
+#define FMU_NESTABLE_fmi2GetRealStatus 1
+#define FMU_NESTABLE_fmi2GetIntegerStatus 1
+#define FMU_NESTABLE_fmi2GetBooleanStatus 1
+#define FMU_NESTABLE_fmi2GetStringStatus 1
 
 #endif

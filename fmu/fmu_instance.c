@@ -37,25 +37,61 @@ static void allowed_names(unsigned allowed, char *out, size_t len)
     }
 }
 
-fmu *fmu_begin(fmi2Component c, unsigned allowed, const char *function, int trace)
+static void destroy(fmu *s);
+
+/* A logger that calls back on every message, the refusals' own included, would otherwise
+ * recurse until the stack ran out; past this depth calls are refused without a message. */
+enum { FMU_MAX_CALL_DEPTH = 8 };
+
+static void enter(fmu *s, const char *function)
+{
+    if (s->call_depth++ == 0) {
+        s->outer_call = function;
+        if (s->c_locale) s->host_locale = uselocale(s->c_locale);
+    }
+}
+
+static void leave(fmu *s)
+{
+    if (--s->call_depth > 0) return;
+    if (s->c_locale && s->host_locale) uselocale(s->host_locale);
+    if (s->free_pending) destroy(s);
+}
+
+/* The depth counts from before the first message, so that a call from inside the logger is
+ * seen as nested even when it answers the trace or a refusal of the outer call. */
+fmu *fmu_begin(fmi2Component c, unsigned allowed, int nestable, const char *function, int trace)
 {
     fmu *s = c;
-    if (!s || s->magic != FMU_INSTANCE_MAGIC) return NULL;
-    if (!(s->state & allowed)) {
+    if (!s || s->magic != FMU_INSTANCE_MAGIC || s->call_depth >= FMU_MAX_CALL_DEPTH) return NULL;
+    const int nested = s->call_depth > 0;
+    enter(s, function);
+    if (s->free_pending) {
+        fmu_log(s, fmi2Error, FMU_LOG_STATUS_ERROR,
+                "%s: refused: fmi2FreeInstance was called during %s, which frees the instance as it returns",
+                function, s->outer_call);
+    } else if (nested && !nestable) {
+        fmu_log(s, fmi2Error, FMU_LOG_STATUS_ERROR,
+                "%s: refused: called while %s is in progress on this instance (from the logger callback); "
+                "until it returns only getters of values, status and serialized states are allowed",
+                function, s->outer_call);
+    } else if (!(s->state & allowed)) {
         char names[160];
         allowed_names(allowed, names, sizeof names);
         fmu_log(s, fmi2Error, FMU_LOG_STATUS_ERROR, "%s: not allowed in state %s (allowed in: %s)", function,
                 fmu_state_name(s->state), names[0] ? names : "none");
-        return NULL;
+    } else {
+        if (trace && fmu_log_wanted(s->log_mask, FMU_LOG_FMI_CALLS))
+            fmu_log(s, fmi2OK, FMU_LOG_FMI_CALLS, "%s", function);
+        return s;
     }
-    if (trace && fmu_log_wanted(s->log_mask, FMU_LOG_FMI_CALLS)) fmu_log(s, fmi2OK, FMU_LOG_FMI_CALLS, "%s", function);
-    if (s->call_depth++ == 0 && s->c_locale) s->host_locale = uselocale(s->c_locale);
-    return s;
+    leave(s);
+    return NULL;
 }
 
 fmi2Status fmu_finish(fmu *s, fmi2Status status)
 {
-    if (s && --s->call_depth == 0 && s->c_locale && s->host_locale) uselocale(s->host_locale);
+    if (s) leave(s);
     return status;
 }
 
@@ -150,11 +186,26 @@ fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2Str
     return s;
 }
 
+/* From inside the logger the outer call still uses the instance: the free waits for it. */
 void fmi2FreeInstance(fmi2Component c)
 {
-    fmu *s = FMU_BEGIN(c, fmi2FreeInstance);
+    fmu *s = c;
+    if (s && s->magic == FMU_INSTANCE_MAGIC && s->call_depth > 0) {
+        if (!s->free_pending && s->call_depth < FMU_MAX_CALL_DEPTH) {
+            s->free_pending = 1;
+            enter(s, "fmi2FreeInstance");
+            fmu_log(s, fmi2Warning, FMU_LOG_STATUS_WARNING,
+                    "fmi2FreeInstance: called while %s is in progress on this instance (from the logger callback); "
+                    "the instance is freed when %s returns, and refuses every call until then",
+                    s->outer_call, s->outer_call);
+            leave(s);
+        }
+        s->free_pending = 1;
+        return;
+    }
+    s = FMU_BEGIN(c, fmi2FreeInstance);
+    if (s) s->free_pending = 1; /* freed by the fmu_finish of the outermost call: this one */
     fmu_finish(s, fmi2OK);
-    destroy(s);
 }
 
 fmi2Status fmi2Reset(fmi2Component c)

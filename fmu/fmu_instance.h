@@ -44,8 +44,13 @@ typedef struct fmu {
     locale_t c_locale;
     locale_t host_locale;
     /* fmi2 calls in progress on this instance: more than one when the host's logger calls
-     * back into the FMU; only the outermost call saves and restores the host's locale. */
+     * back into the FMU; only the outermost call saves and restores the host's locale. While
+     * one is in progress the instance is half way through a change, so a nested call may only
+     * read (fmu_calls.h), and a nested fmi2FreeInstance is carried out as the outermost call
+     * returns. */
     int call_depth;
+    const char *outer_call; /* the outermost call's name, for messages */
+    int free_pending;
 
     double p[DRUM_P_COUNT];   /* parameter values as set by the host */
     double in[FMU_IN_COUNT];  /* inputs */
@@ -64,12 +69,12 @@ const char *fmu_state_name(fmu_state st);
  * after logging why when it can, for an invalid instance or a call the current state does
  * not allow; otherwise it traces the call and makes the C locale current. fmu_finish
  * restores the host's locale and returns the status. */
-fmu *fmu_begin(fmi2Component c, unsigned allowed, const char *function, int trace);
+fmu *fmu_begin(fmi2Component c, unsigned allowed, int nestable, const char *function, int trace);
 fmi2Status fmu_finish(fmu *s, fmi2Status status);
 
-#define FMU_BEGIN(c, function) fmu_begin((c), FMU_ALLOW_##function, #function, 1)
+#define FMU_BEGIN(c, function) fmu_begin((c), FMU_ALLOW_##function, FMU_NESTABLE_##function, #function, 1)
 /* For functions that trace themselves, with their arguments. */
-#define FMU_BEGIN_UNTRACED(c, function) fmu_begin((c), FMU_ALLOW_##function, #function, 0)
+#define FMU_BEGIN_UNTRACED(c, function) fmu_begin((c), FMU_ALLOW_##function, FMU_NESTABLE_##function, #function, 0)
 
 /* Parameters and inputs back to the start values of modelDescription.xml. */
 void fmu_set_start_values(fmu *s);

@@ -5,10 +5,9 @@
 
 static fmi2Status refuse(fmi2Component c, const char *function, const char *why)
 {
-    fmu *s = c;
-    if (s && s->magic == FMU_INSTANCE_MAGIC)
-        fmu_log(s, fmi2Error, FMU_LOG_STATUS_ERROR, "%s: not supported: %s", function, why);
-    return fmi2Error;
+    fmu *s = fmu_begin(c, FMU_ALL_STATES, 1, function, 0);
+    if (s) fmu_log(s, fmi2Error, FMU_LOG_STATUS_ERROR, "%s: not supported: %s", function, why);
+    return fmu_finish(s, fmi2Error);
 }
 
 #define ME_ONLY "this FMU implements Co-Simulation only"

@@ -59,6 +59,14 @@ static fmi2Integer to_integer(double x)
  * from the parameters as they stand, so the host can read consistent initial outputs. */
 static int read_outputs(fmu *s, const char *fn, double y[DRUM_Y_COUNT], fmi2Status *status)
 {
+    const int model_current = s->m && memcmp(s->m_p, s->p, sizeof s->p) == 0;
+    if (s->state == FMU_INITIALIZATION_MODE && s->call_depth > 1 && !model_current) {
+        /* building it would free the model the outer call may be working on */
+        fmu_log(s, fmi2Error, FMU_LOG_STATUS_ERROR,
+                "%s: no output values while %s is in progress: the model for the parameters as set is not built yet",
+                fn, s->outer_call);
+        return 0;
+    }
     if (s->state == FMU_INITIALIZATION_MODE) {
         const fmi2Status ready = fmu_model_ready(s);
         if (ready > fmi2Warning) return 0;

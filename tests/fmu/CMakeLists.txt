@@ -27,7 +27,7 @@ target_include_directories(fmu_testkit PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJ
                                               ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(fmu_testkit PUBLIC ${CMAKE_DL_LIBS} m)
 
-set(_fmu_tests sequence bad_input instances resources state reset logging locale dostep_cost xml_model dostep_args)
+set(_fmu_tests sequence bad_input instances resources state reset logging locale dostep_cost xml_model dostep_args reentry)
 foreach(_t IN LISTS _fmu_tests)
   add_executable(test_fmu_${_t} test_fmu_${_t}.c)
   target_link_libraries(test_fmu_${_t} PRIVATE fmu_testkit)
@@ -37,7 +37,7 @@ foreach(_t IN LISTS _fmu_tests)
     target_link_options(test_fmu_${_t} PRIVATE -fsanitize=address,undefined)
   endif()
 endforeach()
-foreach(_t sequence bad_input instances resources state reset logging dostep_args)
+foreach(_t sequence bad_input instances resources state reset logging dostep_args reentry)
   add_test(NAME fmu_${_t} COMMAND test_fmu_${_t} ${_so})
 endforeach()
 add_test(NAME fmu_state_counters COMMAND test_fmu_state ${_so} --counters)
@@ -62,6 +62,11 @@ if(DRUMFMU_VALGRIND AND NOT DRUMFMU_SANITIZE)
   add_test(NAME fmu_valgrind COMMAND ${DRUMFMU_VALGRIND} --quiet --error-exitcode=1 --leak-check=full
                                      --errors-for-leak-kinds=definite,indirect $<TARGET_FILE:test_fmu_state> ${_so})
   set_tests_properties(fmu_valgrind PROPERTIES LABELS slow TIMEOUT 600)
+  # An instance freed from inside its own logger is freed once, when the outer call returns.
+  add_test(NAME fmu_valgrind_reentry COMMAND ${DRUMFMU_VALGRIND} --quiet --error-exitcode=1 --leak-check=full
+                                             --errors-for-leak-kinds=definite,indirect
+                                             $<TARGET_FILE:test_fmu_reentry> ${_so})
+  set_tests_properties(fmu_valgrind_reentry PROPERTIES LABELS slow TIMEOUT 600)
 endif()
 
 add_test(NAME fmu_exports COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_exports.sh ${_so})
