@@ -120,6 +120,59 @@ static int header_ok(fmu *s, const unsigned char *buf, size_t len)
     return 1;
 }
 
+/* The checksum only proves the bytes undamaged, not that an instance could have been in the
+ * state they describe. These are the fields fmi2SetupExperiment, fmi2DoStep and the state table
+ * keep consistent; a state they never allow would make every later step refused, or a step
+ * start from a time the master never set up. */
+static int experiment_ok(fmu *s, const fmu_snapshot *snap, int has_model)
+{
+    const char *fn = "fmi2DeSerializeFMUstate";
+    const char *code = fmu_state_name(snap->state);
+    char a[FMU_NUM_LEN], b[FMU_NUM_LEN], msg[512];
+    if (snap->stop_defined && !(snap->t_stop >= snap->t_start)) {
+        fmu_log(s, fmi2Error, FMU_LOG_STATUS_ERROR,
+                "%s: the state's stopTime = %s is before its startTime = %s, which fmi2SetupExperiment refuses", fn,
+                fmu_num(a, snap->t_stop), fmu_num(b, snap->t_start));
+        return 0;
+    }
+    if (!(snap->time >= snap->t_start)) {
+        fmu_log(s, fmi2Error, FMU_LOG_STATUS_ERROR,
+                "%s: the state's time %s is before startTime = %s; the FMU's time only moves forward from it", fn,
+                fmu_num(a, snap->time), fmu_num(b, snap->t_start));
+        return 0;
+    }
+    if (snap->stop_defined && snap->time > snap->t_stop + fmu_stop_margin(snap->t_stop)) {
+        fmu_log(s, fmi2Error, FMU_LOG_STATUS_ERROR,
+                "%s: the state's time %s is past stopTime = %s, which fmi2DoStep never steps past", fn,
+                fmu_num(a, snap->time), fmu_num(b, snap->t_stop));
+        return 0;
+    }
+    /* Until the first step the time is the start time: without a model the FMU's time is
+     * startTime by definition, and a model built in initialization mode starts there. */
+    const int before_stepping = (snap->state & (FMU_INSTANTIATED | FMU_INITIALIZATION_MODE)) != 0;
+    if ((before_stepping || !has_model) && snap->time != snap->t_start) {
+        fmu_log(s, fmi2Error, FMU_LOG_STATUS_ERROR,
+                "%s: the state is %s%s at time %s, but such an FMU is at its startTime = %s", fn, code,
+                has_model ? "" : " without a model", fmu_num(a, snap->time), fmu_num(b, snap->t_start));
+        return 0;
+    }
+    /* fmi2SetupExperiment and fmi2Reset drop the model, and fmi2GetReal cannot build one yet */
+    if (snap->state == FMU_INSTANTIATED && has_model) {
+        fmu_log(s, fmi2Error, FMU_LOG_STATUS_ERROR,
+                "%s: the state is instantiated at time %s but holds a model; an instantiated FMU has none", fn,
+                fmu_num(a, snap->time));
+        return 0;
+    }
+    /* A model exists only for a valid set, and fmi2ExitInitializationMode let none other through. */
+    if ((has_model || (snap->state & (FMU_STEP_COMPLETE | FMU_STEP_FAILED | FMU_TERMINATED))) &&
+        drum_params_check(snap->p, msg, sizeof msg) == DRUM_ERROR) {
+        fmu_log(s, fmi2Error, FMU_LOG_STATUS_ERROR, "%s: the state is %s%s, but its parameters are not a valid set: %s",
+                fn, code, has_model ? " with a model" : "", msg);
+        return 0;
+    }
+    return 1;
+}
+
 static int body_ok(fmu *s, fmu_reader *r, fmu_snapshot *snap)
 {
     const char *fn = "fmi2DeSerializeFMUstate";
@@ -187,7 +240,7 @@ static int body_ok(fmu *s, fmu_reader *r, fmu_snapshot *snap)
         fmu_log(s, fmi2Error, FMU_LOG_STATUS_ERROR, "%s: the state claims a running FMU but holds no model state", fn);
         return 0;
     }
-    return 1;
+    return experiment_ok(s, snap, m > 0);
 }
 
 fmu_snapshot *fmu_snapshot_read(fmu *s, const unsigned char *buf, size_t len)
