@@ -98,6 +98,15 @@ static fmi2Status get_values(fmu *s, const char *fn, fmu_type type, const fmi2Va
             x = s->in[v->index];
         } else if (have_y || (have_y = read_outputs(s, fn, y, &warn))) {
             x = y[v->index];
+            /* The parameters' checks are meant to keep the model finite; if a state slips past
+             * them, the host is told instead of reading NaN as a valid value. */
+            if (!isfinite(x)) {
+                char a[FMU_NUM_LEN], b[FMU_NUM_LEN];
+                fmu_log(s, fmi2Error, FMU_LOG_STATUS_ERROR,
+                        "%s: %s = %s at t = %s is not a finite number: the model's state has degenerated", fn,
+                        v->name, fmu_num(a, x), fmu_num(b, fmu_time(s)));
+                status = fmi2Error;
+            }
         } else {
             status = fmi2Error;
         }

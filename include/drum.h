@@ -90,8 +90,9 @@ void drum_params_default(double p[DRUM_P_COUNT]);
  * variable, the value and the valid range. */
 drum_status drum_param_check_one(drum_param_id id, double value, char *msg, size_t len);
 /* Checks the whole set, including the relations between parameters (theta1 < theta2,
- * mu_w <= mu1, abs(theta_0) < theta_start, N even). DRUM_WARNING for legal but doubtful
- * values (W > R). */
+ * mu_w <= mu1, abs(theta_0) < theta_start, N even) and the combinations whose arithmetic would
+ * leave the double range (the grid's second moment from R and N, mu_w / W, the layer depth
+ * scale). DRUM_WARNING for legal but doubtful values (W > R). */
 drum_status drum_params_check(const double p[DRUM_P_COUNT], char *msg, size_t len);
 
 /* Creates a model at the initial state (pile at rest, flat, theta = theta_0) at time t0.

@@ -127,7 +127,7 @@
 
     <!-- parameters, index 10 to 24 -->
     <ScalarVariable name="R" valueReference="9" causality="parameter" variability="fixed" initial="exact"
-      description="Drum radius, R &gt; 0">
+      description="Drum radius, R &gt; 0; with N cells, fmi2ExitInitializationMode refuses a radius whose grid second moment (2/3) R^3 (1 - 1/N^2) underflows below N DBL_MIN (R below 1.9e-102 m at N = 200, 2.4e-101 m at N = 100000)">
       <Real declaredType="Length" unit="m" displayUnit="mm" min="0" max="10" start="0.144"/>
     </ScalarVariable>
     <ScalarVariable name="W" valueReference="10" causality="parameter" variability="fixed" initial="exact"
@@ -151,7 +151,7 @@
       <Real min="0" max="100" start="0.279"/>
     </ScalarVariable>
     <ScalarVariable name="mu_w" valueReference="15" causality="parameter" variability="fixed" initial="exact"
-      description="Wall friction coefficient, 0 &lt; mu_w &lt;= tan(theta1)">
+      description="Wall friction coefficient, 0 &lt; mu_w &lt;= tan(theta1); mu_w / W must not underflow below DBL_MIN">
       <Real min="0" max="100" start="0.17317597710238217"/>
     </ScalarVariable>
     <ScalarVariable name="theta_start" valueReference="16" causality="parameter" variability="fixed" initial="exact"

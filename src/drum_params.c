@@ -2,6 +2,7 @@
  * modelDescription/modelDescription.xml; tests/fmu checks the two agree. */
 #include "drum.h"
 
+#include <float.h>
 #include <math.h>
 #include <stdio.h>
 
@@ -78,6 +79,37 @@ drum_status drum_params_check(const double p[DRUM_P_COUNT], char *msg, size_t le
     if (!(fabs(p[DRUM_P_theta_0]) < p[DRUM_P_theta_start])) {
         snprintf(msg, len, "theta_0 = %.6g deg: abs(theta_0) must be below theta_start = %.6g deg",
                  p[DRUM_P_theta_0] / DEG, p[DRUM_P_theta_start] / DEG);
+        return DRUM_ERROR;
+    }
+    /* Each value may be in range and the set still leave the double range on the way, at
+     * the few places where the model divides by a product of parameters or raises one to a
+     * power. Refused here rather than by a range of each: the bound of one depends on others.
+     * M2 = sum x_i^2 dx = (2/3) R^3 (1 - 1/N^2) divides theta and theta_dot; its N terms
+     * round to multiples of 2^-1074 once subnormal, which stays below half an ulp of M2 while
+     * M2 >= N 2^-1074 / 2^-52 = N DBL_MIN (R >= 1.9e-102 m at N = 200, 2.4e-101 m at
+     * N = 100000). Below, theta_dot = 0/0 at R = 1e-110 m. */
+    const double N = p[DRUM_P_N], R = p[DRUM_P_R];
+    const double M2 = (2.0 / 3.0) * R * R * R * (1.0 - 1.0 / (N * N));
+    if (!(M2 >= N * DBL_MIN)) {
+        snprintf(msg, len, "R = %.17g m with N = %.17g: the grid's second moment sum x_i^2 dx = %.3g m^3 underflows "
+                 "(it must be at least N DBL_MIN = %.3g m^3, R >= %.3g m)", R, N, M2, N * DBL_MIN,
+                 cbrt(1.5 * N * DBL_MIN / (1.0 - 1.0 / (N * N))));
+        return DRUM_ERROR;
+    }
+    /* delta = mu_w / W (eq. 39) divides the depth scale D0 = (35 d dmu / (4 delta I0 sqrt(g)))^(2/5)
+     * of eq. 82; delta = 0 made D0 infinite and the first step's flux 0 * inf = NaN. */
+    const double delta = p[DRUM_P_mu_w] / p[DRUM_P_W];
+    if (!(delta >= DBL_MIN)) {
+        snprintf(msg, len, "mu_w = %.17g with W = %.17g m: the wall friction mu_w / W = %.3g 1/m underflows (it must "
+                 "be at least %.3g)", p[DRUM_P_mu_w], p[DRUM_P_W], delta, DBL_MIN);
+        return DRUM_ERROR;
+    }
+    const double dmu = tan(p[DRUM_P_theta2]) - mu1;
+    const double D0 = pow(35.0 * p[DRUM_P_d] * dmu / (4.0 * delta * p[DRUM_P_I0] * sqrt(p[DRUM_P_g])), 0.4);
+    if (!(D0 >= DBL_MIN && D0 <= DBL_MAX)) {
+        snprintf(msg, len, "d = %.17g m, theta2 - theta1 (dmu = %.3g), mu_w / W = %.3g 1/m, I0 = %.17g and g = %.17g "
+                 "m/s2 give the layer depth scale (35 d dmu / (4 delta I0 sqrt(g)))^(2/5) = %.3g, which %s",
+                 p[DRUM_P_d], dmu, delta, p[DRUM_P_I0], p[DRUM_P_g], D0, D0 > 1.0 ? "overflows" : "underflows");
         return DRUM_ERROR;
     }
     if (p[DRUM_P_W] > p[DRUM_P_R]) {
