@@ -59,6 +59,14 @@ static fmi2Integer to_integer(double x)
  * from the parameters as they stand, so the host can read consistent initial outputs. */
 static int read_outputs(fmu *s, const char *fn, double y[DRUM_Y_COUNT], fmi2Status *status)
 {
+    const int model_current = s->m && memcmp(s->m_p, s->p, sizeof s->p) == 0;
+    if (s->state == FMU_INITIALIZATION_MODE && s->call_depth > 1 && !model_current) {
+        /* building it would free the model the outer call may be working on */
+        fmu_log(s, fmi2Error, FMU_LOG_STATUS_ERROR,
+                "%s: no output values while %s is in progress: the model for the parameters as set is not built yet",
+                fn, s->outer_call);
+        return 0;
+    }
     if (s->state == FMU_INITIALIZATION_MODE) {
         const fmi2Status ready = fmu_model_ready(s);
         if (ready > fmi2Warning) return 0;
@@ -90,6 +98,15 @@ static fmi2Status get_values(fmu *s, const char *fn, fmu_type type, const fmi2Va
             x = s->in[v->index];
         } else if (have_y || (have_y = read_outputs(s, fn, y, &warn))) {
             x = y[v->index];
+            /* The parameters' checks are meant to keep the model finite; if a state slips past
+             * them, the host is told instead of reading NaN as a valid value. */
+            if (!isfinite(x)) {
+                char a[FMU_NUM_LEN], b[FMU_NUM_LEN];
+                fmu_log(s, fmi2Error, FMU_LOG_STATUS_ERROR,
+                        "%s: %s = %s at t = %s is not a finite number: the model's state has degenerated", fn,
+                        v->name, fmu_num(a, x), fmu_num(b, fmu_time(s)));
+                status = fmi2Error;
+            }
         } else {
             status = fmi2Error;
         }
