@@ -37,6 +37,10 @@ static const char usage[] =
     "  --input-file CSV        inputs over time (time first; linear, a repeated time is a jump)\n"
     "  --output NAME           record NAME (repeatable or comma-separated; default every output)\n"
     "  --output-file CSV       where the results go\n"
+    "  --display               run: values in display units (deg, mm), the unit in each column header\n"
+    "  --refine H_FINE         step by H_FINE (the step over a whole number) while the output named by\n"
+    "                          --refine-on (default flowing) is nonzero, and record every fine point\n"
+    "  --refine-on NAME        the output that asks for the fine step\n"
     "  --tolerance X           relative tolerance passed to fmi2SetupExperiment\n"
     "  --no-stop-time          call fmi2SetupExperiment with stopTimeDefined false\n"
     "  --log-fmi-calls         print every fmi2 call and its status to standard error\n"
@@ -47,7 +51,8 @@ static const char usage[] =
 
 enum {
     O_SCENE = 256, O_START, O_STOP, O_STEP, O_OI, O_SET, O_INPUT, O_OUTPUT, O_OUTFILE, O_TOL, O_NOSTOP,
-    O_LOGCALLS, O_LOG, O_PRELOAD, O_NOPROGRESS, O_REF, O_TOLBOTH, O_RTOL, O_ATOL, O_XSD, O_NOXSD, O_HELP
+    O_LOGCALLS, O_LOG, O_PRELOAD, O_NOPROGRESS, O_REF, O_TOLBOTH, O_RTOL, O_ATOL, O_XSD, O_NOXSD, O_HELP,
+    O_DISPLAY, O_REFINE, O_REFINE_ON
 };
 
 static const struct option long_opts[] = {
@@ -73,6 +78,9 @@ static const struct option long_opts[] = {
     {"xsd", required_argument, 0, O_XSD},
     {"no-xsd", no_argument, 0, O_NOXSD},
     {"help", no_argument, 0, O_HELP},
+    {"display", no_argument, 0, O_DISPLAY},
+    {"refine", required_argument, 0, O_REFINE},
+    {"refine-on", required_argument, 0, O_REFINE_ON},
     {0, 0, 0, 0},
 };
 
@@ -176,6 +184,18 @@ int main(int argc, char **argv)
             o.overrides.has_tolerance = 1;
             break;
         case O_NOSTOP: o.no_stop_time = 1; break;
+        case O_DISPLAY: o.display = 1; break;
+        case O_REFINE:
+            if (time_opt("refine", optarg, &o.overrides.refine, &o.overrides.has_refine)) goto out;
+            if (!(o.overrides.refine > 0)) {
+                fprintf(stderr, "drumsim: --refine %s: expected a positive time, the step over a whole number\n", optarg);
+                goto out;
+            }
+            break;
+        case O_REFINE_ON:
+            free(o.overrides.refine_on);
+            o.overrides.refine_on = ds_strdup(optarg);
+            break;
         case O_LOGCALLS: o.log_calls = 1; break;
         case O_LOG: o.logging_on = 1; break;
         case O_PRELOAD:

@@ -36,30 +36,50 @@ static void print_flag_list(FILE *out, const md_interface *f)
     if (f->max_output_derivative_order) fprintf(out, "  maxOutputDerivativeOrder: %u\n", f->max_output_derivative_order);
 }
 
-static const char *unit_label(const model_description *md, const md_variable *v)
+/* The unit of the values drumsim reads, sets and writes to CSV comes first; the display unit
+ * (what --display and a person use, and what --set accepts as a suffix) follows in parentheses. */
+static void unit_label(const model_description *md, const md_variable *v, char *buf, size_t n)
 {
     ds_display d = ds_display_of(md, v);
-    return d.display ? d.display : d.unit ? d.unit : "";
+    if (d.display) snprintf(buf, n, "%s (%s)", d.unit ? d.unit : "1", d.display);
+    else snprintf(buf, n, "%s", d.unit ? d.unit : "");
+}
+
+/* "0.6108652382 rad (35 deg)", "0.02 rad/s", "200". */
+static void value_both(const model_description *md, const md_variable *v, double x, char *buf, size_t n)
+{
+    ds_display d = ds_display_of(md, v);
+    if (d.display) snprintf(buf, n, "%.10g %s (%.10g %s)", x, d.unit ? d.unit : "", ds_to_display(&d, x), d.display);
+    else if (d.unit) snprintf(buf, n, "%.10g %s", x, d.unit);
+    else snprintf(buf, n, "%.10g", x);
+}
+
+static void range_both(const model_description *md, const md_variable *v, char *buf, size_t n)
+{
+    char lo[40] = "-inf", hi[40] = "inf", dlo[40] = "-inf", dhi[40] = "inf";
+    ds_display d = ds_display_of(md, v);
+    if (v->a.has_min) snprintf(lo, sizeof lo, "%.10g", v->a.min), snprintf(dlo, sizeof dlo, "%.10g", ds_to_display(&d, v->a.min));
+    if (v->a.has_max) snprintf(hi, sizeof hi, "%.10g", v->a.max), snprintf(dhi, sizeof dhi, "%.10g", ds_to_display(&d, v->a.max));
+    if (v->type == MD_REAL && d.display)
+        snprintf(buf, n, "[%s, %s] %s ([%s, %s] %s)", lo, hi, d.unit ? d.unit : "", dlo, dhi, d.display);
+    else if (v->type == MD_REAL && d.unit)
+        snprintf(buf, n, "[%s, %s] %s", lo, hi, d.unit);
+    else
+        snprintf(buf, n, "[%s, %s]", lo, hi);
 }
 
 static void print_variable(FILE *out, const model_description *md, const md_variable *v, int show_value)
 {
-    char start[80] = "", lo[64] = "", hi[64] = "", range[160] = "";
+    char start[120] = "", range[200] = "", unit[120];
     if (show_value && v->start) {
-        if (v->type == MD_REAL) ds_format_display(md, v, v->start_num, start, sizeof start);
+        if (v->type == MD_REAL) value_both(md, v, v->start_num, start, sizeof start);
         else snprintf(start, sizeof start, "%s", ds_clip(v->start, 60));
     }
-    if (v->type == MD_REAL) {
-        if (v->a.has_min) ds_format_display(md, v, v->a.min, lo, sizeof lo);
-        if (v->a.has_max) ds_format_display(md, v, v->a.max, hi, sizeof hi);
-    } else {
-        if (v->a.has_min) snprintf(lo, sizeof lo, "%.0f", v->a.min);
-        if (v->a.has_max) snprintf(hi, sizeof hi, "%.0f", v->a.max);
-    }
-    if (lo[0] || hi[0]) snprintf(range, sizeof range, "[%s, %s]", lo[0] ? lo : "-inf", hi[0] ? hi : "inf");
+    if (v->a.has_min || v->a.has_max) range_both(md, v, range, sizeof range);
     fprintf(out, "  %-14s", v->name);
-    if (show_value) fprintf(out, " %-18s", start[0] ? start : "(no start)");
-    else fprintf(out, " %-10s", unit_label(md, v));
+    unit_label(md, v, unit, sizeof unit);
+    if (show_value) fprintf(out, " %-30s", start[0] ? start : "(no start)");
+    else fprintf(out, " %-16s", unit);
     fprintf(out, " %-11s %-10s", md_type_name(v->type), md_variability_name(v->variability));
     if (range[0]) fprintf(out, " range %s", range);
     if (v->description) fprintf(out, "  %s", ds_clip(v->description, 100));
@@ -103,8 +123,10 @@ int ds_cmd_info(const ds_options *o, FILE *out)
     if (md->de.has_step) fprintf(out, " step %g s", md->de.step);
     if (md->de.has_tolerance) fprintf(out, " tolerance %g", md->de.tolerance);
     fprintf(out, "\n");
+    fprintf(out, "values are in the first unit, as in run's CSV and --set without a suffix; the display unit "
+                 "follows in parentheses (run --display, --set NAME=VALUEunit)\n");
     print_group(out, md, "inputs (start, type, variability, range)", MD_INPUT, 1);
-    print_group(out, md, "outputs (display unit, type, variability, range)", MD_OUTPUT, 0);
+    print_group(out, md, "outputs (unit (display unit), type, variability, range)", MD_OUTPUT, 0);
     print_group(out, md, "parameters (default, type, variability, range)", MD_PARAMETER, 1);
     print_group(out, md, "calculated parameters", MD_CALCULATED_PARAMETER, 0);
     size_t locals = 0;

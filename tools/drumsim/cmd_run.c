@@ -5,6 +5,7 @@
 #include "fmu.h"
 #include "master.h"
 #include "plan.h"
+#include "units.h"
 #include "util.h"
 
 #include <stdio.h>
@@ -25,6 +26,8 @@ int ds_build_scene(const ds_options *o, const char *scene_path, ds_scene *sc, ch
     if (ov->has_step) sc->has_step = 1, sc->step = ov->step;
     if (ov->has_output_interval) sc->has_output_interval = 1, sc->output_interval = ov->output_interval;
     if (ov->has_tolerance) sc->has_tolerance = 1, sc->tolerance = ov->tolerance;
+    if (ov->has_refine) sc->has_refine = 1, sc->refine = ov->refine;
+    if (ov->refine_on) free(sc->refine_on), sc->refine_on = ds_strdup(ov->refine_on);
     for (size_t i = 0; i < ov->nparams; i++) {
         ds_assign *a = DS_PUSH(sc->params, sc->nparams, sc->cap_params);
         a->name = ds_strdup(ov->params[i].name);
@@ -50,6 +53,23 @@ int ds_build_scene(const ds_options *o, const char *scene_path, ds_scene *sc, ch
         return rc;
     }
     return 0;
+}
+
+/* --display: every value in its display unit, and every header "name [unit]" so that a file
+ * read without drumsim says what its numbers are. A variable without a unit gets [1]. */
+static void to_display(const model_description *md, const ds_plan *p, ds_table *t)
+{
+    free(t->names[0]);
+    t->names[0] = ds_strdup("time [s]");
+    for (size_t c = 1; c < t->ncol; c++) {
+        const md_variable *v = p->outs[c - 1];
+        ds_display d = ds_display_of(md, v);
+        const char *unit = d.display ? d.display : d.unit && d.unit[0] ? d.unit : "1";
+        free(t->names[c]);
+        t->names[c] = ds_sprintf("%s [%s]", v->name, unit);
+        if (d.display)
+            for (size_t r = 0; r < t->nrow; r++) DS_CELL(t, r, c) = ds_to_display(&d, DS_CELL(t, r, c));
+    }
 }
 
 int ds_cmd_run(const ds_options *o)
@@ -93,6 +113,7 @@ int ds_cmd_run(const ds_options *o)
         fprintf(stderr, "drumsim: %s\n", err2);
         status = 1;
     }
+    if (o->display) to_display(&f.md, &p, &out);
     /* Whatever was computed is written, also after a failure, so that it can be inspected. */
     if (o->output_file) {
         if (ds_csv_write_file(o->output_file, &out, err)) {

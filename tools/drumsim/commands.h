@@ -14,6 +14,7 @@ typedef struct {
     const char *xsd;         /* validate --xsd */
     int no_xsd;
     int log_calls, logging_on, no_stop_time, progress;
+    int display; /* run --display: values and headers in display units */
     double rtol, atol;
     ds_scene overrides; /* options that amend the scene (times, --set, --input-file, --output) */
     int has_input_file;

@@ -62,27 +62,31 @@ static int set_inputs(ds_sim *s, double t, char *err)
     return 0;
 }
 
+static int read_value(ds_sim *s, const md_variable *v, double t, double *out, char *err)
+{
+    fmi2ValueReference vr = v->vr;
+    fmi2Status st;
+    int iv = 0;
+    double dv = 0;
+    if (v->type == MD_REAL) st = ds_get_real(s->in, &vr, 1, &dv);
+    else if (v->type == MD_BOOLEAN) st = ds_get_boolean(s->in, &vr, 1, &iv), dv = iv;
+    else st = ds_get_integer(s->in, &vr, 1, &iv), dv = iv;
+    if (st > fmi2Warning) {
+        char call[300];
+        snprintf(call, sizeof call, "reading '%s' (vr %u) at t=%.17g", v->name, vr, t);
+        return ds_inst_fail(s->in, err, call, st);
+    }
+    *out = dv;
+    return 0;
+}
+
 static int record(ds_sim *s, double t, char *err)
 {
     const ds_plan *p = s->p;
     double *row = ds_table_add_row(s->out);
     row[0] = t;
-    for (size_t i = 0; i < p->nouts; i++) {
-        const md_variable *v = p->outs[i];
-        fmi2ValueReference vr = v->vr;
-        fmi2Status st;
-        int iv = 0;
-        double dv = 0;
-        if (v->type == MD_REAL) st = ds_get_real(s->in, &vr, 1, &dv);
-        else if (v->type == MD_BOOLEAN) st = ds_get_boolean(s->in, &vr, 1, &iv), dv = iv;
-        else st = ds_get_integer(s->in, &vr, 1, &iv), dv = iv;
-        if (st > fmi2Warning) {
-            char call[300];
-            snprintf(call, sizeof call, "reading '%s' (vr %u) at t=%.17g", v->name, vr, t);
-            return ds_inst_fail(s->in, err, call, st);
-        }
-        row[i + 1] = dv;
-    }
+    for (size_t i = 0; i < p->nouts; i++)
+        if (read_value(s, p->outs[i], t, &row[i + 1], err)) return -1;
     return 0;
 }
 
@@ -112,14 +116,8 @@ int ds_sim_start(ds_sim *s, ds_fmu *f, const ds_plan *p, const char *name, int l
     return ds_sim_init(s, err);
 }
 
-int ds_sim_step(ds_sim *s, char *err)
+static int do_step(ds_sim *s, double t, double h, char *err)
 {
-    const ds_plan *p = s->p;
-    double t = ds_plan_time(p, s->n), t1 = ds_plan_time(p, s->n + 1);
-    /* The step is the distance between the two points, so that t + h lands exactly on the next
-     * point (Sterbenz: the difference of nearby doubles is exact) and the FMU's clock never drifts
-     * from ours. An FMU that cannot vary its step gets h itself, to the bit. */
-    double h = (p->fixed_step && s->n + 1 <= p->nfull) ? p->h : t1 - t;
     if (set_inputs(s, t, err)) return -1;
     fmi2Status st = ds_do_step(s->in, t, h);
     if (st == fmi2Discard || st == fmi2Error) {
@@ -136,6 +134,63 @@ int ds_sim_step(ds_sim *s, char *err)
         char call[200];
         snprintf(call, sizeof call, "fmi2DoStep(t=%.17g s, h=%.17g s)", t, h);
         return ds_inst_fail(s->in, err, call, st);
+    }
+    return 0;
+}
+
+/* Whether the refinement variable asks for fine steps now. */
+static int wants_fine(ds_sim *s, double t, int *fine, char *err)
+{
+    double v;
+    if (read_value(s, s->p->refine_var, t, &v, err)) return -1;
+    *fine = v != 0;
+    return 0;
+}
+
+int ds_sim_step(ds_sim *s, char *err)
+{
+    const ds_plan *p = s->p;
+    double t = ds_plan_time(p, s->n), t1 = ds_plan_time(p, s->n + 1);
+    /* The step is the distance between the two points, so that t + h lands exactly on the next
+     * point (Sterbenz: the difference of nearby doubles is exact) and the FMU's clock never drifts
+     * from ours. An FMU that cannot vary its step gets h itself, to the bit. */
+    double h = (p->fixed_step && s->n + 1 <= p->nfull) ? p->h : t1 - t;
+    int fine = 0;
+    if (p->refine_k > 1) {
+        if (wants_fine(s, t, &fine, err)) return -1;
+        if (!fine && p->refine_rollback) {
+            fmi2Status st = ds_get_state(s->in, &s->refine_state);
+            if (st > fmi2Warning) {
+                char call[200];
+                snprintf(call, sizeof call, "fmi2GetFMUstate at t=%.17g s, to refine the step after it", t);
+                return ds_inst_fail(s->in, err, call, st);
+            }
+        }
+    }
+    if (!fine) {
+        if (do_step(s, t, h, err)) return -1;
+        /* The step in which the flow began is taken again, finely, from the saved point. */
+        if (p->refine_k > 1 && p->refine_rollback) {
+            if (wants_fine(s, t1, &fine, err)) return -1;
+            if (fine) {
+                fmi2Status st = ds_set_state(s->in, s->refine_state);
+                if (st > fmi2Warning) {
+                    char call[200];
+                    snprintf(call, sizeof call, "fmi2SetFMUstate back to t=%.17g s, to refine the step after it", t);
+                    return ds_inst_fail(s->in, err, call, st);
+                }
+            }
+        }
+    }
+    if (fine) {
+        for (long k = 0; k < p->refine_k; k++) {
+            double a = ds_plan_fine_time(p, s->n, k), b = ds_plan_fine_time(p, s->n, k + 1);
+            if (!(b > a)) continue; /* past a stop time off the grid */
+            if (do_step(s, a, b - a, err)) return -1;
+            if (b < t1 && record(s, b, err)) return -1;
+        }
+        s->n++;
+        return record(s, t1, err);
     }
     s->n++;
     if (ds_plan_records(p, s->n)) return record(s, t1, err);
@@ -166,6 +221,7 @@ int ds_sim_run(ds_sim *s, long until, char *err)
 int ds_sim_end(ds_sim *s, char *err)
 {
     int rc = 0;
+    if (s->in && s->refine_state && !s->in->broken) ds_free_state(s->in, &s->refine_state);
     if (s->in && !s->in->broken) {
         fmi2Status st = ds_terminate(s->in);
         if (st > fmi2Warning) rc = ds_inst_fail(s->in, err, "fmi2Terminate", st);
@@ -178,6 +234,7 @@ int ds_sim_end(ds_sim *s, char *err)
 void ds_sim_free(ds_sim *s)
 {
     if (s->in) {
+        if (s->refine_state && !s->in->broken) ds_free_state(s->in, &s->refine_state);
         if (!s->in->broken) ds_terminate(s->in);
         ds_inst_free(s->in);
     }

@@ -18,6 +18,7 @@ typedef struct {
     long n;        /* steps done */
     ds_table *out; /* recorded rows: time, then one column per plan output */
     int progress;  /* draw a progress bar when slow and stderr is a terminal */
+    fmi2FMUstate refine_state; /* the last coarse point at rest, to take its step again finely */
 } ds_sim;
 
 /* Set by SIGINT/SIGTERM handlers; the loop stops cleanly when it is set. */

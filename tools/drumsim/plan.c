@@ -297,10 +297,35 @@ static int set_grid(const model_description *md, const ds_scene *sc, ds_plan *p,
     return 0;
 }
 
+static int set_refine(const model_description *md, const ds_scene *sc, ds_plan *p, char *err)
+{
+    const char *name = sc->refine_on ? sc->refine_on : "flowing";
+    if (!sc->has_refine) return 0;
+    if (p->fixed_step)
+        return ds_fail(err, "refine %.17g s: the FMU cannot vary its communication step "
+                       "(canHandleVariableCommunicationStepSize=\"false\"): expected no refinement", sc->refine);
+    double k = floor(p->h / sc->refine + 0.5);
+    if (!(k >= 1) || fabs(k * sc->refine - p->h) > 1e-9 * p->h || k > 1e6)
+        return ds_fail(err, "refine %.17g s is not the communication step %.17g s over a whole number from 1 to 1e6: "
+                       "expected step / k, like %.17g", sc->refine, p->h, p->h / 10);
+    const md_variable *v = md_find(md, name);
+    if (!v || v->type == MD_STRING) {
+        char list[400];
+        list_names(md, is_output, list, sizeof list);
+        return ds_fail(err, "refine_on '%s': %s: expected a numeric output such as %s", ds_clip(name, 60),
+                       v ? "it is a String" : "the FMU has no such variable", list);
+    }
+    p->refine_k = (long)k;
+    p->refine_h = p->h / k;
+    p->refine_var = v;
+    p->refine_rollback = md->cs.can_get_and_set_state;
+    return 0;
+}
+
 int ds_plan_build(const model_description *md, const ds_scene *sc, ds_plan *p, char *err)
 {
     memset(p, 0, sizeof *p);
-    if (set_grid(md, sc, p, err)) return -1;
+    if (set_grid(md, sc, p, err) || set_refine(md, sc, p, err)) return -1;
     plan_slots ps;
     ps.set_at = ds_malloc(2 * md->nvars * sizeof *ps.set_at);
     ps.input_at = ps.set_at + md->nvars;
@@ -384,6 +409,15 @@ double ds_plan_time(const ds_plan *p, long n)
 {
     if (n > p->nfull) return p->tstop;
     return p->t0 + (double)n * p->h;
+}
+
+double ds_plan_fine_time(const ds_plan *p, long n, long k)
+{
+    if (k <= 0) return ds_plan_time(p, n);
+    if (k >= p->refine_k) return ds_plan_time(p, n + 1);
+    double t = p->t0 + ((double)n * (double)p->refine_k + (double)k) * p->refine_h;
+    /* The last, shorter step to a stop time off the grid has fine points only before it. */
+    return t < ds_plan_time(p, n + 1) ? t : ds_plan_time(p, n + 1);
 }
 
 int ds_plan_records(const ds_plan *p, long n) { return n % p->out_every == 0 || n == ds_plan_steps(p); }

@@ -31,6 +31,14 @@ typedef struct {
     int tol_defined;
     double tol;
     int stop_defined; /* fmi2SetupExperiment's stopTimeDefined */
+    /* Refinement: while refine_var is nonzero at a communication point, the step to the next
+     * one is split in refine_k fine steps ending at t0 + (n*refine_k + k)*h/refine_k, each
+     * recorded. 0: off. With FMU states, a coarse step at the end of which refine_var became
+     * nonzero is undone and taken again in fine steps, so that the onset is refined too. */
+    long refine_k;
+    double refine_h;
+    const md_variable *refine_var;
+    int refine_rollback;
     ds_setting *sets;
     size_t nsets;
     ds_input *inputs;
@@ -45,6 +53,8 @@ void ds_plan_free(ds_plan *p);
 long ds_plan_steps(const ds_plan *p);
 /* The n-th communication point: t0 + n*h, and tstop after the partial step. */
 double ds_plan_time(const ds_plan *p, long n);
+/* The k-th fine point of coarse step n (k = 0 and k = refine_k are the coarse points). */
+double ds_plan_fine_time(const ds_plan *p, long n, long k);
 /* Whether step n's end is recorded. */
 int ds_plan_records(const ds_plan *p, long n);
 

@@ -87,18 +87,19 @@ static int run_key(ds_scene *sc, const char *key, const char *val, const char *w
     if (strcmp(key, "output_interval") == 0)
         return set_number(&sc->output_interval, &sc->has_output_interval, key, val, where, 1, err);
     if (strcmp(key, "tolerance") == 0) return set_number(&sc->tolerance, &sc->has_tolerance, key, val, where, 0, err);
+    if (strcmp(key, "refine") == 0) return set_number(&sc->refine, &sc->has_refine, key, val, where, 1, err);
     if (strcmp(key, "outputs") == 0) {
         if (sc->noutputs) return ds_fail(err, "%s: outputs is given twice, expected it once", where);
         return ds_scene_add_outputs(sc, val, where, err);
     }
-    if (strcmp(key, "input_file") == 0 || strcmp(key, "description") == 0) {
-        char **dst = key[0] == 'i' ? &sc->input_file : &sc->description;
+    if (strcmp(key, "input_file") == 0 || strcmp(key, "description") == 0 || strcmp(key, "refine_on") == 0) {
+        char **dst = key[0] == 'i' ? &sc->input_file : key[0] == 'd' ? &sc->description : &sc->refine_on;
         if (*dst) return ds_fail(err, "%s: %s is given twice, expected it once", where, key);
         return unquote(val, dst, where, err);
     }
     return ds_fail(err,
                    "%s: unknown key '%s' in [run], expected start_time, stop_time, step, output_interval, tolerance, "
-                   "outputs, input_file or description",
+                   "refine, refine_on, outputs, input_file or description",
                    where, ds_clip(key, 40));
 }
 
@@ -210,6 +211,8 @@ int ds_scene_parse(const char *text, size_t len, const char *what, ds_scene *sc,
     if (!rc && sc->has_step && !(sc->step > 0)) rc = ds_fail(err, "%s: step = %g s, expected a positive time", what, sc->step);
     if (!rc && sc->has_output_interval && !(sc->output_interval > 0))
         rc = ds_fail(err, "%s: output_interval = %g s, expected a positive time", what, sc->output_interval);
+    if (!rc && sc->has_refine && !(sc->refine > 0))
+        rc = ds_fail(err, "%s: refine = %g s, expected a positive time", what, sc->refine);
     if (!rc && sc->has_tolerance && !(sc->tolerance > 0))
         rc = ds_fail(err, "%s: tolerance = %g, expected a positive number", what, sc->tolerance);
     if (rc) ds_scene_free(sc);
@@ -239,6 +242,7 @@ void ds_scene_free(ds_scene *sc)
     free(sc->outputs);
     free(sc->input_file);
     free(sc->description);
+    free(sc->refine_on);
     for (size_t i = 0; i < sc->nparams; i++) free(sc->params[i].name), free(sc->params[i].value), free(sc->params[i].origin);
     free(sc->params);
     for (size_t i = 0; i < sc->ninputs; i++) {

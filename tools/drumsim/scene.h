@@ -8,6 +8,8 @@
  *   output_interval = 0.5
  *   outputs = theta, flux     # default: every output
  *   tolerance = 1e-6          # passed to fmi2SetupExperiment
+ *   refine = 0.01             # finer steps while `refine_on` (default flowing) is nonzero
+ *   refine_on = flowing
  *   input_file = omega.csv    # relative to the scene's folder
  *   [parameters]
  *   W = 110mm                 # a unit of the variable, or a plain number in its unit
@@ -36,8 +38,9 @@ typedef struct {
 
 typedef struct {
     char *path, *dir; /* the scene file and its folder; NULL for a scene built from options */
-    int has_start, has_stop, has_step, has_output_interval, has_tolerance;
-    double start_time, stop_time, step, output_interval, tolerance;
+    int has_start, has_stop, has_step, has_output_interval, has_tolerance, has_refine;
+    double start_time, stop_time, step, output_interval, tolerance, refine;
+    char *refine_on; /* the output whose nonzero value asks for the fine step; NULL: "flowing" */
     char **outputs;
     size_t noutputs, cap_outputs;
     char *input_file; /* as written; resolve with ds_scene_path */
