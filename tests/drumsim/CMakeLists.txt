@@ -62,7 +62,7 @@ set(_tiny ${_fx}/tiny.fmu)
 
 # ---- commands that must succeed
 add_test(NAME drumsim_validate_tiny COMMAND ${_expect} ok "0 errors, 0 warnings" ${_drumsim} validate ${_tiny})
-add_test(NAME drumsim_info_tiny COMMAND ${_expect} ok "angle +30 deg" ${_drumsim} info ${_tiny})
+add_test(NAME drumsim_info_tiny COMMAND ${_expect} ok "angle +0.5235987756 rad \\(30 deg\\)" ${_drumsim} info ${_tiny})
 add_test(NAME drumsim_run_log_calls COMMAND ${_expect} ok "fmi2SetReal[(]vr=[[]4[]], value=[[]0.5[]][)]"
          ${_drumsim} run ${_tiny} --set u=0.5 --stop-time 0.2 --log-fmi-calls)
 # A Real far beyond an int's range: set_one cast every value to int (undefined; the sanitize suite
@@ -104,7 +104,7 @@ drumsim_broken(csize_wraps "entry 'resources/data.bin' declares 1844674407370955
 drumsim_broken(offset_past_end "entry 'resources/data.bin' has its local header at offset [0-9]+, which does not end before the central directory"
   run ${_fix}/offset_past_end.fmu)
 # zip64: libzip reads it (drumsim_info_zip64); a damaged zip64 field was reported as "No such file".
-add_test(NAME drumsim_info_zip64 COMMAND ${_expect} ok "angle +30 deg" ${_drumsim} info ${_fix}/zip64.fmu)
+add_test(NAME drumsim_info_zip64 COMMAND ${_expect} ok "angle +0.5235987756 rad \\(30 deg\\)" ${_drumsim} info ${_fix}/zip64.fmu)
 drumsim_broken(zip64_no_extra "entry 2 'resources/data.bin' marks its size, compressed size and local header offset as zip64 [(]0xFFFFFFFF[)] but has no zip64 extra field with their values"
   run ${_fix}/zip64_no_extra.fmu)
 drumsim_broken(zip64_short_extra "entry 2 'resources/data.bin' marks .* as zip64 [(]0xFFFFFFFF[)], so its zip64 extra field should hold 24 bytes, but it holds 8"
@@ -118,9 +118,9 @@ drumsim_broken(zip64_bad_locator "zip64 end of central directory locator at offs
 # archive; Go's longer zip64 extra fields are valid (both were refused).
 drumsim_broken(bypass "entries 'modelDescription.xml' and 'resources/data.bin' overlap"
   run ${_fix}/bypass.fmu)
-add_test(NAME drumsim_info_comment_sig COMMAND ${_expect} ok "angle +30 deg" ${_drumsim} info ${_fix}/comment_sig.fmu)
+add_test(NAME drumsim_info_comment_sig COMMAND ${_expect} ok "angle +0.5235987756 rad \\(30 deg\\)" ${_drumsim} info ${_fix}/comment_sig.fmu)
 add_test(NAME drumsim_info_zip64_long_extra
-         COMMAND ${_expect} ok "angle +30 deg" ${_drumsim} info ${_fix}/zip64_long_extra.fmu)
+         COMMAND ${_expect} ok "angle +0.5235987756 rad \\(30 deg\\)" ${_drumsim} info ${_fix}/zip64_long_extra.fmu)
 # The cases too large to commit: a declared central directory of 2 GiB, a FIFO, 65539 entries.
 if(DRUMSIM_PYTHON3)
   add_test(NAME drumsim_hostile_archives
@@ -200,7 +200,7 @@ endif()
 if(TARGET RotatingDrum_fmu AND DEFINED DRUMFMU_FMU)
   set(_drum ${DRUMFMU_FMU})
   add_test(NAME drumsim_validate_rotatingdrum COMMAND ${_expect} ok "0 errors" ${_drumsim} validate ${_drum})
-  add_test(NAME drumsim_info_rotatingdrum COMMAND ${_expect} ok "theta_start +35 deg" ${_drumsim} info ${_drum})
+  add_test(NAME drumsim_info_rotatingdrum COMMAND ${_expect} ok "theta_start +0.6108652382 rad \\(35 deg\\)" ${_drumsim} info ${_drum})
   add_test(NAME drumsim_scenes_rotatingdrum
            COMMAND sh ${_src}/run_scenes.sh ${_drumsim} ${_drum} ${PROJECT_SOURCE_DIR}/tools/scenes
                    ${CMAKE_CURRENT_BINARY_DIR}/scenes)
@@ -210,6 +210,19 @@ if(TARGET RotatingDrum_fmu AND DEFINED DRUMFMU_FMU)
     add_test(NAME drumsim_progress_bar
              COMMAND sh ${_src}/progress_bar.sh ${DRUMSIM_SCRIPT} ${_drumsim} ${_drum} ${CMAKE_CURRENT_BINARY_DIR}/progress)
   endif()
+  # --display: values in display units, and the unit in every column header.
+  add_test(NAME drumsim_run_display_headers
+           COMMAND ${_expect} ok "^\"time \\[s\\]\",\"theta \\[deg\\]\",\"flux \\[m2/s\\]\",.*\"flowing \\[1\\]\",.*\"depth \\[mm\\]\"$"
+                   ${_drumsim} run ${_drum} --stop-time 1 --display)
+  add_test(NAME drumsim_run_display_values
+           COMMAND ${_expect} ok "^0,29\\.9999999999999[0-9]*,0$"
+                   ${_drumsim} run ${_drum} --stop-time 1 --display --output theta,flux)
+  add_test(NAME drumsim_broken_refine_grid
+           COMMAND ${_expect} fail "refine 0.0030000000000000001 s is not the communication step 0.01 s over a whole number"
+                   ${_drumsim} run ${_drum} --stop-time 1 --step 0.01 --refine 0.003)
+  add_test(NAME drumsim_broken_refine_on
+           COMMAND ${_expect} fail "refine_on 'bogus': the FMU has no such variable: expected a numeric output such as theta"
+                   ${_drumsim} run ${_drum} --stop-time 1 --step 0.1 --refine 0.01 --refine-on bogus)
   add_test(NAME drumsim_broken_drum_range COMMAND ${_expect} fail "W = 20000 mm is out of range: expected 0 mm <= W <= 10000 mm"
            ${_drumsim} run ${_drum} --set W=20000mm)
 endif()
@@ -235,6 +248,11 @@ if(_have_venv)
              COMMAND "${DRUMFMU_PYTHON}" ${_src}/agree_with_fmpy.py rotatingdrum --drumsim ${_drumsim}
                      --work ${CMAKE_CURRENT_BINARY_DIR}/work_drum --fmu ${DRUMFMU_FMU})
     set_tests_properties(drumsim_rotatingdrum_vs_fmpy PROPERTIES TIMEOUT 600)
+    # The main job's picture: refined avalanches sampled alike, on their grids, mean flux Omega R^2/2.
+    add_test(NAME drumsim_default_scene_peaks
+             COMMAND "${DRUMFMU_PYTHON}" ${_src}/check_default_scene.py --drumsim ${_drumsim} --fmu ${DRUMFMU_FMU}
+                     --scene ${PROJECT_SOURCE_DIR}/tools/scenes/default.scene --work ${CMAKE_CURRENT_BINARY_DIR}/work_default
+                     --python "${DRUMFMU_PYTHON}" --plot ${PROJECT_SOURCE_DIR}/tools/plot_drum.py)
     add_test(NAME drumsim_plot_rotatingdrum
              COMMAND sh -c "'${_drumsim}' run '${DRUMFMU_FMU}' --stop-time 10 --step 0.05 --set Omega=0.05 --output-file drum_plot.csv && '${DRUMFMU_PYTHON}' '${PROJECT_SOURCE_DIR}/tools/plot_drum.py' drum_plot.csv drum_plot.png && test -s drum_plot.png"
              WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
