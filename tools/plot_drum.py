@@ -4,7 +4,15 @@
 Four panels, as in the report's Fig. 10: the pile angle theta(t) in degrees, the flux Q(t) across
 the centre line in mm^2/s, the load torque(t) in N m, and the phase portrait d(theta)/dt against
 theta (deg/s against deg). Columns are found by name (time, theta, flux, torque, theta_dot, as
-drumsim writes them); a missing column leaves its panel empty with a note."""
+drumsim writes them); a missing column leaves its panel empty with a note. A header written by
+`drumsim run --display` ("theta [deg]") is read too, its values converted back.
+
+Where the file has them, constant columns of parameters (W, R, N, solver, theta_start) and the
+input Omega title the picture; theta_start and theta_stop are marked on the angle and the phase
+portrait; the time-mean flux is drawn against Omega R^2 / 2, the flux that the drum's rotation
+carries across the centre line, which the mean must equal for the pile to stay where it is. The
+mean is taken over whole cycles, from the second release to the last, so that the start from
+rest does not weigh in."""
 import csv
 import math
 import sys
@@ -15,6 +23,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 DEG = 180.0 / math.pi
+# Display units drumsim --display may write, back to the unit of the model's values.
+TO_MODEL_UNIT = {"deg": 1.0 / DEG, "mm": 1e-3, "deg/s": 1.0 / DEG}
 
 
 def read_columns(path):
@@ -22,17 +32,56 @@ def read_columns(path):
         rows = [r for r in csv.reader(f) if r and not r[0].lstrip().startswith("#")]
     if not rows:
         raise SystemExit(f"plot_drum: {path} is empty, expected a header line and rows of numbers")
-    names = [n.strip() for n in rows[0]]
+    names, scales = [], []
+    for n in rows[0]:
+        n = n.strip()
+        scale = 1.0
+        if n.endswith("]") and " [" in n:
+            n, unit = n[:-1].split(" [", 1)
+            scale = TO_MODEL_UNIT.get(unit, 1.0)
+        names.append(n)
+        scales.append(scale)
     cols = {n: [] for n in names}
     for lineno, row in enumerate(rows[1:], start=2):
         if len(row) != len(names):
             raise SystemExit(f"plot_drum: {path} line {lineno}: {len(row)} fields, expected {len(names)} as in the header")
-        for n, v in zip(names, row):
+        for n, scale, v in zip(names, scales, row):
             try:
-                cols[n].append(float(v))
+                cols[n].append(scale * float(v))
             except ValueError:
                 raise SystemExit(f"plot_drum: {path} line {lineno}, column {n!r}: {v!r} is not a number")
     return names, cols
+
+
+def releases(t, flowing):
+    """Times at which the flow starts (flowing goes from 0 to nonzero)."""
+    return [t[i] for i in range(1, len(t)) if flowing[i] and not flowing[i - 1]]
+
+
+def time_mean(t, y, a, b):
+    """Trapezoidal mean of y over [a, b] on the samples inside it (the grid may be uneven)."""
+    area = span = 0.0
+    for i in range(1, len(t)):
+        if t[i - 1] >= a and t[i] <= b:
+            dt = t[i] - t[i - 1]
+            area += 0.5 * (y[i] + y[i - 1]) * dt
+            span += dt
+    return area / span if span > 0 else float("nan")
+
+
+def title_of(src, cols):
+    def first(name):
+        return cols[name][0] if name in cols and cols[name] else None
+    parts = []
+    for name, scale, fmt in (("W", 1e3, "W = {:g} mm"), ("R", 1e3, "R = {:g} mm"), ("Omega", 1.0, "Omega = {:g} rad/s"),
+                             ("N", 1.0, "N = {:g}"), ("solver", 1.0, "solver {:g}")):
+        v = first(name)
+        if v is not None:
+            if name == "Omega" and max(cols[name]) != min(cols[name]):
+                parts.append(f"Omega {min(cols[name]):g} to {max(cols[name]):g} rad/s")
+            else:
+                parts.append(fmt.format(scale * v))
+    return src + ("\n" + ", ".join(parts) if parts else "")
 
 
 def main(argv):
@@ -60,7 +109,27 @@ def main(argv):
         a.grid(True, alpha=0.3)
 
     panel(ax[0][0], "theta", DEG, "theta [deg]", "pile angle")
+    marks = []  # (angle in deg, label, style) for the angle panel and the phase portrait
+    if "theta_start" in cols and cols["theta_start"]:
+        marks.append((DEG * cols["theta_start"][0], f"theta_start = {DEG * cols['theta_start'][0]:.2f} deg", "--"))
+    if "theta_stop" in cols and cols["theta_stop"]:
+        marks.append((DEG * cols["theta_stop"][-1], f"theta_stop = {DEG * cols['theta_stop'][-1]:.2f} deg (last)", ":"))
+    for angle, label, style in marks:
+        ax[0][0].axhline(angle, ls=style, color="gray", lw=1, label=label)
+    if marks:
+        ax[0][0].legend(loc="lower right", fontsize=8)
     panel(ax[0][1], "flux", 1e6, "Q [mm$^2$/s]", "flux across the centre line")
+    if "flux" in cols and len(t) > 1:
+        starts = releases(t, cols["flowing"]) if "flowing" in cols else []
+        a, b, what = (starts[1], starts[-1], f"mean, releases 2 to {len(starts)}") if len(starts) >= 3 else \
+            (t[0], t[-1], "mean over the run")
+        q = time_mean(t, cols["flux"], a, b)
+        ax[0][1].axhline(1e6 * q, color="C1", lw=1.2, label=f"{what}: {1e6 * q:.1f} mm$^2$/s")
+        if "Omega" in cols and "R" in cols:
+            ref = time_mean(t, cols["Omega"], a, b) * cols["R"][0] ** 2 / 2
+            ax[0][1].axhline(1e6 * ref, color="C2", ls="--", lw=1.2,
+                             label=f"Omega R$^2$/2 = {1e6 * ref:.1f} mm$^2$/s ({100 * (q / ref - 1):+.2f} %)")
+        ax[0][1].legend(loc="upper right", fontsize=8)
     panel(ax[1][0], "torque", 1.0, "torque [N m]", "load torque")
     a = ax[1][1]
     if "theta" in cols and "theta_dot" in cols:
@@ -70,11 +139,15 @@ def main(argv):
         notes += [n for n in missing if n not in notes]
         a.text(0.5, 0.5, "no column " + " or ".join(f"'{n}'" for n in missing), ha="center", va="center",
                transform=a.transAxes)
+    for angle, label, style in marks:
+        a.axvline(angle, ls=style, color="gray", lw=1, label=label)
+    if marks:
+        a.legend(loc="best", fontsize=8)
     a.set_xlabel("theta [deg]")
     a.set_ylabel("d(theta)/dt [deg/s]")
     a.set_title("phase portrait")
     a.grid(True, alpha=0.3)
-    fig.suptitle(src)
+    fig.suptitle(title_of(src, cols))
     fig.tight_layout()
     fig.savefig(png, dpi=110)
     for n in notes:
