@@ -62,6 +62,7 @@ fmi2Status fmu_finish(fmu *s, fmi2Status status)
 void fmu_set_start_values(fmu *s)
 {
     for (int i = 0; i < DRUM_P_COUNT; i++) s->p[i] = fmu_param_var((drum_param_id)i)->start;
+    s->rtol_set = 0;
     for (int i = 0; i < FMU_IN_COUNT; i++) s->in[i] = fmu_input_var((fmu_input_id)i)->start;
 }
 

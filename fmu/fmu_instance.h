@@ -48,6 +48,7 @@ typedef struct fmu {
     int call_depth;
 
     double p[DRUM_P_COUNT];   /* parameter values as set by the host */
+    int rtol_set;             /* the host set rtol: fmi2SetupExperiment's tolerance then yields to it */
     double in[FMU_IN_COUNT];  /* inputs */
     double t_start, t_stop;
     int stop_defined;

@@ -9,7 +9,7 @@ fmi2Status fmi2SetupExperiment(fmi2Component c, fmi2Boolean toleranceDefined, fm
     fmu *s = FMU_BEGIN(c, fmi2SetupExperiment);
     fmi2Status status = fmi2Error;
     if (s) {
-        char a[FMU_NUM_LEN], b[FMU_NUM_LEN];
+        char a[FMU_NUM_LEN], b[FMU_NUM_LEN], c2[FMU_NUM_LEN], d2[FMU_NUM_LEN];
         status = fmi2OK;
         if (!isfinite(startTime)) {
             fmu_log(s, fmi2Error, FMU_LOG_STATUS_ERROR, "fmi2SetupExperiment: startTime = %s is not finite",
@@ -21,12 +21,23 @@ fmi2Status fmi2SetupExperiment(fmi2Component c, fmi2Boolean toleranceDefined, fm
                     fmu_num(a, stopTime), fmu_num(b, startTime));
             status = fmi2Error;
         } else {
-            /* The integrator's tolerance is the parameter rtol, so that a run is reproducible
-             * from its parameters alone. */
-            if (toleranceDefined)
+            /* The integrator's tolerance is the parameter rtol. A master's tolerance sets it
+             * unless the host set rtol itself, which is the more specific request; either way
+             * the value used is readable as rtol, so a run is reproducible from its parameters. */
+            const fmu_var *rt = fmu_param_var(DRUM_P_rtol);
+            if (toleranceDefined && !(tolerance >= rt->min && tolerance <= rt->max)) {
+                fmu_log(s, fmi2Warning, FMU_LOG_STATUS_WARNING,
+                        "fmi2SetupExperiment: tolerance = %s is outside rtol's range [%s, %s]; rtol stays %s",
+                        fmu_num(a, tolerance), fmu_num(b, rt->min), fmu_num(c2, rt->max), fmu_num(d2, s->p[DRUM_P_rtol]));
+                status = fmi2Warning;
+            } else if (toleranceDefined && s->rtol_set) {
                 fmu_log(s, fmi2OK, FMU_LOG_SOLVER,
-                        "fmi2SetupExperiment: tolerance %s not used; the integrator uses the parameter rtol",
-                        fmu_num(a, tolerance));
+                        "fmi2SetupExperiment: tolerance %s not used; rtol = %s was set by the host",
+                        fmu_num(a, tolerance), fmu_num(b, s->p[DRUM_P_rtol]));
+            } else if (toleranceDefined) {
+                s->p[DRUM_P_rtol] = tolerance;
+                fmu_log(s, fmi2OK, FMU_LOG_SOLVER, "fmi2SetupExperiment: tolerance %s sets rtol", fmu_num(a, tolerance));
+            }
             fmu_model_drop(s); /* a model made for another start time is stale */
             s->t_start = startTime;
             s->stop_defined = stopTimeDefined != fmi2False;

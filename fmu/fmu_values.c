@@ -158,6 +158,7 @@ static fmi2Status set_values(fmu *s, const char *fn, fmu_type type, const fmi2Va
         double x = in_value(type, in, k);
         if (v->causality == FMU_PARAMETER) {
             s->p[v->index] = x;
+            if (v->index == DRUM_P_rtol) s->rtol_set = 1;
         } else {
             s->in[v->index] = x;
             inputs_changed = 1;

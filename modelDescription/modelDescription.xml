@@ -82,7 +82,7 @@
     <Category name="logFmiCalls" description="A trace of the fmi2 functions called"/>
   </LogCategories>
 
-  <DefaultExperiment startTime="0" stopTime="600" stepSize="0.01"/>
+  <DefaultExperiment startTime="0" stopTime="600" stepSize="0.01" tolerance="1e-06"/>
 
   <ModelVariables>
     <!-- index 1 -->

@@ -223,6 +223,14 @@ if(TARGET RotatingDrum_fmu AND DEFINED DRUMFMU_FMU)
   add_test(NAME drumsim_broken_refine_on
            COMMAND ${_expect} fail "refine_on 'bogus': the FMU has no such variable: expected a numeric output such as theta"
                    ${_drumsim} run ${_drum} --stop-time 1 --step 0.1 --refine 0.01 --refine-on bogus)
+  # fmi2SetupExperiment's tolerance sets rtol unless the host set rtol; out of rtol's range it is refused with a warning.
+  add_test(NAME drumsim_tolerance_sets_rtol COMMAND ${_expect} ok "^0\\.02,0\\.0001$"
+           ${_drumsim} run ${_drum} --stop-time 0.02 --output rtol --tolerance 1e-4)
+  add_test(NAME drumsim_tolerance_yields_to_rtol COMMAND ${_expect} ok "^0\\.02,1e-08$"
+           ${_drumsim} run ${_drum} --stop-time 0.02 --output rtol --tolerance 1e-4 --set rtol=1e-8)
+  add_test(NAME drumsim_tolerance_out_of_range
+           COMMAND ${_expect} ok "tolerance = 0\\.5 is outside rtol's range \\[1e-14, 0\\.1\\]; rtol stays 1e-06"
+           ${_drumsim} run ${_drum} --stop-time 0.02 --output rtol --tolerance 0.5)
   add_test(NAME drumsim_broken_drum_range COMMAND ${_expect} fail "W = 20000 mm is out of range: expected 0 mm <= W <= 10000 mm"
            ${_drumsim} run ${_drum} --set W=20000mm)
 endif()

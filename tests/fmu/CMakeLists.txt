@@ -73,6 +73,9 @@ set(DRUMFMU_PYTHON ${PROJECT_SOURCE_DIR}/.venv/bin/python CACHE FILEPATH "Python
 if(EXISTS ${DRUMFMU_PYTHON})
   add_test(NAME fmu_fmpy COMMAND ${DRUMFMU_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_fmu_fmpy.py ${DRUMFMU_FMU})
   set_tests_properties(fmu_fmpy PROPERTIES TIMEOUT 600)
+  add_test(NAME fmu_default_tolerance
+           COMMAND ${DRUMFMU_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_default_tolerance.py ${DRUMFMU_FMU})
+  set_tests_properties(fmu_default_tolerance PROPERTIES SKIP_RETURN_CODE 77)
 else()
   message(STATUS "fmpy test not registered: ${DRUMFMU_PYTHON} not found (run tools/setup.sh)")
 endif()
