@@ -284,6 +284,20 @@ static void stop_time(fmu_api *api, const fmi2CallbackFunctions *cb)
     CHECK(api->EnterInitializationMode(c) == fmi2OK && api->ExitInitializationMode(c) == fmi2OK);
     REFUSED(api->DoStep(c, 5.0, 0.1, fmi2True), "past stopTime = 5");
     api->FreeInstance(c);
+
+    /* The documented margin, 1e-9 max(1, |stopTime|) s: 0.9e-9 s past stopTime = 1 is
+     * accepted, 1e-6 s refused; at stopTime = 600 the margin is 6e-7 s. */
+    const struct { double stop, over; int ok; } cases[] = {
+        {1.0, 0.9e-9, 1}, {1.0, 1e-6, 0}, {600.0, 5e-7, 1}, {600.0, 1e-6, 0},
+    };
+    for (size_t k = 0; k < sizeof cases / sizeof cases[0]; k++) {
+        c = test_instantiate(api, "seq", cb, 0);
+        CHECK(api->SetupExperiment(c, fmi2False, 0.0, 0.0, fmi2True, cases[k].stop) == fmi2OK);
+        CHECK(api->EnterInitializationMode(c) == fmi2OK && api->ExitInitializationMode(c) == fmi2OK);
+        if (cases[k].ok) CHECK(api->DoStep(c, 0.0, cases[k].stop + cases[k].over, fmi2True) == fmi2OK);
+        else REFUSED(api->DoStep(c, 0.0, cases[k].stop + cases[k].over, fmi2True), "past stopTime");
+        api->FreeInstance(c);
+    }
 }
 
 static void platform(fmu_api *api)
