@@ -251,6 +251,12 @@ if(_have_venv)
   # The embedded Python of a pythonfmu FMU keeps its allocations to the end of the process.
   set_tests_properties(drumsim_pythonfmu_vs_fmpy PROPERTIES
                        ENVIRONMENT "LSAN_OPTIONS=suppressions=${_src}/lsan.supp:print_suppressions=0")
+  # No --preload, PYTHONHOME or PYTHONPATH: drumsim finds the venv's libpython itself.
+  add_test(NAME drumsim_pythonfmu_autoload
+           COMMAND "${DRUMFMU_PYTHON}" ${_src}/check_pythonfmu_autoload.py --drumsim ${_drumsim}
+                   --work ${CMAKE_CURRENT_BINARY_DIR}/work_pythonfmu_autoload)
+  set_tests_properties(drumsim_pythonfmu_autoload PROPERTIES SKIP_RETURN_CODE 77
+                       ENVIRONMENT "LSAN_OPTIONS=suppressions=${_src}/lsan.supp:print_suppressions=0")
   if(TARGET RotatingDrum_fmu AND DEFINED DRUMFMU_FMU)
     add_test(NAME drumsim_rotatingdrum_vs_fmpy
              COMMAND "${DRUMFMU_PYTHON}" ${_src}/agree_with_fmpy.py rotatingdrum --drumsim ${_drumsim}

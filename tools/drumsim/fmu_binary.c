@@ -33,6 +33,91 @@ static void list_platforms(const char *dir, char *buf, size_t n)
     if (!any) snprintf(buf, n, "the binaries folder is empty");
 }
 
+/* A pythonfmu binary calls the Python C API but does not name libpython among its DT_NEEDED
+ * libraries (it expects the host to be a Python process), so dlopen fails on the first Py symbol. */
+static int wants_python(const char *why)
+{
+    return why && (strstr(why, "undefined symbol: Py") || strstr(why, "undefined symbol: _Py"));
+}
+
+typedef struct {
+    char lib[1100];    /* the libpython tried or found */
+    char prefix[1024]; /* its installation prefix (PYTHONHOME), "" when the loader found it */
+    char site[1100];   /* the venv's site-packages (PYTHONPATH), "" when none */
+} py_runtime;
+
+/* The libpython behind a venv, from its pyvenv.cfg ("home = BIN", "version = X.Y.Z"). Fills
+ * py->lib even when the file is missing, so that the error can name it. 1 when it exists. */
+static int venv_python(const char *venv, py_runtime *py)
+{
+    if (!venv || !venv[0]) return 0;
+    char *cfg = ds_sprintf("%s/pyvenv.cfg", venv), *text = NULL, e[DS_ERRLEN];
+    size_t len = 0;
+    int rc = ds_read_file(cfg, 64 * 1024, &text, &len, e);
+    free(cfg);
+    if (rc) return 0;
+    char home[1024] = "";
+    int major = 0, minor = 0;
+    for (char *line = strtok(text, "\n"); line; line = strtok(NULL, "\n")) {
+        char key[32], val[1024];
+        if (sscanf(line, " %31[a-z_] = %1023[^\r\n]", key, val) != 2) continue;
+        if (strcmp(key, "home") == 0) snprintf(home, sizeof home, "%s", val);
+        else if (strcmp(key, "version") == 0 || strcmp(key, "version_info") == 0) sscanf(val, "%d.%d", &major, &minor);
+    }
+    free(text);
+    char *slash = strrchr(home, '/');
+    if (!slash || major < 3 || minor < 0 || minor > 99) return 0;
+    *slash = '\0'; /* home is the bin folder; the prefix is above it */
+    snprintf(py->prefix, sizeof py->prefix, "%s", home[0] ? home : "/");
+    snprintf(py->lib, sizeof py->lib, "%s/lib/libpython%d.%d.so.1.0", py->prefix, major, minor);
+    snprintf(py->site, sizeof py->site, "%s/lib/python%d.%d/site-packages", venv, major, minor);
+    return access(py->lib, R_OK) == 0;
+}
+
+/* Loads a libpython globally: the active venv's, the venv drumsim was built with, or one the
+ * loader finds by soname. 1 when one is loaded; py says which. */
+static int load_python(py_runtime *py)
+{
+    memset(py, 0, sizeof *py);
+    py_runtime tried = {0};
+    const char *venvs[2] = {getenv("VIRTUAL_ENV"), NULL};
+#ifdef DRUMSIM_VENV
+    venvs[1] = DRUMSIM_VENV;
+#endif
+    for (int i = 0; i < 2; i++) {
+        py_runtime c = {0};
+        if (venv_python(venvs[i], &c)) {
+            if (dlopen(c.lib, RTLD_NOW | RTLD_GLOBAL)) {
+                *py = c;
+                return 1;
+            }
+        }
+        if (c.lib[0] && !tried.lib[0]) tried = c;
+    }
+    for (int minor = 30; minor >= 6; minor--) {
+        char name[64];
+        snprintf(name, sizeof name, "libpython3.%d.so.1.0", minor);
+        if (dlopen(name, RTLD_NOW | RTLD_GLOBAL)) {
+            snprintf(py->lib, sizeof py->lib, "%s", name);
+            return 1;
+        }
+    }
+    *py = tried;
+    return 0;
+}
+
+static void set_python_env(const py_runtime *py)
+{
+    if (py->prefix[0] && !getenv("PYTHONHOME")) {
+        setenv("PYTHONHOME", py->prefix, 1);
+        fprintf(stderr, "drumsim: note: PYTHONHOME=%s (set it to use another)\n", py->prefix);
+    }
+    if (py->site[0] && !getenv("PYTHONPATH")) {
+        setenv("PYTHONPATH", py->site, 1);
+        fprintf(stderr, "drumsim: note: PYTHONPATH=%s (set it to use another)\n", py->site);
+    }
+}
+
 int fmu_binary_load(const char *dir, const char *model_identifier, fmi2_api *api, char *err)
 {
     memset(api, 0, sizeof *api);
@@ -46,8 +131,36 @@ int fmu_binary_load(const char *dir, const char *model_identifier, fmi2_api *api
     }
     dlerror();
     void *h = dlopen(path, RTLD_NOW | RTLD_LOCAL);
+    char first_why[600] = "";
     if (!h) {
         const char *why = dlerror();
+        snprintf(first_why, sizeof first_why, "%s", why ? why : "dlopen failed");
+    }
+    if (!h && wants_python(first_why)) {
+        py_runtime py;
+        const char *sym = strstr(first_why, "undefined symbol: ");
+        if (!load_python(&py)) {
+            int rc = ds_fail(err,
+                             "binaries/" DS_PLATFORM "/%s.so needs the Python runtime (%s) and drumsim found no libpython%s%s%s: "
+                             "expected --preload LIB, LIB the file that python3 -c 'import sysconfig, os; "
+                             "print(os.path.join(sysconfig.get_config_var(\"LIBDIR\"), sysconfig.get_config_var(\"INSTSONAME\")))' "
+                             "prints, for the Python that has pythonfmu",
+                             model_identifier, sym ? sym : first_why, py.lib[0] ? " (not at " : "", py.lib, py.lib[0] ? ")" : "");
+            free(path);
+            return rc;
+        }
+        fprintf(stderr, "drumsim: note: binaries/" DS_PLATFORM "/%s.so needs the Python runtime (%s): loaded %s "
+                "(--preload LIB loads another)\n", model_identifier, sym ? sym : first_why, py.lib);
+        set_python_env(&py);
+        dlerror();
+        h = dlopen(path, RTLD_NOW | RTLD_LOCAL);
+        if (!h) {
+            const char *why = dlerror();
+            snprintf(first_why, sizeof first_why, "%s", why ? why : "dlopen failed");
+        }
+    }
+    if (!h) {
+        const char *why = first_why;
         int rc = ds_fail(err, "cannot load binaries/" DS_PLATFORM "/%s.so: %s%s", model_identifier, why ? why : "dlopen failed",
                          why && strstr(why, "undefined symbol")
                              ? " (if the FMU relies on a runtime such as libpython, load it first with --preload LIB)"
