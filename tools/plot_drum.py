@@ -112,7 +112,8 @@ def main(argv):
     marks = []  # (angle in deg, label, style) for the angle panel and the phase portrait
     if "theta_start" in cols and cols["theta_start"]:
         marks.append((DEG * cols["theta_start"][0], f"theta_start = {DEG * cols['theta_start'][0]:.2f} deg", "--"))
-    if "theta_stop" in cols and cols["theta_stop"]:
+    stopped = "flowing" in cols and any(a and not b for a, b in zip(cols["flowing"], cols["flowing"][1:]))
+    if "theta_stop" in cols and cols["theta_stop"] and stopped:  # before any stop it is only theta_0
         marks.append((DEG * cols["theta_stop"][-1], f"theta_stop = {DEG * cols['theta_stop'][-1]:.2f} deg (last)", ":"))
     for angle, label, style in marks:
         ax[0][0].axhline(angle, ls=style, color="gray", lw=1, label=label)

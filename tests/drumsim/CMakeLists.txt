@@ -231,6 +231,11 @@ if(TARGET RotatingDrum_fmu AND DEFINED DRUMFMU_FMU)
   add_test(NAME drumsim_tolerance_out_of_range
            COMMAND ${_expect} ok "tolerance = 0\\.5 is outside rtol's range \\[1e-14, 0\\.1\\]; rtol stays 1e-06"
            ${_drumsim} run ${_drum} --stop-time 0.02 --output rtol --tolerance 0.5)
+  if(DRUMSIM_PYTHON3)
+    add_test(NAME drumsim_hysteresis_scene
+             COMMAND ${DRUMSIM_PYTHON3} ${_src}/check_hysteresis.py --drumsim ${_drumsim} --fmu ${_drum}
+                     --scene ${PROJECT_SOURCE_DIR}/tools/scenes/hysteresis.scene --work ${CMAKE_CURRENT_BINARY_DIR}/work_hysteresis)
+  endif()
   add_test(NAME drumsim_broken_drum_range COMMAND ${_expect} fail "W = 20000 mm is out of range: expected 0 mm <= W <= 10000 mm"
            ${_drumsim} run ${_drum} --set W=20000mm)
 endif()
