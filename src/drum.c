@@ -234,6 +234,14 @@ drum_status drum_set_omega(drum *m, double omega)
     const double jump = fabs(omega - m->omega);
     if (jump > DRUM_OMEGA_JUMP * fmax(fabs(omega), fabs(m->omega)) && m->regime == REGIME_FLOWING)
         m->need_reinit = 1;
+    /* CVODE steps past the communication point and interpolates back to it, so its solution
+     * beyond t was made with the old rate and a new one would act only from its next step on.
+     * In steady flow that step is seconds long: a slow ramp of Omega left every output frozen
+     * for 36 s. Where ignoring the change moves theta by more than the tolerance, |dOmega|
+     * times the lead, CVODE restarts at t. */
+    if (m->regime == REGIME_FLOWING && m->integ == INTEG_CVODE && !m->need_reinit &&
+        jump * drum_solver_lead(m) > m->p[DRUM_P_rtol] * (fabs(m->theta) + 1.5 * m->c.dx / m->c.R))
+        m->need_reinit = 1;
     m->omega = omega;
     return warned ? DRUM_WARNING : DRUM_OK;
 }

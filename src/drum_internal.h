@@ -200,6 +200,8 @@ void drum_solver_free(drum *m);
 typedef enum { CV_EV_NONE = 0, CV_EV_STOPPED, CV_EV_SLOW } drum_cv_event;
 drum_status drum_solver_advance(drum *m, double t_end, long *budget, double *t_reached, drum_cv_event *ev);
 void drum_solver_counters(const drum *m, long *steps, long *rhs, long *jac);
+/* How far CVODE's internal time runs ahead of the pile's time t [s] (0 before its first step). */
+double drum_solver_lead(const drum *m);
 int drum_solver_reinit(drum *m);
 
 /* drum_outputs.c: the outputs of m's state, uncached (drum_state_load asks them of a state it

@@ -162,6 +162,13 @@ void drum_solver_free(drum *m)
     m->Pls = NULL; m->NLS = NULL; m->Psaved = NULL; m->jac_c = NULL;
 }
 
+double drum_solver_lead(const drum *m)
+{
+    sunrealtype tcur = m->t;
+    if (m->need_reinit || CVodeGetCurrentTime(m->cvode, &tcur) < 0) return 0.0;
+    return tcur > m->t ? tcur - m->t : 0.0;
+}
+
 void drum_solver_counters(const drum *m, long *steps, long *rhs, long *jac)
 {
     *steps = m->tot_steps;
