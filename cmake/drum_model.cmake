@@ -4,13 +4,15 @@
 # clang, when the main compiler is gcc), so that the two cannot drift apart.
 
 # SUNDIALS is linked statically so the .fmu runs where SUNDIALS is not installed.
-set(_sundials_libs cvode nvecserial sunmatrixband sunlinsolband sunlinsolspgmr sunnonlinsolnewton)
+set(_sundials_libs cvode nvecserial sunmatrixband sunlinsolband sunnonlinsolnewton)
 set(SUNDIALS_STATIC_LIBS "")
 foreach(_l IN LISTS _sundials_libs)
   find_library(SUNDIALS_${_l}_A NAMES libsundials_${_l}.a REQUIRED)
   list(APPEND SUNDIALS_STATIC_LIBS ${SUNDIALS_${_l}_A})
 endforeach()
 find_path(SUNDIALS_INCLUDE_DIR cvode/cvode.h REQUIRED)
+# GMRES serves only the study variants (src/study), which the FMU does not link.
+find_library(SUNDIALS_sunlinsolspgmr_A NAMES libsundials_sunlinsolspgmr.a REQUIRED)
 
 set(DRUM_MODEL_SOURCES
   drum_params.c
@@ -22,7 +24,6 @@ set(DRUM_MODEL_SOURCES
   drum_outputs.c
   drum_state.c
   drum_kernels.c
-  drum_variants.c
   drum_mirror_ls.c
 )
 get_filename_component(_drum_src ${CMAKE_CURRENT_LIST_DIR}/../src ABSOLUTE)

@@ -139,6 +139,12 @@ static drum_status build(drum *m, const double p[DRUM_P_COUNT])
 
 drum *drum_create(const double p[DRUM_P_COUNT], double t0, drum_logger log, void *log_ctx)
 {
+    return drum_create_with(p, t0, log, log_ctx, NULL);
+}
+
+drum *drum_create_with(const double p[DRUM_P_COUNT], double t0, drum_logger log, void *log_ctx,
+                       const drum_cv_study *study)
+{
     char msg[320];
     drum tmp = {.log = log, .log_ctx = log_ctx};
     if (drum_params_check(p, msg, sizeof msg) == DRUM_ERROR) {
@@ -156,6 +162,7 @@ drum *drum_create(const double p[DRUM_P_COUNT], double t0, drum_logger log, void
     }
     m->log = log;
     m->log_ctx = log_ctx;
+    m->study = study;
     m->t = t0;
     if (build(m, p) != DRUM_OK || drum_restart(m, t0) != DRUM_OK) {
         drum_free(m);

@@ -31,8 +31,8 @@
 
 typedef enum { REGIME_REST = 0, REGIME_FLOWING = 1 } drum_regime;
 /* CVODE's linear-algebra variants: the product uses VAR_BAND_MIRROR; the others serve the
- * work-precision study (drum_variants.c, docs/accuracy.md) and are reached only through
- * drum_study_create (drum_study.h). */
+ * work-precision study (src/study/, docs/accuracy.md), a library of its own that the FMU does
+ * not link, reached through drum_study_create (src/study/drum_study.h). */
 typedef enum {
     VAR_BAND_MIRROR = 0, /* BDF, Newton, banded direct LU from both ends (exact mirror symmetry);
                            theta's coupling left out of the matrix */
@@ -42,6 +42,14 @@ typedef enum {
     VAR_BAND_PLAIN,      /* banded LU in the natural order: mirror symmetric only to the tolerance */
     VAR_COUNT
 } drum_cv_variant;
+
+/* A study variant attaches its own linear or nonlinear solver to m->cvode and may add to
+ * each banded Jacobian. */
+typedef struct {
+    drum_cv_variant variant;
+    int (*attach)(drum *m);                      /* 0 on success */
+    void (*jac_extra)(drum *m, const double *y); /* or NULL */
+} drum_cv_study;
 
 /* Who integrates while the pile flows (docs/model.md, "Regimes and integrators"). */
 typedef enum { INTEG_PROJ = 0, INTEG_CVODE = 1 } drum_integ;
@@ -81,7 +89,7 @@ static inline drum_frame drum_frame_of(const drum_const *c, double theta)
 
 struct drum {
     double p[DRUM_P_COUNT];
-    drum_cv_variant cv_variant;
+    const drum_cv_study *study; /* NULL: the product's CVODE set-up */
     drum_const c;
     drum_logger log;
     void *log_ctx;
@@ -155,16 +163,13 @@ int drum_rhs(sunrealtype t, N_Vector y, N_Vector ydot, void *user);
 int drum_jac(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix J, void *user,
              N_Vector t1, N_Vector t2, N_Vector t3);
 int drum_root(sunrealtype t, N_Vector y, sunrealtype *g, void *user);
-double drum_D(const drum_const *c, double cos_theta, double U);
-double drum_total_flux(const drum *m, const double *U, double cos_theta);
+double drum_D(const drum_frame *f, const drum_const *c, double U);
+double drum_total_flux(const drum *m, const double *U, const drum_frame *f);
 double drum_theta_of(const drum *m, const double *y);
 void drum_pile_to_solver(drum *m);
 void drum_solver_to_pile(drum *m);
 void drum_remove_mass_defect(drum *m);
 
-/* drum_variants.c */
-void drum_dtheta_column(drum *m, const double *y);
-int drum_variant_attach(drum *m, int variant);
 
 /* drum_kernels.c */
 void drum_kernels_vector(N_Vector v);
@@ -215,5 +220,8 @@ void drum_logf(const drum *m, drum_log_kind kind, const char *fmt, ...)
 
 /* drum.c */
 void drum_enter_rest(drum *m);
+/* drum_create with a study variant of CVODE's set-up (NULL: the product's). */
+drum *drum_create_with(const double p[DRUM_P_COUNT], double t0, drum_logger log, void *log_ctx,
+                       const drum_cv_study *study);
 
 #endif

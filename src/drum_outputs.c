@@ -21,11 +21,11 @@ static void outputs_of_state(const drum *m, const double *hh, const double *UU, 
     mass *= c->dx;
     moment *= c->dx;
     h2 *= c->dx;
-    const double F = flowing ? drum_total_flux(m, UU, f.ct) : 0.0;
+    const double F = flowing ? drum_total_flux(m, UU, &f) : 0.0;
     const double U0 = UU[N / 2];
     /* the depth of eq. 82 as the integrator sees it: regularised under CVODE, exact under
      * the projection stepper */
-    const double D0 = !flowing ? 0.0 : m->integ == INTEG_CVODE ? drum_D(c, f.ct, U0) : f.dcoef * pow(fabs(U0), 0.4);
+    const double D0 = !flowing ? 0.0 : m->integ == INTEG_CVODE ? drum_D(&f, c, U0) : f.dcoef * pow(fabs(U0), 0.4);
 
     out[DRUM_Y_theta] = theta;
     out[DRUM_Y_flux] = U0 * D0;

@@ -26,9 +26,9 @@
 
 #include <math.h>
 
-double drum_D(const drum_const *c, double cos_theta, double U)
+double drum_D(const drum_frame *f, const drum_const *c, double U)
 {
-    return c->D_coef0 * pow(cos_theta, -0.2) * drum_root5(U * U + c->eps * c->eps);
+    return f->dcoef * drum_root5(U * U + c->eps * c->eps);
 }
 
 /* Summed in mirror pairs (x_{N-1-i} = -x_i exactly), so that the mirrored state gives
@@ -77,10 +77,10 @@ void drum_remove_mass_defect(drum *m)
     for (int i = 0; i < N; i++) m->h[i] -= shift;
 }
 
-double drum_total_flux(const drum *m, const double *U, double cos_theta)
+double drum_total_flux(const drum *m, const double *U, const drum_frame *f)
 {
     const drum_const *c = &m->c;
-    const double dcoef = c->D_coef0 * pow(cos_theta, -0.2);
+    const double dcoef = f->dcoef;
     const double eps2 = c->eps * c->eps;
     double sum = 0.0;
     for (int j = 1; j < c->N; j++) sum += U[j] * dcoef * drum_root5(U[j] * U[j] + eps2);
@@ -107,12 +107,12 @@ int drum_rhs(sunrealtype t, N_Vector y, N_Vector ydot, void *user)
                   "steep is beyond what the model describes", t, m->omega);
         return -1;
     }
-    const double ct = cos(theta);
-    const double drive = tan(theta) - theta; /* tan(theta) - s_j = drive - (g_j - g_{j-1}) / dx */
-    const double dcoef = c->D_coef0 * pow(ct, -0.2);
+    const drum_frame f = drum_frame_of(c, theta);
+    const double drive = f.tt - theta; /* tan(theta) - s_j = drive - (g_j - g_{j-1}) / dx */
+    const double dcoef = f.dcoef;
     const double eps2 = c->eps * c->eps;
     const double inv_dx = 1.0 / c->dx;
-    const double G = (5.0 / 7.0) * c->g * ct;
+    const double G = f.G;
     const double inv_eps = 1.0 / c->eps;
     const double adv = 2.75 * inv_dx;
     double *Q = m->Qw;
@@ -146,7 +146,7 @@ int drum_rhs(sunrealtype t, N_Vector y, N_Vector ydot, void *user)
  * G tan^2(theta) dx |x_k| / M2 ~ 0.1 /s, against the friction stiffness
  * G mu1 sigma'(0) / eps ~ 1e5 /s on the diagonal. Leaving it out changes no solution,
  * only the Newton convergence rate; the invariants do not depend on it (see
- * drum_internal.h). The variant VAR_BAND_EXACT adds it (drum_variants.c);
+ * drum_internal.h). The study variant VAR_BAND_EXACT adds it (src/study/drum_variants.c);
  * docs/accuracy.md compares the two. */
 int drum_jac(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix J, void *user,
              N_Vector t1, N_Vector t2, N_Vector t3)
@@ -156,13 +156,13 @@ int drum_jac(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix J, void *user,
     const drum_const *c = &m->c;
     const int N = c->N;
     const double *Y = N_VGetArrayPointer(y);
-    const double ct = cos(drum_theta_of(m, Y));
+    const drum_frame f = drum_frame_of(c, drum_theta_of(m, Y));
     const double inv_dx = 1.0 / c->dx;
-    const double G = (5.0 / 7.0) * c->g * ct;
+    const double G = f.G;
     const double inv_eps = 1.0 / c->eps;
     const double adv = 2.75 * inv_dx;
     const double eps2 = c->eps * c->eps;
-    const double dcoef = c->D_coef0 * pow(ct, -0.2);
+    const double dcoef = f.dcoef;
 
     SUNMatZero(J);
     for (int j = 1; j < N; j++) {
@@ -195,7 +195,7 @@ int drum_jac(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix J, void *user,
         SM_ELEMENT_B(J, col, IDX_G(j)) = -G * inv_dx;
         SM_ELEMENT_B(J, col, IDX_G(j - 1)) = G * inv_dx;
     }
-    if (m->cv_variant == VAR_BAND_EXACT) drum_dtheta_column(m, Y);
+    if (m->study && m->study->jac_extra) m->study->jac_extra(m, Y);
     return 0;
 }
 
@@ -210,7 +210,7 @@ int drum_root(sunrealtype t, N_Vector y, sunrealtype *g, void *user)
     const int N = c->N;
     const double *Y = N_VGetArrayPointer(y);
     const double theta = drum_theta_of(m, Y);
-    const double drive = tan(theta) - theta;
+    const double drive = drum_frame_of(c, theta).tt - theta;
     const double inv_dx = 1.0 / c->dx;
     double umax = 0.0, amax = 0.0, umin = INFINITY;
     for (int j = 1; j < N; j++) {

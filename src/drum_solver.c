@@ -100,7 +100,7 @@ drum_status drum_solver_create(drum *m)
     const double atol_u = fmin(rtol * uscale, 0.1 * m->c.eps);
     for (int j = 1; j < m->c.N; j++) a[IDX_U(j)] = atol_u;
 
-    const int variant = m->cv_variant;
+    const int variant = m->study ? (int)m->study->variant : VAR_BAND_MIRROR;
     m->cvode = CVodeCreate(variant == VAR_ADAMS ? CV_ADAMS : CV_BDF, m->sunctx);
     if (!m->cvode) {
         drum_logf(m, DRUM_LOG_ERROR, "CVodeCreate failed: out of memory");
@@ -127,7 +127,7 @@ drum_status drum_solver_create(drum *m)
         if (failed(m, "CVodeSetLinearSolver", CVodeSetLinearSolver(m->cvode, m->LS, m->A)) ||
             failed(m, "CVodeSetJacFn", CVodeSetJacFn(m->cvode, drum_jac)))
             return DRUM_ERROR;
-    } else if (drum_variant_attach(m, variant) != 0) {
+    } else if (m->study->attach(m) != 0) {
         drum_logf(m, DRUM_LOG_ERROR, "setting up solver variant %d failed", variant);
         return DRUM_ERROR;
     }
@@ -179,7 +179,7 @@ void drum_solver_counters(const drum *m, long *steps, long *rhs, long *jac)
 static void account(drum *m)
 {
     long s = 0, r = 0, j = 0, lr = 0;
-    const int variant = m->cv_variant;
+    const int variant = m->study ? (int)m->study->variant : VAR_BAND_MIRROR;
     const int uses_ls = variant != VAR_ADAMS;
     /* GMRES builds its banded Jacobians in the preconditioner set-up: those count */
     if (failed(m, "CVodeGetNumSteps", CVodeGetNumSteps(m->cvode, &s)) ||

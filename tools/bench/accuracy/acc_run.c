@@ -1,5 +1,5 @@
-/* acc_run (also built as drum_bench): runs the production model (src/, through drum.h
- * only) at a drum rate and prints one key=value line: CPU time, real-time factor, solver
+/* acc_run (also built as drum_bench): runs the production model (src/, through drum.h, or
+ * with variant=K one of CVODE's study variants of src/study/drum_study.h) at a drum rate and prints one key=value line: CPU time, real-time factor, solver
  * counters and the avalanche statistics, the same line as explicit_ref
  * (tools/bench/explicit/bench_report.h). Speed is measured here, never in tests. Also
  *   Omega2=.. switch=..  a drum rate switching every `switch` seconds, Omega first;
@@ -7,6 +7,7 @@
  *   more digits; event times and angles at full precision.
  * Usage: acc_run [T=600] [h=0.01] [Omega=0.02] [Omega2=.. switch=..] [series=FILE] [NAME=VALUE] */
 #include "../explicit/bench_report.h"
+#include "drum_study.h"
 
 #include <stdint.h>
 
@@ -61,6 +62,13 @@ static int m_state(void *ctx, int *N, const double **h, const double **U, double
     return 0;
 }
 
+static int variant_extra(const char *name, double v, void *ctx)
+{
+    if (strcmp(name, "variant") != 0) return 0;
+    *(double *)ctx = v;
+    return 1;
+}
+
 static void m_counters(void *ctx, double *s, double *r, double *j)
 {
     double y[DRUM_Y_COUNT];
@@ -75,8 +83,9 @@ int main(int argc, char **argv)
     double p[DRUM_P_COUNT];
     drum_params_default(p);
     br_opts o;
-    if (br_parse(argc, argv, p, &o, "acc_run", NULL, NULL)) return 2;
-    drum *m = drum_create(p, 0.0, on_log, NULL);
+    double variant = 0.0;
+    if (br_parse(argc, argv, p, &o, "acc_run", variant_extra, &variant)) return 2;
+    drum *m = drum_study_create(p, (int)variant, 0.0, on_log, NULL);
     if (!m) return 1;
     const int N = (int)p[DRUM_P_N];
     st_buf = malloc(drum_state_size(m));
@@ -86,10 +95,11 @@ int main(int argc, char **argv)
     the_model = m;
     /* rest needs every face slower than 2 u_reg (src/drum.c) */
     br_model mdl = {m, m_advance, m_set_omega, m_outputs, m_state, tan(p[DRUM_P_theta1]), 2.0 * p[DRUM_P_u_reg]};
-    char extra[64] = " method=cvode";
-    for (int k = 0; k < DRUM_P_COUNT; k++)
-        if (!strcmp(drum_param_table()[k].name, "solver"))
-            snprintf(extra, sizeof extra, " method=cvode solver=%g", p[k]);
+    static const char *const method[] = {"?", "auto", "projection", "cvode"};
+    const int solver = (int)p[DRUM_P_solver];
+    char extra[96];
+    snprintf(extra, sizeof extra, " method=%s solver=%d order=%g cfl=%g variant=%g", method[solver], solver,
+             p[DRUM_P_order], p[DRUM_P_cfl], variant);
     const int st = br_run(&mdl, &o, p, extra, m_counters);
     drum_free(m);
     free(st_buf); free(st_h); free(st_U);

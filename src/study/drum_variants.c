@@ -1,5 +1,6 @@
-/* The solver variants other than the default, for the work-precision study
- * (docs/accuracy.md). The default, VAR_BAND_MIRROR, lives in drum_solver.c.
+/* The CVODE variants other than the product's, for the work-precision study
+ * (docs/accuracy.md): a library of their own (drum_study), which tools/bench links and the
+ * FMU does not. The product's set-up, VAR_BAND_MIRROR, lives in src/drum_solver.c.
  *
  * theta = r^T y with r_k = -dx x_k / M2 on the g entries (drum_internal.h), so the full
  * Jacobian is J = J_band + c r^T, c = df/dtheta. The default leaves c r^T out of the Newton
@@ -7,8 +8,10 @@
  *   (B - gamma c r^T)^{-1} b = B^{-1} b + z (r^T B^{-1} b) / (1 - r^T z),  z = B^{-1} gamma c,
  * B = I - gamma J_band; BDF_GMRES lets GMRES see the whole Jacobian through difference
  * quotients, preconditioned by B. */
-#include "drum_internal.h"
-#include "drum_root5.h"
+#include "drum_study.h"
+
+#include "../drum_internal.h"
+#include "../drum_root5.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -16,13 +19,14 @@
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
 /* c = df/dtheta at y, into m->jac_c (called with every Jacobian evaluation). */
-void drum_dtheta_column(drum *m, const double *Y)
+static void dtheta_column(drum *m, const double *Y)
 {
     const drum_const *c = &m->c;
     const int N = c->N;
     const double theta = drum_theta_of(m, Y);
-    const double ct = cos(theta), st = sin(theta), tt = tan(theta);
-    const double dcoef = c->D_coef0 * pow(ct, -0.2);
+    const drum_frame f = drum_frame_of(c, theta);
+    const double ct = f.ct, st = f.st, tt = f.tt;
+    const double dcoef = f.dcoef;
     const double eps2 = c->eps * c->eps, inv_dx = 1.0 / c->dx, inv_eps = 1.0 / c->eps;
     const double G = (5.0 / 7.0) * c->g * ct, dG = -(5.0 / 7.0) * c->g * st;
     const double drive = tt - theta, ddrive = tt * tt;
@@ -128,34 +132,53 @@ static int prec_solve(sunrealtype t, N_Vector y, N_Vector fy, N_Vector r, N_Vect
     return SUNLinSolSolve(m->Pls, m->A, z, r, 0.0) == 0 ? 0 : 1;
 }
 
-/* Attaches the linear (or nonlinear) solver of variant v to m->cvode. 0 on success. */
-int drum_variant_attach(drum *m, int v)
+static int attach_exact(drum *m)
 {
-    switch (v) {
-    case VAR_BAND_EXACT:
-        m->LS = smw_create(m);
-        if (!m->LS) return -1;
-        if (CVodeSetLinearSolver(m->cvode, m->LS, m->A) < 0) return -1;
-        return CVodeSetJacFn(m->cvode, drum_jac) < 0 ? -1 : 0;
-    case VAR_GMRES:
-        m->Psaved = SUNMatClone(m->A);
-        m->Pls = SUNLinSol_Band(m->y, m->A, m->sunctx);
-        m->LS = SUNLinSol_SPGMR(m->y, SUN_PREC_LEFT, 0, m->sunctx);
-        if (!m->Psaved || !m->Pls || !m->LS) return -1;
-        drum_kernels_band(m->A, m->Pls);
-        if (CVodeSetLinearSolver(m->cvode, m->LS, NULL) < 0) return -1;
-        return CVodeSetPreconditioner(m->cvode, prec_setup, prec_solve) < 0 ? -1 : 0;
-    case VAR_BAND_PLAIN:
-        m->LS = SUNLinSol_Band(m->y, m->A, m->sunctx);
-        if (!m->LS) return -1;
-        drum_kernels_band(m->A, m->LS);
-        if (CVodeSetLinearSolver(m->cvode, m->LS, m->A) < 0) return -1;
-        return CVodeSetJacFn(m->cvode, drum_jac) < 0 ? -1 : 0;
-    case VAR_ADAMS:
-        m->NLS = SUNNonlinSol_FixedPoint(m->y, 0, m->sunctx);
-        if (!m->NLS) return -1;
-        return CVodeSetNonlinearSolver(m->cvode, m->NLS) < 0 ? -1 : 0;
-    default:
-        return -1;
+    m->LS = smw_create(m);
+    if (!m->LS) return -1;
+    if (CVodeSetLinearSolver(m->cvode, m->LS, m->A) < 0) return -1;
+    return CVodeSetJacFn(m->cvode, drum_jac) < 0 ? -1 : 0;
+}
+
+static int attach_gmres(drum *m)
+{
+    m->Psaved = SUNMatClone(m->A);
+    m->Pls = SUNLinSol_Band(m->y, m->A, m->sunctx);
+    m->LS = SUNLinSol_SPGMR(m->y, SUN_PREC_LEFT, 0, m->sunctx);
+    if (!m->Psaved || !m->Pls || !m->LS) return -1;
+    drum_kernels_band(m->A, m->Pls);
+    if (CVodeSetLinearSolver(m->cvode, m->LS, NULL) < 0) return -1;
+    return CVodeSetPreconditioner(m->cvode, prec_setup, prec_solve) < 0 ? -1 : 0;
+}
+
+static int attach_plain(drum *m)
+{
+    m->LS = SUNLinSol_Band(m->y, m->A, m->sunctx);
+    if (!m->LS) return -1;
+    drum_kernels_band(m->A, m->LS);
+    if (CVodeSetLinearSolver(m->cvode, m->LS, m->A) < 0) return -1;
+    return CVodeSetJacFn(m->cvode, drum_jac) < 0 ? -1 : 0;
+}
+
+static int attach_adams(drum *m)
+{
+    m->NLS = SUNNonlinSol_FixedPoint(m->y, 0, m->sunctx);
+    if (!m->NLS) return -1;
+    return CVodeSetNonlinearSolver(m->cvode, m->NLS) < 0 ? -1 : 0;
+}
+
+static const drum_cv_study studies[VAR_COUNT] = {
+    [VAR_BAND_EXACT] = {VAR_BAND_EXACT, attach_exact, dtheta_column},
+    [VAR_GMRES] = {VAR_GMRES, attach_gmres, NULL},
+    [VAR_ADAMS] = {VAR_ADAMS, attach_adams, NULL},
+    [VAR_BAND_PLAIN] = {VAR_BAND_PLAIN, attach_plain, NULL},
+};
+
+drum *drum_study_create(const double p[DRUM_P_COUNT], int variant, double t0, drum_logger log, void *log_ctx)
+{
+    if (variant < 0 || variant >= VAR_COUNT) {
+        if (log) log(log_ctx, DRUM_LOG_ERROR, "unknown CVODE study variant (valid: 0 to 4)");
+        return NULL;
     }
+    return drum_create_with(p, t0, log, log_ctx, variant == VAR_BAND_MIRROR ? NULL : &studies[variant]);
 }
