@@ -59,22 +59,25 @@ static inline double minmod(double a, double b)
     return fabs(a) < fabs(b) ? a : b;
 }
 
-/* w = u^(1/5) > 0 of w^5 + b w^2 = r, r > 0, b > 0, by three steps of Halley's method.
- * f(w) = w^5 + b w^2 - r is increasing and convex for w > 0, and both r^(1/5) and
- * sqrt(r / b) lie on the right of its root, so the smaller of them starts on the right too,
- * at most 15 percent off (where w^3 = b, the two terms equal). Halley's cubic convergence
- * takes that to 5e-4, 1e-10 and round-off; a fixed count keeps the loop free of
- * data-dependent branches. */
+/* w = u^(1/5) > 0 of w^5 + b w^2 = r, r > 0, b > 0, by Halley's method. f(w) = w^5 + b w^2 - r
+ * is increasing and convex for w > 0, and both r^(1/5) and sqrt(r / b) lie on the right of
+ * its root. Where the wall term is small (b w^2 <= r / 20 at w = r^(1/5): every fast face)
+ * r^(1/5) is within 1 percent, and two steps of the cubic convergence reach round-off
+ * (1e-2 -> 1e-6 -> 1e-18); otherwise the smaller of the two starts, at most 15 percent off
+ * (where w^3 = b), and three steps do (-> 5e-4 -> 1e-10 -> round-off). */
+static inline double halley(double w, double r, double b)
+{
+    const double w2 = w * w, w3 = w2 * w, w4 = w2 * w2;
+    const double f = w4 * w + b * w2 - r;
+    const double d1 = 5.0 * w4 + 2.0 * b * w, d2 = 20.0 * w3 + 2.0 * b;
+    return w - 2.0 * f * d1 / (2.0 * d1 * d1 - f * d2);
+}
+
 static inline double wall_root(double r, double b)
 {
-    double w = fmin(drum_root5(r), sqrt(r / b));
-    for (int it = 0; it < 3; it++) {
-        const double w2 = w * w, w3 = w2 * w, w4 = w2 * w2;
-        const double f = w4 * w + b * w2 - r;
-        const double d1 = 5.0 * w4 + 2.0 * b * w, d2 = 20.0 * w3 + 2.0 * b;
-        w -= 2.0 * f * d1 / (2.0 * d1 * d1 - f * d2);
-    }
-    return w;
+    double w = drum_root5(r);
+    if (b * w * w > 0.05 * r) w = halley(fmin(w, sqrt(r / b)), r, b);
+    return halley(halley(w, r, b), r, b);
 }
 
 /* The fastest wave speed (11/8)|U| + sqrt((11/8)^2 U^2 + g cos(theta) D(U)) of a face,

@@ -1,4 +1,4 @@
-# Benchmarks: built with the project, run by hand (tools/bench/run_issue2.sh), never timed in tests.
+# Benchmarks: built with the project, run by hand (tools/bench/run_benchmarks.sh), never timed in tests.
 # drum_bench is acc_run under the name the scripts and docs use: one program, one loop.
 add_executable(drum_bench accuracy/acc_run.c)
 target_link_libraries(drum_bench PRIVATE drum_study)
@@ -15,3 +15,6 @@ target_link_libraries(restart_cost PRIVATE drum_model)
 add_executable(phase_steps phase_steps.c)
 target_include_directories(phase_steps PRIVATE ${PROJECT_SOURCE_DIR}/src ${SUNDIALS_INCLUDE_DIR})
 target_link_libraries(phase_steps PRIVATE drum_model)
+# step_cost times single communication steps (docs/benchmarks.md, "Step cost").
+add_executable(step_cost step_cost.c)
+target_link_libraries(step_cost PRIVATE drum_model)
