@@ -215,8 +215,8 @@
       <Integer min="1" max="3" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="cfl" valueReference="30" causality="parameter" variability="fixed" initial="exact"
-      description="Projection stepper: Courant number of its time step, dt = cfl dx / (fastest wave speed)">
-      <Real min="0" max="1" start="0.4"/>
+      description="Projection stepper: Courant number of its time step, dt = cfl dx / (fastest wave speed), 0 &lt; cfl &lt;= 0.6">
+      <Real min="0" max="0.6" start="0.4"/>
     </ScalarVariable>
     <ScalarVariable name="order" valueReference="31" causality="parameter" variability="fixed" initial="exact"
       description="Projection stepper: spatial order of the advection term, 1 upwind, 2 minmod-limited MUSCL">

@@ -52,8 +52,9 @@ void drum_enter_rest(drum *m)
     /* the creep below u_stop is the regularisation's, not motion */
     for (int j = 0; j <= m->c.N; j++) m->U[j] = 0.0;
     /* the rounding defect of integral(h dx) that CVODE's updates leave, taken out once per
-     * avalanche (drum_rhs.c) */
-    drum_remove_mass_defect(m);
+     * avalanche it ends (drum_rhs.c); the projection stepper updates h itself, in flux form,
+     * and a pile it brings to rest keeps its surface to the bit */
+    if (m->regime == REGIME_FLOWING && m->integ == INTEG_CVODE) drum_remove_mass_defect(m);
     m->regime = REGIME_REST;
     m->rest_t = m->t;
     m->rest_theta = m->theta;

@@ -62,7 +62,7 @@ void drum_outputs_of(const drum *m, double out[DRUM_Y_COUNT])
     static const drum_output_id cont[] = {DRUM_Y_theta, DRUM_Y_flux, DRUM_Y_torque, DRUM_Y_theta_dot,
                                           DRUM_Y_depth, DRUM_Y_mass, DRUM_Y_moment};
     for (size_t k = 0; k < sizeof cont / sizeof cont[0]; k++)
-        out[cont[k]] = (1.0 - w) * out[cont[k]] + w * nx[cont[k]];
+        out[cont[k]] += w * (nx[cont[k]] - out[cont[k]]); /* exact where the two ends agree */
 }
 
 const char *drum_output_name(drum_output_id id)
