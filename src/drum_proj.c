@@ -61,10 +61,13 @@ static inline double minmod(double a, double b)
 
 /* w = u^(1/5) > 0 of w^5 + b w^2 = r, r > 0, b > 0, by Halley's method. f(w) = w^5 + b w^2 - r
  * is increasing and convex for w > 0, and both r^(1/5) and sqrt(r / b) lie on the right of
- * its root. Where the wall term is small (b w^2 <= r / 20 at w = r^(1/5): every fast face)
- * r^(1/5) is within 1 percent, and two steps of the cubic convergence reach round-off
- * (1e-2 -> 1e-6 -> 1e-18); otherwise the smaller of the two starts, at most 15 percent off
- * (where w^3 = b), and three steps do (-> 5e-4 -> 1e-10 -> round-off). */
+ * its root (r^(1/5) is taken to 3e-6 from drum_root5_start; the steps take its error out with
+ * the rest). With t = b w^2 / r at w = r^(1/5), r^(1/5) is off by about t / 5. The divisions
+ * are the kick's bottleneck, so the steps are counted: for t <= 1/200 (the fast faces) one
+ * step of the cubic convergence leaves at most 1e-8 relative in u = w^5, far below what the
+ * time step makes of U; for t <= 1/5 two steps reach round-off; otherwise the smaller of the
+ * two starts, at most 15 percent off (where w^3 = b), and three steps do. Measured over
+ * b in [1e-5, 1] and u in [1e-9, 2] against long double: at most 1.0e-8 in u. */
 static inline double halley(double w, double r, double b)
 {
     const double w2 = w * w, w3 = w2 * w, w4 = w2 * w2;
@@ -75,8 +78,10 @@ static inline double halley(double w, double r, double b)
 
 static inline double wall_root(double r, double b)
 {
-    double w = drum_root5(r);
-    if (b * w * w > 0.05 * r) w = halley(fmin(w, sqrt(r / b)), r, b);
+    double w = drum_root5_start(r);
+    const double bw2 = b * w * w;
+    if (bw2 <= 0.005 * r) return halley(w, r, b);
+    if (bw2 > 0.2 * r) w = halley(fmin(w, sqrt(r / b)), r, b);
     return halley(halley(w, r, b), r, b);
 }
 
@@ -149,8 +154,8 @@ static double kick(drum *m, const drum_frame *f, double dt, const double *h, con
             const double a = 1.375 * w5;
             cw[j] = a + sqrt(a * a + gc * D);
         }
-        umax = fmax(umax, w5);
-        umin = fmin(umin, w5);
+        if (w5 > umax) umax = w5;
+        if (w5 < umin) umin = w5;
     }
     Un[0] = Un[N] = 0.0;
     *alpha = amax;

@@ -16,6 +16,34 @@
 #include <stdint.h>
 #include <string.h>
 
+/* r^(1/5) to the fit's 3e-6 relative, without the correction and its division: a start for
+ * an iteration that corrects it anyway (drum_proj.c's wall root). */
+static inline double drum_root5_start(double r)
+{
+    static const double two_k5[5] = {1.0, 1.1486983549970351, 1.3195079107728942, 1.515716566510398,
+                                     1.7411011265922482};
+    uint64_t b;
+    memcpy(&b, &r, sizeof b);
+    const int e = (int)((b >> 52) & 0x7ff) - 1023;
+    b = (b & UINT64_C(0x000fffffffffffff)) | UINT64_C(0x3ff0000000000000);
+    double m;
+    memcpy(&m, &b, sizeof m);
+    const int q = (e + 1025) / 5 - 205;
+    const int k = e - 5 * q;
+    const double t = m - 1.5;
+    double y = 0.0041277875176758847;
+    y = y * t - 0.0079218799956158725;
+    y = y * t + 0.015367067444867434;
+    y = y * t - 0.038496867492678027;
+    y = y * t + 0.14459783337661977;
+    y = y * t + 1.0844710206605761;
+    y *= two_k5[k];
+    uint64_t s = (uint64_t)(q + 1023) << 52;
+    double p2;
+    memcpy(&p2, &s, sizeof p2);
+    return y * p2;
+}
+
 static inline double drum_root5(double r)
 {
     static const double two_k5[5] = {1.0, 1.1486983549970351, 1.3195079107728942, 1.515716566510398,
