@@ -189,6 +189,11 @@ static void u_square_finite(unsigned char *b)
     at_step_point(b);
 }
 static void theta_stop_nan(unsigned char *b) { put_f64(b, OFF_THETA_STOP, NAN); }
+/* a state of format version 1 (before the integrator and the projection stepper's time were
+ * part of it) cannot be continued exactly: refused, with the versions named */
+static void version_1(unsigned char *b) { b[4] = 1; b[5] = b[6] = b[7] = 0; }
+/* an integrator the model does not have */
+static void integ_unknown(unsigned char *b) { put_u64(b, OFF_INTEG, 7); }
 static void theta_stop_inf(unsigned char *b) { put_f64(b, OFF_THETA_STOP, INFINITY); }
 /* legal: a surface a centimetre high, which the model can hold (tests/model/test_torque.c) */
 static void h_cm(unsigned char *b)
@@ -312,6 +317,8 @@ int main(void)
     expect("flowing, U_5 = -1.1e227", S_FLOWING, u_square_overflows, 0, "velocity");
     expect("flowing, U_5 = 1e154", S_FLOWING, u_square_finite, 1, "");
     expect("theta_stop = NaN", S_STOPPED, theta_stop_nan, 0, "theta_stop");
+    expect("format version 1", S_FLOWING, version_1, 0, "version 1, this model reads version 2");
+    expect("integrator 7", S_FLOWING, integ_unknown, 0, "unknown integrator");
     expect("theta_stop = inf", S_FLOWING, theta_stop_inf, 0, "theta_stop");
     expect("at rest, h = +-1 cm", S_STOPPED, h_cm, 1, "");
     expect("at rest, theta = theta_start + 0.1", S_STOPPED, rest_beyond, 0, "theta_start");
