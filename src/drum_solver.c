@@ -39,6 +39,7 @@ static int discard_worthy(int flag)
     case CV_RHSFUNC_FAIL:
     case CV_REPTD_RHSFUNC_ERR:
     case CV_UNREC_RHSFUNC_ERR:
+    case CV_FIRST_RHSFUNC_ERR: /* the state the run starts from is one the model refuses (theta past 90 deg) */
         return 1;
     default:
         return 0;
