@@ -2,42 +2,47 @@
  * regime while faces arrest (docs/model.md, "The projection stepper").
  *
  * The same semi-discrete model as drum_rhs.c (h in N cells, U on the N-1 inner faces, the
- * pile frame with M2 = sum x_i^2 dx), without any regularisation. One step of length dt
- * from (h, U, theta), U first, then h with the new U (symplectic Euler):
- *   a_j = G (tan(theta) - s_j) - (11/4) U_j (dU/dx)_j,   s_j = (h_j - h_{j-1}) / dx
- *   V_j = U_j + dt a_j                       (the balance without friction)
- *   |V_j| <= dt G mu1        -> U_j = 0 exactly: the face sticks (for a face at rest this is
- *                               the static test |tan(theta) - s_j| <= mu1)
- *   otherwise U_j = sgn(V_j) u, u + dt G delta D(u) = |V_j| - dt G mu1
+ * pile frame with M2 = sum x_i^2 dx), without any regularisation. A kick of length k at the
+ * surface (h, theta):
+ *   V_j = U_j + k [G (tan(theta) - s_j) - (11/4) U_j (dU/dx)_j],  s_j = (h_j - h_{j-1}) / dx,
+ *         G = (5/7) g cos(theta)                 (the balance without friction)
+ *   |V_j| <= k G mu1        -> U_j = 0 exactly: the face sticks (for a face at rest this is
+ *                              the static test |tan(theta) - s_j| <= mu1)
+ *   otherwise U_j = sgn(V_j) u, u + k G delta D(u) = |V_j| - k G mu1
  * i.e. backward Euler of the friction law, Coulomb and wall friction together: D ~ u^(2/5)
  * makes the wall term infinitely stiff at u -> 0, so only an implicit treatment lets a face
- * come to rest. With w = u^(1/5) the face equation is w^5 + b w^2 = r, convex and increasing
- * in w > 0; Newton from w = r^(1/5) (where it is >= 0) decreases monotonically to the root.
- *   Q_j = U_j D(U_j) = D0 w^7 sgn,   F = dx sum_j Q_j
- *   h_i -= dt [(Q_{i+1} - Q_i) / dx + x_i F / M2],   theta += dt (Omega - F / M2)
+ * come to rest (wall_root solves the face equation). A drift of length dt moves the surface
+ * with the fluxes Q_j = U_j D(U_j) of the kick:
+ *   h_i -= dt [(Q_{i+1} - Q_i) / dx + x_i F / M2],  theta += dt (Omega - F / M2),  F = dx sum_j Q_j
  * sum_i h_i and sum_i x_i h_i do not change in exact arithmetic (sum x_i = 0 and
  * -sum_i x_i (Q_{i+1} - Q_i) = F / dx), so both invariants hold to round-off.
  *
- * (dU/dx)_j is upwind; with order 2 it is the minmod-limited MUSCL difference
+ * order 1: a kick of dt with upwind (dU/dx)_j, then a drift (symplectic Euler; the scheme of
+ * tools/bench/explicit/explicit_ref). order 2: a half kick, a drift, a half kick
+ * (Stormer-Verlet, second order for the coupling of h and U), with (dU/dx)_j the minmod-limited
+ * MUSCL difference
  *   U_j > 0: (U_j - U_{j-1} + (phi_j - phi_{j-1}) / 2) / dx,
  *   U_j < 0: (U_{j+1} - U_j - (phi_{j+1} - phi_j) / 2) / dx,  phi_j = minmod(U_j - U_{j-1}, U_{j+1} - U_j)
- * (phi = 0 on the walls). The slope s_j and the flux difference are centred already, so this
- * is the one first-order term of the upwind scheme. Every expression is written so that the
- * mirrored state (x -> -x, U -> -U, theta -> -theta) goes through the same roundings: the
- * mirror Omega -> -Omega is exact.
+ * (phi = 0 on the walls), and the limited surface dissipation of drift(). The slope s_j and
+ * the flux difference are centred already. The velocity-dependent forces (advection, wall
+ * friction) and the stick-slip events keep the trajectory first order in time in the middle of
+ * an avalanche; theta_stop converges much faster (docs/accuracy.md). Every expression is written
+ * so that the mirrored state (x -> -x, U -> -U, theta -> -theta) goes through the same
+ * roundings: the mirror Omega -> -Omega is exact.
  *
  * Time step (the CFL bound): dt = cfl dx / max(c, c_min), c = max_j (11/8)|U_j| +
- * sqrt((11/8)^2 U_j^2 + g cos(theta) D_j), the wave speeds of the (h, U) system. c is taken
- * from the state the step starts from; a layer that speeds up within the step (out of rest,
- * U = 0 and c = 0) can leave it with c dt > dx, which breaks the bound: such a step is
- * rejected and redone with the end state's speed, up to PROJ_REDO times, then refused.
- * c_min = 0.1 sqrt(g R) bounds the first step out of rest.
+ * sqrt((11/8)^2 U_j^2 + g cos(theta) D_j), the wave speeds of the (h, U) system, and the drum
+ * turns by at most PROJ_MAX_TURN in a step. c is taken from the state the step starts from; a
+ * layer that speeds up within the step (out of rest, U = 0 and c = 0) can leave it with
+ * c dt > dx, which breaks the bound: such a step is rejected and redone with the end state's
+ * speed, up to PROJ_REDO times, then discarded with a logged warning. c_min = 0.1 sqrt(g R)
+ * bounds the first step out of rest.
  *
- * The arrest: when a step ends with every face at U = 0 and statically stable, the pile is
- * at rest. Its faces stopped inside the step, not at its end; the stop time is put where the
- * last face's linear velocity path u_j(tau) = U_j + (tau / dt)(V_j - sgn(U_j) dt G mu1 - U_j)
- * crosses zero. Without that the stop time is quantised by the step (6 ms at N = 200, 1 % of
- * an avalanche's duration); see docs/accuracy.md.
+ * The arrest: when a step ends with every face at U = 0 and statically stable (and a face has
+ * moved since the release), the pile is at rest. Its faces stopped inside the step, not at its
+ * end; the stop time is put where the last face's linear velocity path
+ * u_j(tau) = U_j + (tau / k)(V_j - sgn(U_j) k G mu1 - U_j) crosses zero. Without that the stop
+ * time is quantised by the step (5 ms in the tail at N = 200, 1 % of an avalanche's duration).
  *
  * The stepper never shortens a step to land on a communication point: it keeps the state
  * at the last step point ts and the step after it (the look-ahead), and the outputs between
