@@ -1,5 +1,11 @@
 #!/usr/bin/env python3
-"""Error against run time (issue 4): references, the sweep, Omega_c, and docs/accuracy.md.
+"""Error against run time of the cvode method (solver = 3): references, the sweep, Omega_c.
+
+Its page renders into BUILD/accuracy/accuracy.md (with the plots in BUILD/accuracy/accuracy/);
+docs/accuracy.md is made by wp_study.py and keeps a summary of this study's results as
+measured at cc38eae. Written before the parameter `solver` chose the integrator (1 auto,
+2 projection, 3 cvode): its runs pass solver=0..4 to pick CVODE's linear-solver variants,
+which that parameter no longer does, so its solver-variant stage is stale on today's model.
 
 Runs the production model through tools/bench/accuracy/acc_run (drum_bench's loop with an
 input switch and theta(t) series), drum_bench itself for one cross-check, and the explicit
@@ -12,7 +18,7 @@ Usage (from the repository root, after `cmake -S . -B build && cmake --build bui
 stages: refs sweep check cost omegac report (default: all, in that order; omegac includes the
 fine-sampled diagnostics of the last active faces, also runnable alone as ocdiag). Results are
 cached in BUILD/accuracy/runs.json (keyed by program and arguments), so `report` alone
-re-renders docs/accuracy.md and docs/accuracy/*.png without running anything; --force
+re-renders the page and its plots without running anything; --force
 reruns. --quick: a smoke version (coarse references, few points; writes to BUILD only).
 """
 import argparse
@@ -908,7 +914,9 @@ def main():
         elif st == "ocdiag":
             stage_ocdiag(R, P)
         elif st == "report":
-            out_md = os.path.join(TOP, "docs/accuracy.md") if not args.quick else os.path.join(R.work, "accuracy.md")
+            # docs/accuracy.md is wp_study.py's page now; this study of the cvode method renders
+            # into its cache folder.
+            out_md = os.path.join(R.work, "accuracy.md")
             out_png = os.path.join(os.path.dirname(out_md), "accuracy")
             cmd = ".venv/bin/python tools/bench/accuracy/sweep.py" + (" --quick" if args.quick else "")
             L = report(R, P, out_md, out_png, cmd)
