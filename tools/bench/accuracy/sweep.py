@@ -3,9 +3,8 @@
 
 Its page renders into BUILD/accuracy/accuracy.md (with the plots in BUILD/accuracy/accuracy/);
 docs/accuracy.md is made by wp_study.py and keeps a summary of this study's results as
-measured at cc38eae. Written before the parameter `solver` chose the integrator (1 auto,
-2 projection, 3 cvode): its runs pass solver=0..4 to pick CVODE's linear-solver variants,
-which that parameter no longer does, so its solver-variant stage is stale on today's model.
+measured at cc38eae. Its runs pin solver=3 (cvode) and pick CVODE's linear-solver variants
+of src/study with acc_run's variant=0..4.
 
 Runs the production model through tools/bench/accuracy/acc_run (drum_bench's loop with an
 input switch and theta(t) series), drum_bench itself for one cross-check, and the explicit
@@ -106,6 +105,9 @@ class Runner:
         h = hashlib.sha1(key.encode()).hexdigest()[:16]
         spath = os.path.join(self.work, "series", h + ".txt")
         cmd = [self.bins[prog]] + list(args) + ([f"series={spath}"] if series and prog != "bench" else [])
+        # the study is of the cvode method: the model's default integrator is auto
+        if prog in ("cvode", "bench") and not any(a.startswith("solver=") for a in args):
+            cmd.append("solver=3")
         cpus, kv, ok, err = [], None, True, ""
         t0 = time.time()
         for r in range(reps):
@@ -217,7 +219,7 @@ def solver_variants(R):
     """The variants this build has (DRUM_P_solver's range), default first."""
     out = [0]
     for v in sorted(VARIANTS)[1:]:
-        p = subprocess.run([R.bins["cvode"], "T=0.01", f"solver={v}"], capture_output=True, text=True)
+        p = subprocess.run([R.bins["cvode"], "T=0.01", "solver=3", f"variant={v}"], capture_output=True, text=True)
         if "cpu=" in p.stdout:
             out.append(v)
     return out
@@ -252,7 +254,7 @@ def sweep_jobs(R, P):
             jobs.append(("cvode", a + [f"N={n}", "rtol=1e-6"], None, 900))
         for v in var[1:]:
             for rt in P["var_rtols"]:
-                jobs.append(("cvode", a + ["N=200", f"rtol={rt}", f"solver={v}"], None, 300))
+                jobs.append(("cvode", a + ["N=200", f"rtol={rt}", "solver=3", f"variant={v}"], None, 300))
         for n in P["ns"]:
             jobs.append(("explicit", a + [f"N={n}", "cfl=0.5"], None, 900))
         for c in P["cfls"]:
@@ -406,7 +408,7 @@ def report(R, P, out_md, out_png, cmdline):
         for v in var[1:]:
             for rt in P["var_rtols"]:
                 rows.append((f"v{v}", f"{VARIANTS[v]}, N=200, rtol={rt}",
-                             R.get("cvode", a + ["N=200", f"rtol={rt}", f"solver={v}"]), float(rt)))
+                             R.get("cvode", a + ["N=200", f"rtol={rt}", "solver=3", f"variant={v}"]), float(rt)))
         for n in P["ns"]:
             rows.append(("exN", f"explicit, N={n}, cfl=0.5", R.get("explicit", a + [f"N={n}", "cfl=0.5"]), n))
         for c in P["cfls"]:
