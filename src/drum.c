@@ -74,7 +74,7 @@ static void release(drum *m)
     m->pj_c = NAN;
     m->dwell_t = NAN;
     m->pj_moved = 0;
-    m->avalanches++;
+    m->avalanches = drum_count_add(m->avalanches, 1);
     m->need_reinit = 1;
     drum_logf(m, DRUM_LOG_EVENT, "release %ld at t = %.9g s, theta = %.6f deg", m->avalanches, m->t,
               m->theta * 180.0 / M_PI);

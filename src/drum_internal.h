@@ -5,6 +5,7 @@
 #include "drum.h"
 
 #include <math.h>
+#include <stdint.h>
 
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
@@ -145,6 +146,15 @@ struct drum {
     double *pj_h, *pj_U, *pj_Uh, *pj_phi, *pj_psi;
     long pj_steps, pj_evals, pj_redone;
 };
+
+/* Counters stop at 2^53: beyond it a count is no longer exact in the double output that
+ * reports it, and the state loader refuses it (no run gets there: 9e15 steps). Saturating
+ * keeps every state the model makes loadable. */
+#define DRUM_COUNT_MAX (INT64_C(1) << 53)
+static inline long drum_count_add(long count, long by)
+{
+    return count >= DRUM_COUNT_MAX - by ? DRUM_COUNT_MAX : count + by;
+}
 
 /* The regularised sign of the Coulomb term (drum_rhs.c explains the choice). */
 static inline double sigma_reg(double u, double *dsigma)

@@ -210,7 +210,7 @@ static double step(drum *m, double dt, const double *h, const double *U, double 
 {
     const drum_frame f = drum_frame_of(&m->c, theta);
     double a1, a2, umin;
-    m->pj_evals++;
+    m->pj_evals = drum_count_add(m->pj_evals, 1);
     if ((int)m->p[DRUM_P_order] == 1) {
         const double cmax = kick(m, &f, dt, h, U, Un, 0, &a1, &umin);
         drift(m, dt, h, theta, hn, thn);
@@ -291,7 +291,7 @@ drum_status drum_proj_lookahead(drum *m)
                       "after %d redone steps (c = %g m/s, dt = %g s, dx = %g m)", m->ts, PROJ_REDO, cend, dt, c->dx);
             return DRUM_DISCARD;
         }
-        m->pj_redone++;
+        m->pj_redone = drum_count_add(m->pj_redone, 1);
         dt = cfl * c->dx / cend;
     }
 }
@@ -307,7 +307,7 @@ static void take_step(drum *m)
     m->pj_valid = 0;
     m->pj_c = m->pj_cnext;
     m->pj_moved = m->pj_moved || m->pj_moves;
-    m->pj_steps++;
+    m->pj_steps = drum_count_add(m->pj_steps, 1);
 }
 
 /* The look-ahead step ends at rest: the pile froze at ts + alpha dt with the surface it had
@@ -320,7 +320,7 @@ static void take_stop(drum *m)
     m->theta += m->omega * (t_stop - m->ts);
     m->t = m->ts = t_stop;
     m->pj_valid = 0;
-    m->pj_steps++;
+    m->pj_steps = drum_count_add(m->pj_steps, 1);
 }
 
 drum_status drum_proj_advance(drum *m, double t_end, long *budget, drum_proj_event *ev)

@@ -193,9 +193,9 @@ static void account(drum *m)
         (uses_ls && failed(m, "CVodeGetNumLinRhsEvals", CVodeGetNumLinRhsEvals(m->cvode, &lr))))
         return; /* the counters stay as they were; the reason is logged */
     r += lr;
-    m->tot_steps += s - m->seen_steps;
-    m->tot_rhs += r - m->seen_rhs;
-    m->tot_jac += j - m->seen_jac;
+    m->tot_steps = drum_count_add(m->tot_steps, s - m->seen_steps);
+    m->tot_rhs = drum_count_add(m->tot_rhs, r - m->seen_rhs);
+    m->tot_jac = drum_count_add(m->tot_jac, j - m->seen_jac);
     m->seen_steps = s;
     m->seen_rhs = r;
     m->seen_jac = j;

@@ -36,7 +36,7 @@
 
 #define STATE_VERSION 2u
 #define HEADER_BYTES 16u
-#define COUNT_MAX (UINT64_C(1) << 53)
+#define COUNT_MAX ((uint64_t)DRUM_COUNT_MAX)
 
 static size_t size_for(int N)
 {
