@@ -46,31 +46,12 @@ static inline double drum_root5_start(double r)
 
 static inline double drum_root5(double r)
 {
-    static const double two_k5[5] = {1.0, 1.1486983549970351, 1.3195079107728942, 1.515716566510398,
-                                     1.7411011265922482};
-    uint64_t b;
-    memcpy(&b, &r, sizeof b);
-    const int e = (int)((b >> 52) & 0x7ff) - 1023;
-    b = (b & UINT64_C(0x000fffffffffffff)) | UINT64_C(0x3ff0000000000000);
-    double m;
-    memcpy(&m, &b, sizeof m);
-    const int q = (e + 1025) / 5 - 205; /* floor(e / 5) for every normal exponent */
-    const int k = e - 5 * q;
-    const double t = m - 1.5;
-    double y = 0.0041277875176758847;
-    y = y * t - 0.0079218799956158725;
-    y = y * t + 0.015367067444867434;
-    y = y * t - 0.038496867492678027;
-    y = y * t + 0.14459783337661977;
-    y = y * t + 1.0844710206605761;
-    y *= two_k5[k];
+    /* y0 carries the factor 2^q of its exponent; scaling by powers of two is exact, so the
+     * correction below rounds as it would on the unscaled fit */
+    const double y = drum_root5_start(r);
     const double y2 = y * y;
-    const double d = (m * (double)(1 << k)) / (y2 * y2 * y) - 1.0;
-    y += y * (d * (0.2 + d * (-0.08 + d * 0.048)));
-    uint64_t s = (uint64_t)(q + 1023) << 52; /* 2^q: q in -205..205 */
-    double p2;
-    memcpy(&p2, &s, sizeof p2);
-    return y * p2;
+    const double d = r / (y2 * y2 * y) - 1.0;
+    return y + y * (d * (0.2 + d * (-0.08 + d * 0.048)));
 }
 
 #endif
