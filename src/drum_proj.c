@@ -247,7 +247,8 @@ drum_status drum_proj_lookahead(drum *m)
     if (m->pj_valid) return DRUM_OK;
     const drum_const *c = &m->c;
     const double cfl = m->p[DRUM_P_cfl];
-    /* the stored state's wave speed is known from the step that made it */
+    /* the stored state's wave speed is known from the step that made it; where it is not (after a
+     * release, a switch or a load), it is computed from U, and the state is left as it was */
     double speed = m->pj_c;
     if (isnan(speed)) {
         const drum_frame f = drum_frame_of(c, m->theta);
@@ -274,7 +275,6 @@ drum_status drum_proj_lookahead(drum *m)
             return DRUM_DISCARD;
         }
         if (cend * dt <= c->dx) {
-            m->pj_c = speed; /* known from now on; a refused step leaves the state as it was */
             m->pj_dt = dt;
             m->pj_cnext = m->pj_cend;
             /* Rest needs a face to have moved since the release: a pile whose every face holds
