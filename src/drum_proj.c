@@ -57,6 +57,7 @@
 #define PROJ_REDO 8
 #define PROJ_CMIN_SCALE 0.1 /* c_min = 0.1 sqrt(g R) */
 #define PROJ_MAX_TURN 0.01  /* rad: the drum's turn in one step, at most */
+#define PROJ_C_ABSURD 1000.0 /* wave speeds past this many sqrt(g R) are refused */
 
 static inline double minmod(double a, double b)
 {
@@ -267,11 +268,14 @@ drum_status drum_proj_lookahead(drum *m)
                       "steep is beyond what the model describes", m->ts + dt, m->omega);
             return DRUM_DISCARD;
         }
-        /* a step that does not move the clock, or leaves no finite speed, is no step */
-        if (!(m->ts + dt > m->ts) || !(cend < INFINITY)) {
+        /* A step that does not move the clock is no step; nor is one at wave speeds a thousand
+         * times the free-fall speed sqrt(g R), which no pile in a drum reaches (loaded states can
+         * hold any finite velocity, and their steps would shrink to nothing) */
+        const double c_absurd = PROJ_C_ABSURD * sqrt(c->g * c->R);
+        if (!(m->ts + dt > m->ts) || !(cend <= c_absurd) || !(speed <= c_absurd)) {
             drum_logf(m, DRUM_LOG_WARNING, "projection step at t = %.17g s: %s (dt = %g s, c = %g m/s)", m->ts,
-                      cend < INFINITY ? "the CFL bound leaves a step too short to advance the time"
-                                      : "the step leaves velocities whose wave speed overflows", dt, cend);
+                      cend <= c_absurd && speed <= c_absurd ? "the CFL bound leaves a step too short to advance the time"
+                      : "wave speeds beyond 1000 sqrt(g R), which the model does not describe", dt, fmax(cend, speed));
             return DRUM_DISCARD;
         }
         if (cend * dt <= c->dx) {
