@@ -180,7 +180,7 @@ def omc_args(n, om, extra=()):
 
 def avalanching(rec):
     """Avalanching persists: the pile came to rest in the second half of the run after the
-    first release (the criterion of docs/benchmarks.md and tools/bench/run_issue2.sh)."""
+    first release (the criterion the earlier Omega_c figures of the cvode method used)."""
     om = rec["kv"]["Omega"]
     return rec["kv"].get("last_stop", 0.0) > OMC_OFFSET / om + OMC_T / 2
 
@@ -343,7 +343,7 @@ def report(C, out_md, png_dir):
     aims = {"theta_stop": ("abs", 0.01, "deg"), "period": ("rel", 0.05, "%"), "duration": ("rel", 0.2, "%")}
     L.append("### Errors at the defaults against the converged values\n")
     L.append(f"Made by `{cmd} conv report` on {DATE} (same T per Omega as the refinement).\n")
-    L.append("N = 200, cfl 0.4, rtol 1e-6, u_reg 1e-4. Aims (issue 11): theta_stop within 0.01 deg, "
+    L.append("N = 200, cfl 0.4, rtol 1e-6, u_reg 1e-4. Aims: theta_stop within 0.01 deg, "
              "period within 0.05 %, duration within 0.2 %. The error is the run minus the converged "
              "value; a pass needs |error| + uncertainty of the converged value under the aim.\n")
     L.append("| Omega | solver | theta_stop err [deg] | period err [%] | duration err [%] | CPU [s] | verdict |")
@@ -440,7 +440,7 @@ def report(C, out_md, png_dir):
         L.append(f"{what[0].upper() + what[1:]} against CPU per simulated second, Omega = 0.02, T = {WP_T} s; "
                  f"made by `{cmd} wp retime report` on {DATE}.\n")
     L.append("CPU per simulated second at each theta_stop error level, interpolated log-log along each "
-             "curve (N = 50 to 1600, 3200 for cvode, 24 for auto and order 2); the issue's aim is auto at least 10 times cheaper than cvode at every level:\n")
+             "curve (N = 50 to 1600, 3200 for cvode, 24 for auto and order 2); the aim is auto at least 10 times cheaper than cvode at every level:\n")
     L.append("| theta_stop error [deg] | cvode [ms/s] | auto [ms/s] | projection order 2 [ms/s] | cvode / auto |")
     L.append("|---|---|---|---|---|")
     for lev in LEVELS:
