@@ -1,5 +1,5 @@
 /* The default linear solver: a band LU run from both ends towards the centre, so that
- * Omega -> -Omega mirrors the discrete solution to round-off (MODEL.md section 4, fact 5).
+ * Omega -> -Omega mirrors the discrete solution to round-off (docs/model.md section 5, fact 5).
  *
  * The mirror x -> -x maps unknown k of y (drum_internal.h) to unknown n-1-k with sign
  * sigma_k = +1 for g (even k) and -1 for U (odd k); n-1 is even, so both ends of a pair

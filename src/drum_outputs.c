@@ -1,4 +1,4 @@
-/* Outputs and diagnostics of MODEL.md section 2, computed from the state on demand. */
+/* Outputs and diagnostics of docs/model.md section 2, computed from the state on demand. */
 #include "drum_internal.h"
 
 #include <math.h>

@@ -1,4 +1,4 @@
-/* Parameter table and validation (MODEL.md section 1). Ranges here must match
+/* Parameter table and validation (docs/model.md section 1). Ranges here must match
  * modelDescription/modelDescription.xml; tests/fmu checks the two agree. */
 #include "drum.h"
 

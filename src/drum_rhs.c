@@ -1,4 +1,4 @@
-/* Method-of-lines right-hand side of MODEL.md section 2 (the report's eqs. 82, 84, 85 in
+/* Method-of-lines right-hand side of docs/model.md section 2 (the report's eqs. 82, 84, 85 in
  * the frame that turns with the pile), its banded Jacobian and the stop root function.
  *
  * Discretisation (flux form, exactly conservative), written for g = h - x theta (see
@@ -7,15 +7,15 @@
  *   dU_j/dt = G [tan(theta) - s_j - sigma(U_j) (mu1 + delta D_j)] - (11/4) U_j (dU/dx)_upwind
  *   s_j     = (h_j - h_{j-1}) / dx = (g_j - g_{j-1}) / dx + theta
  *   theta   = -(dx / M2) sum_i x_i g_i,   M2 = sum_i x_i^2 dx,   G = (5/7) g cos(theta)
- * which is MODEL.md's pile-frame system with d(theta)/dt = Omega - F / M2, F = dx sum_j Q_j.
- * MODEL.md writes 2R^3/3 for M2; the two differ by R dx^2 / 6, and only the discrete M2
+ * which is docs/model.md's pile-frame system with d(theta)/dt = Omega - F / M2, F = dx sum_j Q_j.
+ * docs/model.md writes 2R^3/3 for M2; the two differ by R dx^2 / 6, and only the discrete M2
  * keeps the least-squares line of the discrete surface at slope theta.
  *
- * The driving slope s_j is the same one the static test of the stop root uses (MODEL.md
+ * The driving slope s_j is the same one the static test of the stop root uses (docs/model.md
  * numerical notes), so a pile the root calls static is a discrete equilibrium of the exact
  * Coulomb law.
  *
- * Regularisation (MODEL.md section 2, "an implicit solver may regularise"): with
+ * Regularisation (docs/model.md section 2, "an implicit solver may regularise"): with
  * eps = u_reg,
  *   sgn(U)  -> sigma(U / eps), sigma(u) = (15u - 10u^3 + 3u^5) / 8 for |u| < 1, sign(u)
  *              beyond: C^2, and exactly +-1 for |U| >= eps, so a face below the Coulomb
@@ -33,7 +33,7 @@ double drum_D(const drum_frame *f, const drum_const *c, double U)
 
 /* Summed in mirror pairs (x_{N-1-i} = -x_i exactly), so that the mirrored state gives
  * exactly -theta: Omega -> -Omega then mirrors the whole discrete solution to round-off
- * (MODEL.md section 4, fact 5), not just to the solver tolerance. */
+ * (docs/model.md section 5, fact 5), not just to the solver tolerance. */
 double drum_theta_of(const drum *m, const double *Y)
 {
     const int N = m->c.N;
@@ -200,7 +200,7 @@ int drum_jac(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix J, void *user,
 }
 
 /* Two roots. The first: positive once every face is slower than u_stop AND every face passes the
- * static Coulomb test abs(tan(theta) - s_j) <= mu1 (MODEL.md 4.3.1: "every face at
+ * static Coulomb test abs(tan(theta) - s_j) <= mu1 (docs/model.md section 2: "every face at
  * rest"). Its rise through zero ends the avalanche. */
 int drum_root(sunrealtype t, N_Vector y, sunrealtype *g, void *user)
 {

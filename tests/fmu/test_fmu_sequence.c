@@ -52,7 +52,7 @@ static void instantiation(fmu_api *api, const fmi2CallbackFunctions *cb)
 
 #define DEG (M_PI / 180.0)
 
-/* A pair of parameters valid one by one but breaking a relation between them (MODEL.md
+/* A pair of parameters valid one by one but breaking a relation between them (docs/model.md
  * section 1), checked at fmi2ExitInitializationMode (fmu/documentation/index.html). Each
  * relation on an instance of its own, the pair chosen so that no other relation breaks: if
  * the check were gone the exit would succeed, and a message naming one variable could not

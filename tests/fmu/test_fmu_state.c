@@ -77,7 +77,7 @@ static void continues_from_rest(const trace *uninterrupted, const trace *restore
               at);
 }
 
-/* MODEL.md D(U) = (35 |U| / (4 K))^(2/5), K = delta I0 sqrt(g cos theta) / (d dmu) */
+/* docs/model.md D(U) = (35 |U| / (4 K))^(2/5), K = delta I0 sqrt(g cos theta) / (d dmu) */
 static double depth_at(fmi2Component c, double U, double theta)
 {
     const double dmu = tan(test_get(&api, c, "theta2")) - tan(test_get(&api, c, "theta1"));

@@ -1,11 +1,11 @@
-/* The torque output's h^2 term (MODEL.md section 2, Outputs), pinned on a surface of known
+/* The torque output's h^2 term (docs/model.md section 2, Outputs), pinned on a surface of known
  * integral. In the pile frame
  *     T = rho_b g W [ (2/3) R^3 - integral(h^2 dx) / 2 ] sin(theta),
  * and the piles the physics tests see are a few mm deep, so there the h^2 term is ~1e-5 of T
  * and a model that drops it, or halves it wrongly, passes them. Here a freshly created
  * instance (at rest, theta = theta_0 exactly, U = 0) gets the surface
  *     h(x) = A P2(x/R) = A (3 x^2/R^2 - 1) / 2,   A = 1 cm,
- * which has integral(h) = integral(x h) = 0 in the continuum (MODEL.md's frame conditions)
+ * which has integral(h) = integral(x h) = 0 in the continuum (docs/model.md's frame conditions)
  * and integral(h^2) = 2 A^2 R / 5, so
  *     T_closed = rho_b g W [ (2/3) R^3 - A^2 R / 5 ] sin(theta);
  * the h^2 term is A^2 R/5 / ((2/3) R^3) = 3 A^2 / (10 R^2) = 1.45e-3 of T at R = 0.144 m.

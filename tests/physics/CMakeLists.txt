@@ -1,4 +1,4 @@
-# Physics tests: the facts of MODEL.md section 4, checked through the FMI API of the built
+# Physics tests: the facts of docs/model.md section 5, checked through the FMI API of the built
 # RotatingDrum.fmu (unpacked by tests/fmu's fmu_unpacked target, loaded with fmu_testkit).
 set(_so ${CMAKE_BINARY_DIR}/tests/fmu/unpacked/binaries/linux64/RotatingDrum.so)
 

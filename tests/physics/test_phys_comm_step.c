@@ -1,4 +1,4 @@
-/* MODEL.md section 4, fact 7 (communication-step part): results do not depend on the
+/* docs/model.md section 5, fact 7 (communication-step part): results do not depend on the
  * co-simulation communication step beyond the solver tolerance. Three runs at the defaults
  * (N = 200, W = 0.11 m, Omega = 0.02 rad/s, no Omega change) over 30 s (releases at 4.36,
  * 15.9 and 27.5 s): steps of 0.1 s, of 0.01 s, and a random sequence (0.001 to 0.061 s,

@@ -1,5 +1,5 @@
 /* Omega in, as a motor controller drives it: the drum rate changes a little at every
- * communication step. MODEL.md's facts hold whatever the input; what this checks is how the
+ * communication step. docs/model.md's facts hold whatever the input; what this checks is how the
  * FMU treats the input's jumps (src/drum.c, drum_set_omega). With solver = cvode:
  *  1. small changes (here +-0.5 percent, alternating, at every 1 ms step) do not restart
  *     CVODE: the run takes at most 1.3 times the steps of the same run at constant Omega.

@@ -1,5 +1,5 @@
 /* The avalanche regime against an independent solution: tools/bench/explicit/explicit_ref
- * solves the same semi-discrete model (MODEL.md section 2, same grid) by a method of another
+ * solves the same semi-discrete model (docs/model.md section 2, same grid) by a method of another
  * kind, fixed-step explicit with exact per-face Coulomb stick-slip and the unregularised D(U),
  * sharing no code with the FMU but the parameter table. Facts 1 to 5 are identities that a
  * wrong coefficient keeps (a 25 percent error in eq. 82's U(D) moved theta_stop by 0.63 deg
@@ -18,7 +18,7 @@
  *     difference here is the FMU's regularisation error, measured 2.2e-3 deg; 3e-3 deg
  *     allows for it and is 200 times smaller than what a 25 percent error in eq. 82's U(D)
  *     did (0.62 deg);
- *  2. the load torque at rest after the stop (t = 6 s), MODEL.md's
+ *  2. the load torque at rest after the stop (t = 6 s), docs/model.md's
  *     T = rho_b g W [(2/3) R^3 - integral(h^2)/2] sin(theta), against explicit_ref's own
  *     evaluation of it on its own surface: relative 5e-4. The two piles differ by the
  *     theta_stop difference above, which moves T by at most cot(theta) dtheta = 9e-5

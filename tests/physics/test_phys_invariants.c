@@ -1,4 +1,4 @@
-/* MODEL.md section 4, fact 2: integral(h dx) = 0 and integral(x h dx) = 0 to round-off at all
+/* docs/model.md section 5, fact 2: integral(h dx) = 0 and integral(x h dx) = 0 to round-off at all
  * times, here over 100 avalanches at Omega = 0.05 rad/s (W = 0.11 m), N = 100 cells.
  *
  * Why N = 100 suffices: the invariants are exact properties of the discrete scheme at every
@@ -6,7 +6,7 @@
  * slope for the moment), so the grid only changes the cost. Checked at every communication
  * point (0.05 s, so also inside every avalanche, ~10 points each). That the surfaces were
  * not flat (h = 0 would keep both invariants trivially) is checked through the torque
- * output, T = rho_b g W [(2/3) R^3 - integral(h^2 dx) / 2] sin(theta) (MODEL.md section 2),
+ * output, T = rho_b g W [(2/3) R^3 - integral(h^2 dx) / 2] sin(theta) (docs/model.md section 2),
  * which gives integral(h^2 dx), hence the rms of h, at the end.
  *
  * Tolerance. mass = dx sum h_i and moment = dx sum x_i h_i are computed from h_i = g_i + x_i theta

@@ -1,6 +1,6 @@
-/* MODEL.md section 4, fact 6: in steady continuous flow the pile angle is section 3's low-flux
+/* docs/model.md section 5, fact 6: in steady continuous flow the pile angle is section 3's low-flux
  * least-squares angle, up to the discretisation error. The reference is computed here from
- * MODEL.md section 3 alone, with none of the FMU's code: so this joins the inertial model
+ * docs/model.md section 2 (the TSS model) alone, with none of the FMU's code: so this joins the inertial model
  * (eq. 82's depth-velocity law, eq. 85's friction) to an independent statement of the same
  * physics, which the identities of facts 1 to 5 cannot do (a wrong coefficient in U(D)
  * keeps every invariant and flux identity).
@@ -91,7 +91,7 @@ int main(int argc, char **argv)
     }
     const double e200 = (th200 - tss) * DEG, e400 = (th400 - tss) * DEG;
     const double extrapolated = (2.0 * th400 - th200 - tss) * DEG;
-    printf("Omega = %.2f rad/s: low-flux least-squares angle theta_TSS = %.6f deg (MODEL.md section 3)\n", OMEGA,
+    printf("Omega = %.2f rad/s: low-flux least-squares angle theta_TSS = %.6f deg (docs/model.md section 2 (the TSS model))\n", OMEGA,
            tss * DEG);
     printf("  N = 200: theta = %.6f deg, error %+.6f deg, drift over the last 10 s %.2e deg, %ld CVODE steps\n",
            th200 * DEG, e200, dr200 * DEG, st200);

@@ -1,4 +1,4 @@
-/* MODEL.md section 4, fact 5: Omega -> -Omega mirrors the whole solution (theta -> -theta,
+/* docs/model.md section 5, fact 5: Omega -> -Omega mirrors the whole solution (theta -> -theta,
  * x -> -x). Two instances at the defaults (N = 200, W = 0.11 m): Omega = +0.02 rad/s with
  * theta_0 = +30 deg, and Omega = -0.02 rad/s with theta_0 = -30 deg, stepped side by side at
  * 0.01 s for 30 s (releases at 4.36, 15.9 and 27.5 s: two whole avalanches and most of a

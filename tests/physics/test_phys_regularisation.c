@@ -1,4 +1,4 @@
-/* The friction regularisation converges (MODEL.md section 2: "numerical parameters,
+/* The friction regularisation converges (docs/model.md section 2: "numerical parameters,
  * documented, shown to converge (theta_stop, period, duration) as they shrink"): at the
  * defaults (N = 200, W = 0.11 m, Omega = 0.02 rad/s) theta_stop of the second and third
  * avalanche with u_reg = 1e-4 m/s and with u_reg = 5e-5 m/s differ by less than 0.01 deg, the

@@ -13,7 +13,7 @@
  *   - |mass| and |moment| are at round-off (bounds below);
  *   - |theta| and |theta_stop| < 90 deg (a steeper surface is not a pile; cos(theta) enters
  *     sqrt(g cos theta)), depth >= 0, flowing is 0 or 1, avalanches never decreases;
- *   - at rest, theta_dot == Omega exactly (MODEL.md section 4, fact 1);
+ *   - at rest, theta_dot == Omega exactly (docs/model.md section 5, fact 1);
  * plus what each case is about (below). CPU time is measured and printed, never asserted.
  * Only the cvode_fail case expects a failed step, and asserts how it fails. */
 #define _GNU_SOURCE
@@ -477,7 +477,7 @@ static double face_weight_sum(double R, int N)
     return w;
 }
 
-/* An avalanching run (MODEL.md 4.3.1): every avalanche released has stopped, but for the
+/* An avalanching run (docs/model.md section 2): every avalanche released has stopped, but for the
  * last one if it still flows, and at least one has. A pile is declared at rest only when
  * every face passes the static Coulomb test abs(tan(theta) - s_j) <= mu1 (drum_root). With
  * weights w_j = R^2 - f_j^2 >= 0 at the faces, summation by parts gives
@@ -510,7 +510,7 @@ static void check_avalanching(const sim *s)
               theta1 / DEG);
 }
 
-/* A run whose only avalanche never ends (MODEL.md section 1, the overdamped drums): after
+/* A run whose only avalanche never ends (docs/model.md section 1, the overdamped drums): after
  * the release the pile never comes down to theta1 (sampled every communication step), and
  * by check_avalanching's bound a pile above theta1 cannot be at rest, so it flows on, with
  * flux > 0 at the centre. A frozen pile shows flux = 0 and theta_dot = Omega. */
@@ -531,7 +531,7 @@ static void check_continuous(const sim *s)
               s->y[Y_flux], s->y[Y_depth]);
 }
 
-/* Steady continuous flow (MODEL.md section 4, fact 3): flux = Omega R^2 / 2 at the centre;
+/* Steady continuous flow (docs/model.md section 5, fact 3): flux = Omega R^2 / 2 at the centre;
  * in the discrete model too, exactly, once dh/dt = 0 and d(theta)/dt = 0: summing
  * dh_i/dt = -(Q_{i+1} - Q_i)/dx - (F/M2) x_i over the left half gives
  * Q_{N/2} = (Omega - theta_dot) R^2/2 - d/dt(mass of the left half), the midpoint sum of x
@@ -539,7 +539,7 @@ static void check_continuous(const sim *s)
  * error of U, taken as 10 (rtol |U| + atol_U) as for theta (theta_tol), with
  * atol_U = min(0.1 sqrt(g R) rtol, 0.1 u_reg) (src/drum_solver.c). The same relative error
  * of F = Omega M2 bounds |theta_dot| = |Omega - F/M2| once settled. And the angle of a
- * steady layer lies between theta1 and theta2 (MODEL.md section 3:
+ * steady layer lies between theta1 and theta2 (docs/model.md section 2 (the TSS model):
  * tan(theta) = mu1 + dmu <s>_w with 0 <= s < 1). */
 static void check_steady(const sim *s)
 {
@@ -581,7 +581,7 @@ static void case_param(const char *label, const setting *set, int n, double t_en
 
 /* W = 2 mm: delta = mu_w / W is 55 times the default's, and the wall friction keeps the
  * layer so thin that at theta_start it carries only a part of the rotation's Omega R^2/2.
- * So the release never ends (MODEL.md section 1: narrow drums flow continuously) and the
+ * So the release never ends (docs/model.md section 1: narrow drums flow continuously) and the
  * pile does not fall back either: it goes on steepening, slower than the drum turns
  * (0 < theta_dot < Omega, flux growing), towards a steady angle above theta_start (46.2 deg,
  * reached after about 60 s; with C = 0.29 > 2/15 the TSS model has no steady solution,
@@ -624,7 +624,7 @@ static void case_d_small(void)
 }
 /* d = 10 mm: the rate-dependent wall friction delta D(U) goes as delta^(3/5) d^(2/5) |U|^(2/5)
  * (eq. 82), so 10 mm beads in the 110 mm drum weigh it as 3 mm beads in a 49 mm drum: one
- * of the overdamped narrow drums of MODEL.md section 1. The release settles into steady
+ * of the overdamped narrow drums of docs/model.md section 1. The release settles into steady
  * continuous flow (within 10 s) and never stops. */
 static void case_d_large(void)
 {

@@ -1,6 +1,6 @@
 /* narrow_decay: the narrow drum (W = 0.017 m) released at Omega = 0.02 rad/s and left at
  * Omega = 0 from t = 4.5 s; prints the largest face velocity against time, to test
- * MODEL.md's claim that the flow there never stops and decays like 1/t.
+ * docs/model.md's claim that the flow there never stops and decays like 1/t.
  * Usage: narrow_decay [W=0.017] */
 #include "drum.h"
 

@@ -1,5 +1,5 @@
 /* What one CVODE restart costs in the smooth part of an avalanche, to price the exact
- * stick/slip alternative of MODEL.md section 2 (an active set of stuck faces switched by
+ * stick/slip alternative of docs/model.md section 2 (an active set of stuck faces switched by
  * events): every face's arrest would be such a restart. Releases the first avalanche at the
  * defaults (Omega = 0.02 rad/s), then integrates its first 0.36 s (before the stop phase)
  * once straight through and once with a CVodeReInit every `interval` seconds, restarting

@@ -693,7 +693,7 @@ def report(R, P, out_md, out_png, cmdline):
 
     # ---- explicit_ref's own checks
     w("### explicit_ref: invariants and mean flux\n")
-    w("integral(h dx) and integral(x h dx) at the end of each run (both 0 to round-off, MODEL.md fact 2), and the time "
+    w("integral(h dx) and integral(x h dx) at the end of each run (both 0 to round-off, docs/model.md fact 2), and the time "
       "mean of the flux at x = 0 against Omega R^2/2 (facts 3 and 4): over the whole cycles in scenes 1 and 2 "
       "(drum_bench's mean_flux_ratio, rectangle rule), over [tmean, T] otherwise, against the mean Omega of that "
       "window (scene 4: the window holds two whole switching periods; scene 5 still relaxes).\n")

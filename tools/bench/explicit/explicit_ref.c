@@ -1,4 +1,4 @@
-/* explicit_ref: an independent solution of the same semi-discrete model as src/ (MODEL.md
+/* explicit_ref: an independent solution of the same semi-discrete model as src/ (docs/model.md
  * section 2; same grid: h in N cells, U on the N-1 inner faces, Q = 0 at the walls, the
  * pile frame with M2 = sum x_i^2 dx), by a method of another kind: fixed-step, explicit,
  * with EXACT per-face Coulomb friction (no regularisation, no threshold) and the
@@ -22,7 +22,7 @@
  * Both invariants (sum h = 0, sum x h = 0) hold to round-off: sum x_i = 0 exactly and
  * -sum_i x_i (Q_{i+1} - Q_i) = dx sum_j Q_j.
  * Time step: dt = cfl dx / max(c, cmin), c = max_j (11/8)|U_j| + sqrt((11/8)^2 U_j^2 + g cos(theta) D_j)
- * (MODEL.md's wave speeds), cmin = 0.1 sqrt(g R) so that the first step out of rest (U = 0,
+ * (docs/model.md's wave speeds), cmin = 0.1 sqrt(g R) so that the first step out of rest (U = 0,
  * c = 0) is bounded, and a step is redone with the end state's bound when that state
  * breaks CFL 1 (the layer speeds up within one step out of rest); or dt=VALUE fixed. Steps
  * are shortened only to land on the sampling grid and on input switches. steps counts the
