@@ -69,6 +69,10 @@ def time_mean(t, y, a, b):
     return area / span if span > 0 else float("nan")
 
 
+# the values of the FMU's parameter solver (modelDescription.xml)
+SOLVERS = {1.0: "auto", 2.0: "projection", 3.0: "cvode"}
+
+
 def title_of(src, cols):
     def first(name):
         return cols[name][0] if name in cols and cols[name] else None
@@ -79,6 +83,8 @@ def title_of(src, cols):
         if v is not None:
             if name == "Omega" and max(cols[name]) != min(cols[name]):
                 parts.append(f"Omega {min(cols[name]):g} to {max(cols[name]):g} rad/s")
+            elif name == "solver" and v in SOLVERS:
+                parts.append(f"solver {SOLVERS[v]}")
             else:
                 parts.append(fmt.format(scale * v))
     return src + ("\n" + ", ".join(parts) if parts else "")
