@@ -27,9 +27,10 @@ static void derive_constants(drum *m)
     c->u_stop = 2.0 * c->eps;
     /* Above u_reg the regularised law is the exact one (sigma = +-1, D off by (u_reg/U)^2 / 5),
      * so CVODE integrates the same model as the projection stepper while every face is faster
-     * than u_lo; u_hi > u_lo keeps the switch from chattering. The dwell, 20 free-fall times
-     * sqrt(R/g) (2.4 s at the defaults), is four times the longest avalanche measured at the
-     * defaults (docs/benchmarks.md), so an avalanche never gets there. */
+     * than u_lo; u_hi > u_lo keeps the switch from chattering. The dwell, 8 free-fall times
+     * sqrt(R/g) (0.97 s at the defaults), is about three times the 0.35 s for which every face
+     * slides in an avalanche at the defaults, so an avalanche does not get there; shorter
+     * dwells (2 sqrt(R/g)) switched inside avalanches and moved theta_stop by 0.01 deg. */
     c->u_hi = 5.0 * c->eps;
     c->u_lo = 3.0 * c->eps;
     c->dwell = (int)p[DRUM_P_solver] == DRUM_SOLVER_AUTO ? 8.0 * sqrt(c->R / c->g) : INFINITY;
@@ -46,9 +47,7 @@ static void derive_constants(drum *m)
 
 void drum_enter_rest(drum *m)
 {
-    m->ts = m->t;
-    m->pj_valid = 0;
-    m->pj_c = NAN;
+    drum_proj_begin(m, 0);
     /* the creep below u_stop is the regularisation's, not motion */
     for (int j = 0; j <= m->c.N; j++) m->U[j] = 0.0;
     /* the rounding defect of integral(h dx) that CVODE's updates leave, taken out once per
@@ -69,11 +68,7 @@ static void release(drum *m)
 {
     m->regime = REGIME_FLOWING;
     m->integ = (int)m->p[DRUM_P_solver] == DRUM_SOLVER_CVODE ? INTEG_CVODE : INTEG_PROJ;
-    m->ts = m->t;
-    m->pj_valid = 0;
-    m->pj_c = NAN;
-    m->dwell_t = NAN;
-    m->pj_moved = 0;
+    drum_proj_begin(m, 0);
     m->avalanches = drum_count_add(m->avalanches, 1);
     m->need_reinit = 1;
     drum_logf(m, DRUM_LOG_EVENT, "release %ld at t = %.9g s, theta = %.6f deg", m->avalanches, m->t,
@@ -92,7 +87,6 @@ drum_status drum_restart(drum *m, double t0)
     m->tot_steps = m->tot_rhs = m->tot_jac = 0;
     m->pj_steps = m->pj_evals = m->pj_redone = 0;
     m->integ = INTEG_PROJ;
-    m->dwell_t = NAN;
     drum_enter_rest(m);
     return drum_solver_reinit(m) == 0 ? DRUM_OK : DRUM_ERROR;
 }
@@ -267,11 +261,7 @@ static void to_cvode(drum *m)
 static void to_projection(drum *m)
 {
     m->integ = INTEG_PROJ;
-    m->pj_moved = 1;
-    m->ts = m->t;
-    m->pj_valid = 0;
-    m->pj_c = NAN;
-    m->dwell_t = NAN;
+    drum_proj_begin(m, 1);
     drum_logf(m, DRUM_LOG_EVENT, "a face slower than %g m/s at t = %.9g s: the projection stepper takes over",
               m->c.u_lo, m->t);
 }

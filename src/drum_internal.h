@@ -203,7 +203,15 @@ typedef enum { PROJ_RUNNING = 0, PROJ_STOPPED, PROJ_DWELLED } drum_proj_event;
 drum_status drum_proj_lookahead(drum *m);
 drum_status drum_proj_advance(drum *m, double t_end, long *budget, drum_proj_event *ev);
 int drum_proj_settle(drum *m);
-double drum_proj_cmin(const drum *m);
+/* The stepper starts afresh from the stored state at t: no look-ahead, the wave speed to be
+ * computed, no dwell; `moved` whether a face has moved since the release. */
+void drum_proj_begin(drum *m, int moved);
+
+/* Where the look-ahead step from ts ends: its end, or the stop inside it. */
+static inline double drum_proj_next_time(const drum *m)
+{
+    return m->pj_stop ? m->ts + m->pj_alpha * m->pj_dt : m->ts + m->pj_dt;
+}
 
 /* drum_mirror_ls.c */
 SUNLinearSolver drum_mirror_ls_create(drum *m);

@@ -54,7 +54,7 @@ void drum_outputs_of(const drum *m, double out[DRUM_Y_COUNT])
     /* Inside a projection step (drum_proj.c): the outputs interpolate linearly between the
      * stored state at ts and the look-ahead step's end, which drum_advance computed. */
     if (!flowing || m->integ != INTEG_PROJ || !(m->t > m->ts) || !m->pj_valid) return;
-    const double t_next = m->pj_stop ? m->ts + m->pj_alpha * m->pj_dt : m->ts + m->pj_dt;
+    const double t_next = drum_proj_next_time(m);
     const double w = (m->t - m->ts) / (t_next - m->ts);
     double nx[DRUM_Y_COUNT];
     outputs_of_state(m, m->pj_h, m->pj_U, m->pj_theta, !m->pj_stop, nx);

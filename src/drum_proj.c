@@ -241,7 +241,16 @@ static int statically_stable(const drum *m, const double *h, double theta)
     return 1;
 }
 
-double drum_proj_cmin(const drum *m) { return PROJ_CMIN_SCALE * sqrt(m->c.g * m->c.R); }
+static double cmin_of(const drum *m) { return PROJ_CMIN_SCALE * sqrt(m->c.g * m->c.R); }
+
+void drum_proj_begin(drum *m, int moved)
+{
+    m->ts = m->t;
+    m->pj_valid = 0;
+    m->pj_c = NAN;
+    m->dwell_t = NAN;
+    m->pj_moved = moved;
+}
 
 drum_status drum_proj_lookahead(drum *m)
 {
@@ -255,7 +264,7 @@ drum_status drum_proj_lookahead(drum *m)
         const drum_frame f = drum_frame_of(c, m->theta);
         speed = max_speed(m, m->U, &f);
     }
-    const double cmin = drum_proj_cmin(m);
+    const double cmin = cmin_of(m);
     double dt = cfl * c->dx / fmax(speed, cmin);
     /* the frame's coefficients are frozen over a step: it turns by at most PROJ_MAX_TURN */
     if (fabs(m->omega) * dt > PROJ_MAX_TURN) dt = PROJ_MAX_TURN / fabs(m->omega);
@@ -318,7 +327,7 @@ static void take_step(drum *m)
  * (the step's U are all 0, so h did not move), and theta turns with the drum from there. */
 static void take_stop(drum *m)
 {
-    const double t_stop = m->ts + m->pj_alpha * m->pj_dt;
+    const double t_stop = drum_proj_next_time(m);
     memcpy(m->h, m->pj_h, sizeof(double) * (size_t)m->c.N);
     memset(m->U, 0, sizeof(double) * (size_t)(m->c.N + 1));
     m->theta += m->omega * (t_stop - m->ts);
@@ -333,7 +342,7 @@ drum_status drum_proj_advance(drum *m, double t_end, long *budget, drum_proj_eve
     while (m->t < t_end) {
         drum_status st = drum_proj_lookahead(m);
         if (st != DRUM_OK) return st;
-        const double t_next = m->pj_stop ? m->ts + m->pj_alpha * m->pj_dt : m->ts + m->pj_dt;
+        const double t_next = drum_proj_next_time(m);
         if (t_next > t_end) {
             m->t = t_end; /* between two steps: the outputs interpolate */
             return DRUM_OK;

@@ -281,7 +281,7 @@ drum_status drum_state_load(drum *m, const unsigned char *buf, size_t len)
     const int mid_step = regime == REGIME_FLOWING && integ == INTEG_PROJ && t > ts;
     if (finite && !moving && mid_step) {
         const drum_status la = drum_proj_lookahead(&cand);
-        const double t_next = cand.pj_stop ? ts + cand.pj_alpha * cand.pj_dt : ts + cand.pj_dt;
+        const double t_next = drum_proj_next_time(&cand);
         beyond_step = la != DRUM_OK || !(t <= t_next);
     }
     if (finite && !moving && !beyond_step) {
