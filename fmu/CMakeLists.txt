@@ -20,16 +20,21 @@ add_custom_target(fmu_vr_table DEPENDS ${DRUMFMU_VR_TABLE})
 
 set(_stage ${CMAKE_CURRENT_BINARY_DIR}/stage)
 add_library(RotatingDrum SHARED
-  fmu_instance.c
+  # entry points: the fmi2 functions, each delegating to the services below
   fmu_lifecycle.c
-  fmu_model.c
   fmu_values.c
   fmu_cosim.c
+  fmu_fmustate.c
+  fmu_unsupported.c
+  # services, none of which calls back into a file that calls it
+  fmu_instance.c
+  fmu_model.c
   fmu_snapshot.c
   fmu_serialize.c
   fmu_log.c
+  fmu_state.c
+  fmu_clock.c
   fmu_resource.c
-  fmu_unsupported.c
   ${DRUMFMU_VR_TABLE})
 add_dependencies(RotatingDrum fmu_vr_table)
 target_include_directories(RotatingDrum PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

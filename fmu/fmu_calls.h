@@ -2,27 +2,28 @@
  * (section 4.2.4). A call outside its set returns fmi2Error with a logged message and
  * leaves the state as it was.
  *
- *                          inst init done fail term err fatal
+ *                          inst init done fail term err
  * SetDebugLogging           x    x    x    x    x    x
- * FreeInstance              x    x    x    x    x    x    x    (always: it must not leak)
+ * FreeInstance              x    x    x    x    x    x         (always: it must not leak)
  * SetupExperiment           x
  * EnterInitializationMode   x
  * ExitInitializationMode         x
  * Terminate                           x    x
  * Reset                     x    x    x    x    x    x
  * GetReal/Integer/...            x    x    x    x    x
- * SetReal/Integer/...       x    x    x                       (done: inputs only)
+ * SetReal/Integer/...       x    x    x                  (done: inputs only)
  * Get/Set/FreeFMUstate,     x    x    x    x    x    x
  *   (De)Serialize...
  * GetDirectionalDerivative       x    x    x    x    x
  * SetRealInputDerivatives   x    x    x
  * GetRealOutputDerivatives            x    x    x    x
  * DoStep                              x
- * CancelStep                                                  (only while a step is pending: never)
+ * CancelStep                                             (only while a step is pending: never)
  * Get*Status                          x    x    x
  *
  * inst = instantiated, init = initializationMode, done = stepComplete, fail = stepFailed,
- * term = terminated, err = error. Model Exchange functions are never allowed.
+ * term = terminated, err = error. The functions this FMU does not provide (Model Exchange,
+ * derivatives) answer fmi2Error in every state (fmu_unsupported.c).
  *
  * FMU_NESTABLE_*: whether the function may run while another fmi2 call on the same instance
  * is in progress (the host's logger calling back). Only what reads values, status or
@@ -32,6 +33,8 @@
  * model is then between two communication points, not at one a master could come back to. */
 #ifndef DRUMFMU_FMU_CALLS_H
 #define DRUMFMU_FMU_CALLS_H
+
+#include "fmu_state.h"
 
 #define FMU_LIVE (FMU_INSTANTIATED | FMU_INITIALIZATION_MODE | FMU_STEP_COMPLETE | FMU_STEP_FAILED | \
                   FMU_TERMINATED | FMU_ERROR)
@@ -73,8 +76,6 @@
 #define FMU_ALLOW_fmi2GetIntegerStatus FMU_STEPPED
 #define FMU_ALLOW_fmi2GetBooleanStatus FMU_STEPPED
 #define FMU_ALLOW_fmi2GetStringStatus FMU_STEPPED
-
-#define FMU_ALLOW_MODEL_EXCHANGE 0u
 
 #define FMU_NESTABLE_fmi2SetDebugLogging 1
 #define FMU_NESTABLE_fmi2FreeInstance 0

@@ -9,23 +9,9 @@
 
 #include "drum.h"
 #include "fmi2.h"
-#include "fmu_log.h"
+#include "fmu_calls.h"
+#include "fmu_state.h"
 #include "fmu_vars.h"
-
-/* The co-simulation states of the FMI 2.0 state machine, as bits so that each function
- * can name the set in which it may be called (fmu_calls.h). stepInProgress and
- * stepCanceled never occur: fmi2DoStep is synchronous. */
-typedef enum {
-    FMU_INSTANTIATED = 1u << 0,
-    FMU_INITIALIZATION_MODE = 1u << 1,
-    FMU_STEP_COMPLETE = 1u << 2,
-    FMU_STEP_FAILED = 1u << 3,
-    FMU_TERMINATED = 1u << 4,
-    FMU_ERROR = 1u << 5,
-    FMU_FATAL = 1u << 6
-} fmu_state;
-
-#define FMU_ALL_STATES 0x7Fu
 
 /* Catches a host passing something that is not (or no longer) one of our instances. */
 #define FMU_INSTANCE_MAGIC 0x44724d46u
@@ -64,12 +50,16 @@ typedef struct fmu {
     double m_p[DRUM_P_COUNT]; /* the parameters m was created with */
 } fmu;
 
-const char *fmu_state_name(fmu_state st);
+/* A new instance in state instantiated, parameters and inputs at their start values; NULL,
+ * after telling the logger why, when memory runs out. */
+fmu *fmu_instance_create(const char *name, fmi2CallbackLogger logger, fmi2ComponentEnvironment env,
+                         const char *resource_location, int logging_on);
 
 /* Entry and exit of every fmi2 function that takes an instance. fmu_begin returns NULL,
  * after logging why when it can, for an invalid instance or a call the current state does
  * not allow; otherwise it traces the call and makes the C locale current. fmu_finish
- * restores the host's locale and returns the status. */
+ * restores the host's locale, frees the instance when a free is pending and the outermost
+ * call returns, and returns the status. */
 fmu *fmu_begin(fmi2Component c, unsigned allowed, int nestable, const char *function, int trace);
 fmi2Status fmu_finish(fmu *s, fmi2Status status);
 
@@ -77,26 +67,12 @@ fmi2Status fmu_finish(fmu *s, fmi2Status status);
 /* For functions that trace themselves, with their arguments. */
 #define FMU_BEGIN_UNTRACED(c, function) fmu_begin((c), FMU_ALLOW_##function, FMU_NESTABLE_##function, #function, 0)
 
-/* Parameters and inputs back to the start values of modelDescription.xml. */
-void fmu_set_start_values(fmu *s);
+/* fmi2FreeInstance from inside the logger: the outer call still uses the instance, so the
+ * free waits for it. Returns 1 when c is an instance with a call in progress (the free is
+ * then pending), 0 otherwise. */
+int fmu_instance_free_deferred(fmi2Component c);
 
-/* The model for the current parameters: created on first use and re-created when a
- * parameter changed since (initialization mode). Logs and returns fmi2Error when the
- * parameters do not form a valid set. */
-fmi2Status fmu_model_ready(fmu *s);
-void fmu_model_drop(fmu *s);
-/* Hands the glue's input values to the model. */
-fmi2Status fmu_model_apply_inputs(fmu *s);
-double fmu_time(const fmu *s);
-/* How far fmi2DoStep's currentCommunicationPoint may lie from the FMU's time now for a step h,
- * and how far past a defined stopTime a step may end (fmu_cosim.c says why). */
-double fmu_time_tolerance(double now, double h);
-double fmu_stop_margin(double t_stop);
-
-/* fmuResourceLocation (a file: URI) to a plain path without trailing slash. Returns 1 with
- * *path malloc'ed, 0 when uri is not a local file: URI, -1 when out of memory. */
-int fmu_resource_path(const char *uri, char **path);
-
-#include "fmu_calls.h"
+/* Back to instantiated: no model, parameters and inputs at their start values, no experiment. */
+void fmu_instance_reset(fmu *s);
 
 #endif

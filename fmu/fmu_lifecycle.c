@@ -1,7 +1,62 @@
-/* From instantiated through initialization to terminated. */
+/* The instance's life, from fmi2Instantiate through initialization to fmi2Terminate,
+ * fmi2Reset and fmi2FreeInstance, and the calls that concern the instance as a whole
+ * (logging, platform). Entry points only: the work is done by the services they call. */
+#include "fmi2.h"
 #include "fmu_instance.h"
+#include "fmu_log.h"
+#include "fmu_model.h"
 
 #include <math.h>
+#include <string.h>
+
+fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2String fmuGUID,
+                              fmi2String fmuResourceLocation, const fmi2CallbackFunctions *functions,
+                              fmi2Boolean visible, fmi2Boolean loggingOn)
+{
+    (void)visible; /* there is no user interface to show */
+    fmi2CallbackLogger logger = functions ? functions->logger : NULL;
+    fmi2ComponentEnvironment env = functions ? functions->componentEnvironment : NULL;
+    const char *label = instanceName ? instanceName : "";
+    const fmu_log_category E = FMU_LOG_STATUS_ERROR;
+    if (!logger) return NULL; /* with nobody to tell why, refuse silently */
+    if (!instanceName || !instanceName[0]) {
+        fmu_log_raw(logger, env, label, fmi2Error, E, "fmi2Instantiate: instanceName must be a non-empty string");
+        return NULL;
+    }
+    if (fmuType != fmi2CoSimulation) {
+        fmu_log_raw(logger, env, label, fmi2Error, E,
+                    "fmi2Instantiate: %s is a Co-Simulation FMU; Model Exchange (fmuType %d) is not supported",
+                    fmu_model_identifier, (int)fmuType);
+        return NULL;
+    }
+    if (!fmuGUID || strcmp(fmuGUID, fmu_guid) != 0) {
+        fmu_log_raw(logger, env, label, fmi2Error, E,
+                    "fmi2Instantiate: fmuGUID \"%s\" does not match this binary's \"%s\": the binary and "
+                    "modelDescription.xml come from different builds",
+                    fmuGUID ? fmuGUID : "(null)", fmu_guid);
+        return NULL;
+    }
+    return fmu_instance_create(instanceName, logger, env, fmuResourceLocation, loggingOn != fmi2False);
+}
+
+void fmi2FreeInstance(fmi2Component c)
+{
+    if (fmu_instance_free_deferred(c)) return;
+    fmu *s = FMU_BEGIN(c, fmi2FreeInstance);
+    if (s) s->free_pending = 1; /* freed by the fmu_finish of the outermost call: this one */
+    fmu_finish(s, fmi2OK);
+}
+
+fmi2Status fmi2Reset(fmi2Component c)
+{
+    fmu *s = FMU_BEGIN(c, fmi2Reset);
+    if (s) fmu_instance_reset(s);
+    return fmu_finish(s, s ? fmi2OK : fmi2Error);
+}
+
+const char *fmi2GetTypesPlatform(void) { return fmi2TypesPlatform; }
+
+const char *fmi2GetVersion(void) { return fmi2Version; }
 
 fmi2Status fmi2SetupExperiment(fmi2Component c, fmi2Boolean toleranceDefined, fmi2Real tolerance,
                                fmi2Real startTime, fmi2Boolean stopTimeDefined, fmi2Real stopTime)
@@ -83,4 +138,38 @@ fmi2Status fmi2Terminate(fmi2Component c)
     fmu *s = FMU_BEGIN(c, fmi2Terminate);
     if (s) s->state = FMU_TERMINATED;
     return fmu_finish(s, s ? fmi2OK : fmi2Error);
+}
+
+/* All or nothing: an unknown category name rejects the whole call, so the host never
+ * ends up with half of what it asked for. */
+fmi2Status fmi2SetDebugLogging(fmi2Component c, fmi2Boolean loggingOn, size_t nCategories,
+                               const fmi2String categories[])
+{
+    fmu *s = FMU_BEGIN(c, fmi2SetDebugLogging);
+    fmi2Status status = fmi2Error;
+    if (s) {
+        unsigned bits = 0;
+        status = fmi2OK;
+        if (nCategories > 0 && !categories) {
+            fmu_log(s, fmi2Error, FMU_LOG_STATUS_ERROR, "fmi2SetDebugLogging: categories is NULL but nCategories = %zu",
+                    nCategories);
+            status = fmi2Error;
+        }
+        for (size_t i = 0; status == fmi2OK && i < nCategories; i++) {
+            int k = fmu_log_category_of(categories[i]);
+            if (k < 0) {
+                fmu_log(s, fmi2Error, FMU_LOG_STATUS_ERROR,
+                        "fmi2SetDebugLogging: unknown log category \"%s\" (known: logEvents, logSolver, "
+                        "logStatusWarning, logStatusError, logAll, logFmiCalls)",
+                        categories[i] ? categories[i] : "(null)");
+                status = fmi2Error;
+            }
+            bits |= k >= 0 ? 1u << k : 0u;
+        }
+        if (status == fmi2OK) {
+            if (nCategories == 0) bits = FMU_LOG_MASK_ALL;
+            s->log_mask = loggingOn ? (s->log_mask | bits) : (s->log_mask & ~bits);
+        }
+    }
+    return fmu_finish(s, status);
 }

@@ -1,4 +1,6 @@
-/* Message formatting and delivery, the drum logger adapter and fmi2SetDebugLogging. */
+/* Message formatting and delivery, and the drum logger adapter. */
+#include "fmu_log.h"
+
 #include "fmu_instance.h"
 
 #include <stdarg.h>
@@ -95,43 +97,9 @@ void fmu_drum_logger(void *ctx, drum_log_kind kind, const char *message)
         deliver(s->logger, s->env, s->name, status, cat, message);
 }
 
-static int category_index(const char *name)
+int fmu_log_category_of(const char *name)
 {
     for (int i = 0; name && i < FMU_LOG_COUNT; i++)
         if (strcmp(name, fmu_log_category_names[i]) == 0) return i;
     return -1;
-}
-
-/* All or nothing: an unknown category name rejects the whole call, so the host never
- * ends up with half of what it asked for. */
-fmi2Status fmi2SetDebugLogging(fmi2Component c, fmi2Boolean loggingOn, size_t nCategories,
-                               const fmi2String categories[])
-{
-    fmu *s = FMU_BEGIN(c, fmi2SetDebugLogging);
-    fmi2Status status = fmi2Error;
-    if (s) {
-        unsigned bits = 0;
-        status = fmi2OK;
-        if (nCategories > 0 && !categories) {
-            fmu_log(s, fmi2Error, FMU_LOG_STATUS_ERROR, "fmi2SetDebugLogging: categories is NULL but nCategories = %zu",
-                    nCategories);
-            status = fmi2Error;
-        }
-        for (size_t i = 0; status == fmi2OK && i < nCategories; i++) {
-            int k = category_index(categories[i]);
-            if (k < 0) {
-                fmu_log(s, fmi2Error, FMU_LOG_STATUS_ERROR,
-                        "fmi2SetDebugLogging: unknown log category \"%s\" (known: logEvents, logSolver, "
-                        "logStatusWarning, logStatusError, logAll, logFmiCalls)",
-                        categories[i] ? categories[i] : "(null)");
-                status = fmi2Error;
-            }
-            bits |= k >= 0 ? 1u << k : 0u;
-        }
-        if (status == fmi2OK) {
-            if (nCategories == 0) bits = FMU_LOG_MASK_ALL;
-            s->log_mask = loggingOn ? (s->log_mask | bits) : (s->log_mask & ~bits);
-        }
-    }
-    return fmu_finish(s, status);
 }

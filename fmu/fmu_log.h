@@ -19,6 +19,8 @@ typedef enum {
 #define FMU_LOG_MASK_ALL ((1u << FMU_LOG_COUNT) - 1u)
 
 extern const char *const fmu_log_category_names[FMU_LOG_COUNT];
+/* The category of that name in modelDescription.xml, or -1. */
+int fmu_log_category_of(const char *name);
 
 struct fmu;
 

@@ -1,6 +1,6 @@
 /* fmuResourceLocation: hosts write file:/p, file:///p or file://localhost/p, with or without
  * a trailing slash, percent-encoded (RFC 8089, RFC 3986). We keep the decoded local path. */
-#include "fmu_instance.h"
+#include "fmu_resource.h"
 
 #include <stdlib.h>
 #include <string.h>

@@ -13,7 +13,11 @@
  *   8  FNV-1a 64 of every byte before it
  *
  * Anything else (another magic, version, guid, count, length or checksum) is refused. */
+#include "fmu_serialize.h"
+
 #include "fmu_bytes.h"
+#include "fmu_clock.h"
+#include "fmu_log.h"
 #include "fmu_snapshot.h"
 
 #include <inttypes.h>
@@ -256,52 +260,4 @@ fmu_snapshot *fmu_snapshot_read(fmu *s, const unsigned char *buf, size_t len)
         }
     }
     return snap;
-}
-
-fmi2Status fmi2SerializedFMUstateSize(fmi2Component c, fmi2FMUstate FMUstate, size_t *size)
-{
-    fmu *s = FMU_BEGIN(c, fmi2SerializedFMUstateSize);
-    fmi2Status status = fmi2Error;
-    fmu_snapshot *snap = s ? fmu_snapshot_check(s, FMUstate, "fmi2SerializedFMUstateSize") : NULL;
-    if (snap && !size) {
-        fmu_log(s, fmi2Error, FMU_LOG_STATUS_ERROR, "fmi2SerializedFMUstateSize: size is NULL");
-    } else if (snap) {
-        *size = fmu_snapshot_serialized_size(snap);
-        status = fmi2OK;
-    }
-    return fmu_finish(s, status);
-}
-
-fmi2Status fmi2SerializeFMUstate(fmi2Component c, fmi2FMUstate FMUstate, fmi2Byte serializedState[], size_t size)
-{
-    fmu *s = FMU_BEGIN(c, fmi2SerializeFMUstate);
-    fmi2Status status = fmi2Error;
-    fmu_snapshot *snap = s ? fmu_snapshot_check(s, FMUstate, "fmi2SerializeFMUstate") : NULL;
-    size_t need = snap ? fmu_snapshot_serialized_size(snap) : 0;
-    if (snap && (!serializedState || size < need)) {
-        fmu_log(s, fmi2Error, FMU_LOG_STATUS_ERROR,
-                "fmi2SerializeFMUstate: the buffer holds %zu bytes; the state needs %zu (fmi2SerializedFMUstateSize)",
-                serializedState ? size : 0, need);
-    } else if (snap) {
-        fmu_snapshot_write(snap, (unsigned char *)serializedState, need);
-        status = fmi2OK;
-    }
-    return fmu_finish(s, status);
-}
-
-fmi2Status fmi2DeSerializeFMUstate(fmi2Component c, const fmi2Byte serializedState[], size_t size,
-                                   fmi2FMUstate *FMUstate)
-{
-    fmu *s = FMU_BEGIN(c, fmi2DeSerializeFMUstate);
-    fmi2Status status = fmi2Error;
-    if (s && !FMUstate) {
-        fmu_log(s, fmi2Error, FMU_LOG_STATUS_ERROR, "fmi2DeSerializeFMUstate: FMUstate is NULL");
-    } else if (s) {
-        fmu_snapshot *snap = fmu_snapshot_read(s, (const unsigned char *)serializedState, size);
-        if (snap) {
-            *FMUstate = snap;
-            status = fmi2OK;
-        }
-    }
-    return fmu_finish(s, status);
 }

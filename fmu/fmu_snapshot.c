@@ -1,5 +1,8 @@
-/* fmi2GetFMUstate, fmi2SetFMUstate, fmi2FreeFMUstate. */
+/* FMU states in memory: made from the instance, kept on its list, put back into it. */
 #include "fmu_snapshot.h"
+
+#include "fmu_log.h"
+#include "fmu_model.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -72,26 +75,16 @@ static int capture(fmu *s, fmu_snapshot *snap)
     return ok;
 }
 
-/* FMI lets the host pass a state it got earlier to be overwritten in place. */
-fmi2Status fmi2GetFMUstate(fmi2Component c, fmi2FMUstate *FMUstate)
+fmu_snapshot *fmu_snapshot_take(fmu *s)
 {
-    fmu *s = FMU_BEGIN(c, fmi2GetFMUstate);
-    fmi2Status status = fmi2Error;
-    if (s && !FMUstate) {
-        fmu_log(s, fmi2Error, FMU_LOG_STATUS_ERROR, "fmi2GetFMUstate: FMUstate is NULL");
-    } else if (s && (!*FMUstate || fmu_snapshot_check(s, *FMUstate, "fmi2GetFMUstate"))) {
-        fmu_snapshot *snap = fmu_snapshot_new(s);
-        if (!snap) {
-            fmu_log(s, fmi2Error, FMU_LOG_STATUS_ERROR, "fmi2GetFMUstate: out of memory");
-        } else if (!capture(s, snap)) {
-            fmu_snapshot_free(snap);
-        } else {
-            fmu_snapshot_free(*FMUstate);
-            *FMUstate = snap;
-            status = fmi2OK;
-        }
+    fmu_snapshot *snap = fmu_snapshot_new(s);
+    if (!snap) {
+        fmu_log(s, fmi2Error, FMU_LOG_STATUS_ERROR, "fmi2GetFMUstate: out of memory");
+    } else if (!capture(s, snap)) {
+        fmu_snapshot_free(snap);
+        snap = NULL;
     }
-    return fmu_finish(s, status);
+    return snap;
 }
 
 /* Loads the saved model state into a model built with the saved parameters: the current
@@ -117,14 +110,12 @@ static int restore_model(fmu *s, const fmu_snapshot *snap)
     return ok;
 }
 
-fmi2Status fmi2SetFMUstate(fmi2Component c, fmi2FMUstate FMUstate)
+fmi2Status fmu_snapshot_restore(fmu *s, const fmu_snapshot *snap)
 {
-    fmu *s = FMU_BEGIN(c, fmi2SetFMUstate);
     fmi2Status status = fmi2Error;
-    fmu_snapshot *snap = s ? fmu_snapshot_check(s, FMUstate, "fmi2SetFMUstate") : NULL;
-    if (snap && !restore_model(s, snap)) {
+    if (!restore_model(s, snap)) {
         s->state = FMU_ERROR; /* the model is gone: only reset or another state can help */
-    } else if (snap) {
+    } else {
         s->state = snap->state;
         memcpy(s->p, snap->p, sizeof s->p);
         memcpy(s->in, snap->in, sizeof s->in);
@@ -140,19 +131,5 @@ fmi2Status fmi2SetFMUstate(fmi2Component c, fmi2FMUstate FMUstate)
         }
         if (status > fmi2Warning) s->state = FMU_ERROR;
     }
-    return fmu_finish(s, status);
-}
-
-fmi2Status fmi2FreeFMUstate(fmi2Component c, fmi2FMUstate *FMUstate)
-{
-    fmu *s = FMU_BEGIN(c, fmi2FreeFMUstate);
-    fmi2Status status = fmi2Error;
-    if (s && (!FMUstate || !*FMUstate)) {
-        status = fmi2OK; /* FMI 2.0, 2.1.8: given a null pointer, the call is ignored */
-    } else if (s && fmu_snapshot_check(s, *FMUstate, "fmi2FreeFMUstate")) {
-        fmu_snapshot_free(*FMUstate);
-        *FMUstate = NULL;
-        status = fmi2OK;
-    }
-    return fmu_finish(s, status);
+    return status;
 }

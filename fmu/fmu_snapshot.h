@@ -33,10 +33,10 @@ void fmu_snapshot_free_all(fmu *s);
 /* NULL, after logging, when st is not a live snapshot. */
 fmu_snapshot *fmu_snapshot_check(fmu *s, fmi2FMUstate st, const char *function);
 
-/* The byte format of fmi2SerializeFMUstate (fmu_serialize.c). */
-size_t fmu_snapshot_serialized_size(const fmu_snapshot *snap);
-void fmu_snapshot_write(const fmu_snapshot *snap, unsigned char *buf, size_t len);
-/* NULL, after logging why, when buf is not a state this build can read. */
-fmu_snapshot *fmu_snapshot_read(fmu *s, const unsigned char *buf, size_t len);
+/* A snapshot of s as it is now (fmi2GetFMUstate); NULL, after logging why, when it cannot be
+ * made. */
+fmu_snapshot *fmu_snapshot_take(fmu *s);
+/* Puts s into the state snap holds (fmi2SetFMUstate). Past fmi2Warning, s is in state error. */
+fmi2Status fmu_snapshot_restore(fmu *s, const fmu_snapshot *snap);
 
 #endif

@@ -1,7 +1,9 @@
 /* Functions the FMU exports because every FMI 2.0 binary must, but does not provide:
  * all of Model Exchange, directional derivatives, input and output derivatives, and
  * cancelling a step (steps are synchronous). Each returns fmi2Error and says why. */
+#include "fmi2.h"
 #include "fmu_instance.h"
+#include "fmu_log.h"
 
 static fmi2Status refuse(fmi2Component c, const char *function, const char *why)
 {

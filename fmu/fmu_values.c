@@ -3,7 +3,10 @@
  * A Set call is all or nothing: every value is checked first, and if any is refused none
  * is applied, so a refused call leaves the instance exactly as it was (and the state too:
  * a bad argument is the host's error, not the model's). */
+#include "fmi2.h"
 #include "fmu_instance.h"
+#include "fmu_log.h"
+#include "fmu_model.h"
 
 #include <limits.h>
 #include <math.h>
