@@ -144,10 +144,10 @@ static int settable(fmu *s, const char *fn, const fmu_var *v, double x)
                 v->name, fmu_state_name(s->state));
     } else if (v->causality == FMU_PARAMETER && !param_value_ok((drum_param_id)v->index, x, msg, sizeof msg)) {
         fmu_log(s, fmi2Error, FMU_LOG_STATUS_ERROR, "%s: %s; %s keeps %s", fn, msg, v->name, fmu_num(a, s->p[v->index]));
-    } else if (v->causality == FMU_INPUT && !isfinite(x)) {
-        fmu_log(s, fmi2Error, FMU_LOG_STATUS_ERROR,
-                "%s: %s = %s is refused: its valid range is (-inf, inf), finite numbers only; %s keeps %s", fn,
-                v->name, fmu_num(a, x), v->name, fmu_num(b, s->in[v->index]));
+    } else if (v->causality == FMU_INPUT && drum_omega_check(x, msg, sizeof msg) != DRUM_OK) {
+        /* Omega is the only input (FMU_IN_COUNT == 1); the model owns its rule */
+        fmu_log(s, fmi2Error, FMU_LOG_STATUS_ERROR, "%s: %s; %s keeps %s", fn, msg, v->name,
+                fmu_num(b, s->in[v->index]));
     } else {
         ok = 1;
     }

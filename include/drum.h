@@ -101,8 +101,11 @@ void drum_free(drum *m);
 /* Back to the initial state at time t0 (counters cleared). */
 drum_status drum_restart(drum *m, double t0);
 
-/* Drum rate [rad/s]; held constant until the next call. Non-finite values are refused;
- * DRUM_WARNING when the rate leaves the model's validity (logged once). */
+/* The rule for the drum rate Omega [rad/s]: any finite value. DRUM_OK, or DRUM_ERROR with a
+ * message naming the value and the valid range. */
+drum_status drum_omega_check(double omega, char *msg, size_t len);
+/* Drum rate [rad/s]; held constant until the next call. A value drum_omega_check refuses is
+ * refused (logged); DRUM_WARNING when the rate leaves the model's validity (logged once). */
 drum_status drum_set_omega(drum *m, double omega);
 
 /* Advances to t_end >= drum_time(m). On DRUM_DISCARD/DRUM_ERROR the model stays at the

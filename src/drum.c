@@ -204,8 +204,9 @@ static int check_validity(drum *m, double omega)
 
 drum_status drum_set_omega(drum *m, double omega)
 {
-    if (!isfinite(omega)) {
-        drum_logf(m, DRUM_LOG_ERROR, "Omega = %g rad/s is not finite (valid range: any finite value)", omega);
+    char msg[128];
+    if (drum_omega_check(omega, msg, sizeof msg) != DRUM_OK) {
+        drum_logf(m, DRUM_LOG_ERROR, "%s", msg);
         return DRUM_ERROR;
     }
     const int warned = check_validity(m, omega);

@@ -1,4 +1,4 @@
-/* Parameter table and validation (docs/model.md section 1). Ranges here must match
+/* Parameter table and the validation of parameters and input (docs/model.md section 1). Ranges here must match
  * modelDescription/modelDescription.xml; tests/fmu checks the two agree. */
 #include "drum.h"
 
@@ -56,6 +56,13 @@ drum_status drum_param_check_one(drum_param_id id, double v, char *msg, size_t l
     snprintf(msg, len, "%s = %.17g is outside its valid range %s%.17g, %.17g%s%s", t->name, v,
              t->min_open ? "(" : "[", t->min, t->max, t->max_open ? ")" : "]",
              t->is_integer ? " (an integer)" : "");
+    return DRUM_ERROR;
+}
+
+drum_status drum_omega_check(double omega, char *msg, size_t len)
+{
+    if (isfinite(omega)) return DRUM_OK;
+    snprintf(msg, len, "Omega = %g rad/s is not finite (valid range: any finite value)", omega);
     return DRUM_ERROR;
 }
 
