@@ -7,6 +7,8 @@
 
 #include <stddef.h>
 
+#include "fmi2_functions.h"
+
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -112,51 +114,8 @@ typedef fmi2Status fmi2GetStringStatusTYPE(fmi2Component, const fmi2StatusKind, 
 /* The FMU side exports these names; FMI2_Export makes them the only visible symbols. */
 #ifdef DRUMFMU_BUILDING_FMU
 #define FMI2_Export __attribute__((visibility("default")))
-#define FMI2_DECL(name) FMI2_Export name##TYPE name;
-FMI2_DECL(fmi2GetTypesPlatform)
-FMI2_DECL(fmi2GetVersion)
-FMI2_DECL(fmi2SetDebugLogging)
-FMI2_DECL(fmi2Instantiate)
-FMI2_DECL(fmi2FreeInstance)
-FMI2_DECL(fmi2SetupExperiment)
-FMI2_DECL(fmi2EnterInitializationMode)
-FMI2_DECL(fmi2ExitInitializationMode)
-FMI2_DECL(fmi2Terminate)
-FMI2_DECL(fmi2Reset)
-FMI2_DECL(fmi2GetReal)
-FMI2_DECL(fmi2GetInteger)
-FMI2_DECL(fmi2GetBoolean)
-FMI2_DECL(fmi2GetString)
-FMI2_DECL(fmi2SetReal)
-FMI2_DECL(fmi2SetInteger)
-FMI2_DECL(fmi2SetBoolean)
-FMI2_DECL(fmi2SetString)
-FMI2_DECL(fmi2GetFMUstate)
-FMI2_DECL(fmi2SetFMUstate)
-FMI2_DECL(fmi2FreeFMUstate)
-FMI2_DECL(fmi2SerializedFMUstateSize)
-FMI2_DECL(fmi2SerializeFMUstate)
-FMI2_DECL(fmi2DeSerializeFMUstate)
-FMI2_DECL(fmi2GetDirectionalDerivative)
-FMI2_DECL(fmi2EnterEventMode)
-FMI2_DECL(fmi2NewDiscreteStates)
-FMI2_DECL(fmi2EnterContinuousTimeMode)
-FMI2_DECL(fmi2CompletedIntegratorStep)
-FMI2_DECL(fmi2SetTime)
-FMI2_DECL(fmi2SetContinuousStates)
-FMI2_DECL(fmi2GetDerivatives)
-FMI2_DECL(fmi2GetEventIndicators)
-FMI2_DECL(fmi2GetContinuousStates)
-FMI2_DECL(fmi2GetNominalsOfContinuousStates)
-FMI2_DECL(fmi2SetRealInputDerivatives)
-FMI2_DECL(fmi2GetRealOutputDerivatives)
-FMI2_DECL(fmi2DoStep)
-FMI2_DECL(fmi2CancelStep)
-FMI2_DECL(fmi2GetStatus)
-FMI2_DECL(fmi2GetRealStatus)
-FMI2_DECL(fmi2GetIntegerStatus)
-FMI2_DECL(fmi2GetBooleanStatus)
-FMI2_DECL(fmi2GetStringStatus)
+#define FMI2_DECL(name) FMI2_Export fmi2##name##TYPE fmi2##name;
+FMI2_ALL_FUNCTIONS(FMI2_DECL)
 #undef FMI2_DECL
 #endif
 

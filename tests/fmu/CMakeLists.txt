@@ -69,7 +69,8 @@ if(DRUMFMU_VALGRIND AND NOT DRUMFMU_SANITIZE)
   set_tests_properties(fmu_valgrind_reentry PROPERTIES LABELS slow TIMEOUT 600)
 endif()
 
-add_test(NAME fmu_exports COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_exports.sh ${_so})
+add_test(NAME fmu_exports COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_exports.sh ${_so}
+                                  ${PROJECT_SOURCE_DIR}/include/fmi2_functions.h ${CMAKE_C_COMPILER})
 add_test(NAME fmu_deps COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_deps.sh ${_so})
 add_test(NAME fmu_deps_refuses COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_deps_refuses.sh
                                         ${CMAKE_CURRENT_SOURCE_DIR}/check_deps.sh ${_so})

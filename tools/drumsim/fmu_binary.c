@@ -182,8 +182,8 @@ int fmu_binary_load(const char *dir, const char *model_identifier, fmi2_api *api
             if (k < sizeof missing) k += (size_t)snprintf(missing + k, sizeof missing - k, "%sfmi2" #name, k ? ", " : ""); \
         }                                                                                                              \
     } while (0);
-    DS_FMI2_COMMON(DS_RESOLVE)
-    DS_FMI2_CS(DS_RESOLVE)
+    FMI2_COMMON_FUNCTIONS(DS_RESOLVE)
+    FMI2_CS_FUNCTIONS(DS_RESOLVE)
 #undef DS_RESOLVE
     if (nmissing) {
         int rc = ds_fail(err, "binaries/" DS_PLATFORM "/%s.so lacks %d fmi2 function%s: %s (a Co-Simulation FMU must export all of them)",

@@ -4,21 +4,14 @@
 #define DRUMSIM_FMU_BINARY_H
 
 #include "fmi2.h"
+#include "fmi2_functions.h"
 
 typedef struct {
     void *handle;
     char *path;
-#define DS_FMI2_COMMON(X)                                                                                              \
-    X(GetTypesPlatform) X(GetVersion) X(SetDebugLogging) X(Instantiate) X(FreeInstance) X(SetupExperiment)             \
-    X(EnterInitializationMode) X(ExitInitializationMode) X(Terminate) X(Reset) X(GetReal) X(GetInteger) X(GetBoolean) \
-    X(GetString) X(SetReal) X(SetInteger) X(SetBoolean) X(SetString) X(GetFMUstate) X(SetFMUstate) X(FreeFMUstate)    \
-    X(SerializedFMUstateSize) X(SerializeFMUstate) X(DeSerializeFMUstate) X(GetDirectionalDerivative)
-#define DS_FMI2_CS(X)                                                                                                  \
-    X(SetRealInputDerivatives) X(GetRealOutputDerivatives) X(DoStep) X(CancelStep) X(GetStatus) X(GetRealStatus)      \
-    X(GetIntegerStatus) X(GetBooleanStatus) X(GetStringStatus)
 #define DS_FIELD(name) fmi2##name##TYPE *name;
-    DS_FMI2_COMMON(DS_FIELD)
-    DS_FMI2_CS(DS_FIELD)
+    FMI2_COMMON_FUNCTIONS(DS_FIELD)
+    FMI2_CS_FUNCTIONS(DS_FIELD)
 #undef DS_FIELD
 } fmi2_api;
 
