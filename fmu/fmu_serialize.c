@@ -1,5 +1,5 @@
 /* Serialized FMU state, format version 1. All integers little-endian, reals as IEEE 754
- * binary64 bit patterns (fmu_bytes.h):
+ * binary64 bit patterns (include/byte_codec.h):
  *
  *   8  magic "DRUMFMUS"
  *   4  format version (1)
@@ -15,7 +15,7 @@
  * Anything else (another magic, version, guid, count, length or checksum) is refused. */
 #include "fmu_serialize.h"
 
-#include "fmu_bytes.h"
+#include "byte_codec.h"
 #include "fmu_clock.h"
 #include "fmu_log.h"
 #include "fmu_snapshot.h"
@@ -54,7 +54,7 @@ static int state_of(uint32_t code, fmu_state *st)
     return 0;
 }
 
-static void write_body(const fmu_snapshot *snap, fmu_writer *w, uint64_t total)
+static void write_body(const fmu_snapshot *snap, byte_writer *w, uint64_t total)
 {
     size_t guid_len = strlen(fmu_guid);
     put_bytes(w, magic, sizeof magic);
@@ -77,23 +77,23 @@ static void write_body(const fmu_snapshot *snap, fmu_writer *w, uint64_t total)
 
 size_t fmu_snapshot_serialized_size(const fmu_snapshot *snap)
 {
-    fmu_writer w = {NULL, 0, 0};
+    byte_writer w = {NULL, 0, 0};
     write_body(snap, &w, 0);
     return w.pos + CHECKSUM_LEN;
 }
 
 void fmu_snapshot_write(const fmu_snapshot *snap, unsigned char *buf, size_t len)
 {
-    fmu_writer w = {buf, len, 0};
+    byte_writer w = {buf, len, 0};
     write_body(snap, &w, fmu_snapshot_serialized_size(snap));
-    put_u64(&w, fmu_fnv1a(buf, w.pos));
+    put_u64(&w, byte_fnv1a(buf, w.pos));
 }
 
 /* Checks that the fields before the body make this a version-1 state of this build. */
 static int header_ok(fmu *s, const unsigned char *buf, size_t len)
 {
     const char *fn = "fmi2DeSerializeFMUstate";
-    fmu_reader r = {buf, len, 0, 0};
+    byte_reader r = {buf, len, 0, 0};
     if (!buf || len < HEADER_LEN + CHECKSUM_LEN) {
         fmu_log(s, fmi2Error, FMU_LOG_STATUS_ERROR, "%s: %zu bytes is too short for an FMU state", fn, buf ? len : 0);
         return 0;
@@ -116,8 +116,8 @@ static int header_ok(fmu *s, const unsigned char *buf, size_t len)
                 fn, total, len);
         return 0;
     }
-    fmu_reader tail = {buf + len - CHECKSUM_LEN, CHECKSUM_LEN, 0, 0};
-    if (get_u64(&tail) != fmu_fnv1a(buf, len - CHECKSUM_LEN)) {
+    byte_reader tail = {buf + len - CHECKSUM_LEN, CHECKSUM_LEN, 0, 0};
+    if (get_u64(&tail) != byte_fnv1a(buf, len - CHECKSUM_LEN)) {
         fmu_log(s, fmi2Error, FMU_LOG_STATUS_ERROR, "%s: checksum mismatch: the state is damaged", fn);
         return 0;
     }
@@ -177,7 +177,7 @@ static int experiment_ok(fmu *s, const fmu_snapshot *snap, int has_model)
     return 1;
 }
 
-static int body_ok(fmu *s, fmu_reader *r, fmu_snapshot *snap)
+static int body_ok(fmu *s, byte_reader *r, fmu_snapshot *snap)
 {
     const char *fn = "fmi2DeSerializeFMUstate";
     char msg[512];
@@ -251,7 +251,7 @@ fmu_snapshot *fmu_snapshot_read(fmu *s, const unsigned char *buf, size_t len)
 {
     fmu_snapshot *snap = NULL;
     if (header_ok(s, buf, len)) {
-        fmu_reader body = {buf, len - CHECKSUM_LEN, HEADER_LEN, 0};
+        byte_reader body = {buf, len - CHECKSUM_LEN, HEADER_LEN, 0};
         snap = fmu_snapshot_new(s);
         if (!snap) fmu_log(s, fmi2Error, FMU_LOG_STATUS_ERROR, "fmi2DeSerializeFMUstate: out of memory");
         if (snap && !body_ok(s, &body, snap)) {

@@ -1,5 +1,5 @@
 /* Serialized model state, an explicit byte format (little-endian, fixed width, written
- * byte by byte, so it does not depend on the host's struct layout):
+ * byte by byte with include/byte_codec.h, so it does not depend on the host's struct layout):
  *
  *   offset  size      field
  *   0       4         magic "DRMS"
@@ -28,6 +28,8 @@
  * an instance made with the same parameters (the FMU builds that instance first). */
 #include "drum_internal.h"
 
+#include "byte_codec.h"
+
 #include <float.h>
 #include <math.h>
 #include <stdint.h>
@@ -45,44 +47,6 @@ static size_t size_for(int N)
 
 size_t drum_state_size(const drum *m) { return size_for(m->c.N); }
 
-static unsigned char *put_u32(unsigned char *b, uint32_t v)
-{
-    for (int k = 0; k < 4; k++) b[k] = (unsigned char)(v >> (8 * k));
-    return b + 4;
-}
-static unsigned char *put_u64(unsigned char *b, uint64_t v)
-{
-    for (int k = 0; k < 8; k++) b[k] = (unsigned char)(v >> (8 * k));
-    return b + 8;
-}
-static unsigned char *put_f64(unsigned char *b, double v)
-{
-    uint64_t u;
-    memcpy(&u, &v, 8);
-    return put_u64(b, u);
-}
-static uint32_t get_u32(const unsigned char **b)
-{
-    uint32_t v = 0;
-    for (int k = 0; k < 4; k++) v |= (uint32_t)(*b)[k] << (8 * k);
-    *b += 4;
-    return v;
-}
-static uint64_t get_u64(const unsigned char **b)
-{
-    uint64_t v = 0;
-    for (int k = 0; k < 8; k++) v |= (uint64_t)(*b)[k] << (8 * k);
-    *b += 8;
-    return v;
-}
-static double get_f64(const unsigned char **b)
-{
-    uint64_t u = get_u64(b);
-    double v;
-    memcpy(&v, &u, 8);
-    return v;
-}
-
 drum_status drum_state_save(const drum *m, unsigned char *buf, size_t len)
 {
     const int N = m->c.N;
@@ -90,33 +54,33 @@ drum_status drum_state_save(const drum *m, unsigned char *buf, size_t len)
         drum_logf(m, DRUM_LOG_ERROR, "state buffer of %zu bytes is too small: %zu needed", len, size_for(N));
         return DRUM_ERROR;
     }
-    unsigned char *b = buf;
-    memcpy(b, "DRMS", 4);
-    b = put_u32(b + 4, STATE_VERSION);
-    b = put_u32(b, (uint32_t)N);
-    b = put_u32(b, (uint32_t)m->regime);
-    for (int i = 0; i < DRUM_P_COUNT; i++) b = put_f64(b, m->p[i]);
-    b = put_f64(b, m->t);
-    b = put_f64(b, m->omega);
-    b = put_f64(b, m->theta_stop);
+    byte_writer w = {buf, len, 0}, *b = &w;
+    put_bytes(b, "DRMS", 4);
+    put_u32(b, STATE_VERSION);
+    put_u32(b, (uint32_t)N);
+    put_u32(b, (uint32_t)m->regime);
+    for (int i = 0; i < DRUM_P_COUNT; i++) put_f64(b, m->p[i]);
+    put_f64(b, m->t);
+    put_f64(b, m->omega);
+    put_f64(b, m->theta_stop);
     long s, r, j;
     drum_solver_counters(m, &s, &r, &j);
-    b = put_u64(b, (uint64_t)m->avalanches);
-    b = put_u64(b, (uint64_t)s);
-    b = put_u64(b, (uint64_t)r);
-    b = put_u64(b, (uint64_t)j);
-    b = put_f64(b, m->theta);
-    for (int i = 0; i < N; i++) b = put_f64(b, m->h[i]);
-    for (int j = 1; j < N; j++) b = put_f64(b, m->U[j]);
-    b = put_u64(b, (uint64_t)m->integ);
-    b = put_f64(b, m->ts);
-    b = put_f64(b, m->dwell_t);
-    b = put_u64(b, (uint64_t)m->pj_steps);
-    b = put_u64(b, (uint64_t)m->pj_evals);
-    b = put_u64(b, (uint64_t)m->pj_redone);
-    b = put_f64(b, m->pj_c);
-    b = put_u64(b, (uint64_t)m->pj_moved);
-    return DRUM_OK;
+    put_u64(b, (uint64_t)m->avalanches);
+    put_u64(b, (uint64_t)s);
+    put_u64(b, (uint64_t)r);
+    put_u64(b, (uint64_t)j);
+    put_f64(b, m->theta);
+    for (int i = 0; i < N; i++) put_f64(b, m->h[i]);
+    for (int j = 1; j < N; j++) put_f64(b, m->U[j]);
+    put_u64(b, (uint64_t)m->integ);
+    put_f64(b, m->ts);
+    put_f64(b, m->dwell_t);
+    put_u64(b, (uint64_t)m->pj_steps);
+    put_u64(b, (uint64_t)m->pj_evals);
+    put_u64(b, (uint64_t)m->pj_redone);
+    put_f64(b, m->pj_c);
+    put_u64(b, (uint64_t)m->pj_moved);
+    return w.pos == size_for(N) ? DRUM_OK : DRUM_ERROR; /* size_for and the fields agree */
 }
 
 drum_status drum_state_load(drum *m, const unsigned char *buf, size_t len)
@@ -125,10 +89,10 @@ drum_status drum_state_load(drum *m, const unsigned char *buf, size_t len)
         drum_logf(m, DRUM_LOG_ERROR, "not a drum state: %zu bytes without the DRMS magic", len);
         return DRUM_ERROR;
     }
-    const unsigned char *b = buf + 4;
-    const uint32_t version = get_u32(&b);
-    const uint32_t N = get_u32(&b);
-    const uint32_t regime = get_u32(&b);
+    byte_reader rd = {buf, len, 4, 0}, *b = &rd;
+    const uint32_t version = get_u32(b);
+    const uint32_t N = get_u32(b);
+    const uint32_t regime = get_u32(b);
     if (version != STATE_VERSION) {
         drum_logf(m, DRUM_LOG_ERROR, "drum state format version %u, this model reads version %u only%s", version,
                   STATE_VERSION, version < STATE_VERSION ? " (an older build's state: it lacks the integrator "
@@ -145,7 +109,7 @@ drum_status drum_state_load(drum *m, const unsigned char *buf, size_t len)
         return DRUM_ERROR;
     }
     double p[DRUM_P_COUNT];
-    for (int i = 0; i < DRUM_P_COUNT; i++) p[i] = get_f64(&b);
+    for (int i = 0; i < DRUM_P_COUNT; i++) p[i] = get_f64(b);
     for (int i = 0; i < DRUM_P_COUNT; i++)
         if (!(p[i] == m->p[i])) {
             drum_logf(m, DRUM_LOG_ERROR, "drum state was saved with %s = %.17g, this instance has %.17g: "
@@ -153,9 +117,9 @@ drum_status drum_state_load(drum *m, const unsigned char *buf, size_t len)
                       m->p[i]);
             return DRUM_ERROR;
         }
-    const double t = get_f64(&b), omega = get_f64(&b), theta_stop = get_f64(&b);
+    const double t = get_f64(b), omega = get_f64(b), theta_stop = get_f64(b);
     uint64_t count[4];
-    for (int k = 0; k < 4; k++) count[k] = get_u64(&b);
+    for (int k = 0; k < 4; k++) count[k] = get_u64(b);
     if (!isfinite(t) || !isfinite(omega) || !(fabs(theta_stop) < M_PI / 2)) {
         drum_logf(m, DRUM_LOG_ERROR, "drum state holds t = %g s, Omega = %g rad/s, theta_stop = %g rad: "
                   "t and Omega must be finite, abs(theta_stop) below 90 deg", t, omega, theta_stop);
@@ -173,7 +137,7 @@ drum_status drum_state_load(drum *m, const unsigned char *buf, size_t len)
             return DRUM_ERROR;
         }
     const long av = (long)count[0], s = (long)count[1], r = (long)count[2], j = (long)count[3];
-    const double theta = get_f64(&b);
+    const double theta = get_f64(b);
     if (!(fabs(theta) < M_PI / 2)) {
         drum_logf(m, DRUM_LOG_ERROR, "drum state holds theta = %g rad: abs(theta) must be below 90 deg", theta);
         return DRUM_ERROR;
@@ -203,7 +167,7 @@ drum_status drum_state_load(drum *m, const unsigned char *buf, size_t len)
     }
     int finite = 1;
     for (uint32_t i = 0; i < N; i++) {
-        h[i] = get_f64(&b);
+        h[i] = get_f64(b);
         finite = finite && isfinite(h[i]);
     }
     U[0] = U[N] = 0.0;
@@ -211,15 +175,15 @@ drum_status drum_state_load(drum *m, const unsigned char *buf, size_t len)
      * drum_root5, which is valid for finite arguments only (U_13 = -1.1e227 loaded, and gave
      * finite but meaningless outputs, theta_dot = 6.7e288, then a NaN after its discard). */
     for (uint32_t k = 1; k < N; k++) {
-        U[k] = get_f64(&b);
+        U[k] = get_f64(b);
         finite = finite && isfinite(U[k] * U[k]);
     }
-    const uint64_t integ = get_u64(&b);
-    const double ts = get_f64(&b), dwell_t = get_f64(&b);
+    const uint64_t integ = get_u64(b);
+    const double ts = get_f64(b), dwell_t = get_f64(b);
     uint64_t pj[3];
-    for (int k = 0; k < 3; k++) pj[k] = get_u64(&b);
-    const double pj_c = get_f64(&b);
-    const uint64_t moved = get_u64(&b);
+    for (int k = 0; k < 3; k++) pj[k] = get_u64(b);
+    const double pj_c = get_f64(b);
+    const uint64_t moved = get_u64(b);
     const int solver = (int)m->p[DRUM_P_solver];
     const char *bad_integ = NULL;
     if (integ > INTEG_CVODE) bad_integ = "an unknown integrator";
