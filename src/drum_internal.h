@@ -184,10 +184,15 @@ void drum_remove_mass_defect(drum *m);
 /* drum_kernels.c */
 void drum_kernels_vector(N_Vector v);
 void drum_kernels_band(SUNMatrix A, SUNLinearSolver LS);
-sunindextype drum_band_lu(SUNMatrixContent_Band a, sunindextype *piv); /* 0 or 1 + singular column */
-void drum_band_solve(const SUNMatrixContent_Band a, const sunindextype *piv, double *x);
-void drum_band_solve2(const SUNMatrixContent_Band a, const sunindextype *pa, double *xa,
-                      const SUNMatrixContent_Band b, const sunindextype *pb, double *xb);
+/* The kernels handle the model's band only, half-bandwidth BAND_HALF with the fill-in rows
+ * SUNBandMatrix reserves (ml = 2, s_mu = 4). */
+static inline int drum_band_shape_ok(const SUNMatrixContent_Band a) { return a->ml == 2 && a->s_mu == 4; }
+/* 0; 1 + the first zero column when singular; -1 for a matrix of another shape. */
+sunindextype drum_band_lu(SUNMatrixContent_Band a, sunindextype *piv);
+/* Solve with drum_band_lu's factors in place of x: 0, or -1 for a matrix of another shape. */
+int drum_band_solve(const SUNMatrixContent_Band a, const sunindextype *piv, double *x);
+int drum_band_solve2(const SUNMatrixContent_Band a, const sunindextype *pa, double *xa,
+                     const SUNMatrixContent_Band b, const sunindextype *pb, double *xb);
 
 /* The first member of a custom direct solver's content (drum_direct_ls). */
 typedef struct drum_ls_head {

@@ -227,20 +227,24 @@ static inline __attribute__((always_inline)) sunindextype lu_fixed(SUNMatrixCont
     return 0;
 }
 
-/* LU with partial pivoting within the band; returns 0, or 1 + the first zero column.
- * The diagonal is kept as its reciprocal: back substitution is a chain of dependent rows,
- * and a division in each link was a third of the solve's time. */
+/* LU with partial pivoting within the band. The diagonal is kept as its reciprocal: back
+ * substitution is a chain of dependent rows, and a division in each link was a third of the
+ * solve's time. Only the model's shape (BAND_HALF = 2: ml = 2, s_mu = 4) is built. */
 sunindextype drum_band_lu(SUNMatrixContent_Band a, sunindextype *piv)
 {
-    if (a->ml == 2 && a->s_mu == 4) return lu_fixed(a, piv, 2, 4);
-    return a->N + 1; /* no other shape is ever built (BAND_HALF) */
+    if (!drum_band_shape_ok(a)) return -1;
+    return lu_fixed(a, piv, 2, 4);
 }
 
+/* SUNDIALS' convention for a direct solver: a singular matrix is the recoverable
+ * SUNLS_LUFACT_FAIL (CVODE retries with a smaller step), with 1 + the zero column kept as the
+ * last flag; a matrix of another shape is an unrecoverable SUNLS_ILL_INPUT. */
 static int ls_setup(SUNLinearSolver S, SUNMatrix A)
 {
     SUNLinearSolverContent_Band s = (SUNLinearSolverContent_Band)S->content;
-    s->last_flag = drum_band_lu(SM_CONTENT_B(A), s->pivots);
-    return s->last_flag == 0 ? SUNLS_SUCCESS : (int)s->last_flag;
+    const sunindextype flag = drum_band_lu(SM_CONTENT_B(A), s->pivots);
+    s->last_flag = flag < 0 ? SUNLS_ILL_INPUT : flag;
+    return flag == 0 ? SUNLS_SUCCESS : (flag > 0 ? SUNLS_LUFACT_FAIL : SUNLS_ILL_INPUT);
 }
 
 /* Substitutions for the one shape the model builds, ml = 2 and s_mu = 4 (CVODE's matrix and
@@ -358,25 +362,24 @@ static inline __attribute__((always_inline)) void solve_chains(chain *c, int nc,
         for (int q = 0; q < nc; q++) back_row(c[q].a, c[q].x, k, k < SMU ? k : SMU);
 }
 
-void drum_band_solve(const SUNMatrixContent_Band a, const sunindextype *piv, double *xd)
+int drum_band_solve(const SUNMatrixContent_Band a, const sunindextype *piv, double *xd)
 {
-    if (a->ml != SOLVE_ML || a->s_mu != SOLVE_SMU) return; /* no other shape is factored (drum_band_lu) */
+    if (!drum_band_shape_ok(a)) return -1; /* drum_band_lu factored no such matrix */
     chain c = {.a = a, .piv = piv, .x = xd};
     solve_chains(&c, 1, a->N);
+    return 0;
 }
 
 /* Two solves with factors of the same size in one pass; each system sees exactly the
  * operations of drum_band_solve, in the same order. */
-void drum_band_solve2(const SUNMatrixContent_Band a, const sunindextype *pa, double *xa,
-                      const SUNMatrixContent_Band b, const sunindextype *pb, double *xb)
+int drum_band_solve2(const SUNMatrixContent_Band a, const sunindextype *pa, double *xa,
+                     const SUNMatrixContent_Band b, const sunindextype *pb, double *xb)
 {
-    if (b->N != a->N || a->ml != SOLVE_ML || a->s_mu != SOLVE_SMU || b->ml != SOLVE_ML || b->s_mu != SOLVE_SMU) {
-        drum_band_solve(a, pa, xa);
-        drum_band_solve(b, pb, xb);
-        return;
-    }
+    if (!drum_band_shape_ok(a) || !drum_band_shape_ok(b)) return -1;
+    if (b->N != a->N) return drum_band_solve(a, pa, xa) | drum_band_solve(b, pb, xb);
     chain c[2] = {{.a = a, .piv = pa, .x = xa}, {.a = b, .piv = pb, .x = xb}};
     solve_chains(c, 2, a->N);
+    return 0;
 }
 
 static int ls_solve(SUNLinearSolver S, SUNMatrix A, N_Vector x, N_Vector b, sunrealtype tol)
@@ -385,9 +388,9 @@ static int ls_solve(SUNLinearSolver S, SUNMatrix A, N_Vector x, N_Vector b, sunr
     SUNLinearSolverContent_Band s = (SUNLinearSolverContent_Band)S->content;
     double *xd = DAT(x);
     if (xd != DAT(b)) memcpy(xd, DAT(b), sizeof(double) * (size_t)NV_LENGTH_S(x));
-    drum_band_solve(SM_CONTENT_B(A), s->pivots, xd);
-    s->last_flag = SUNLS_SUCCESS;
-    return SUNLS_SUCCESS;
+    const int flag = drum_band_solve(SM_CONTENT_B(A), s->pivots, xd) == 0 ? SUNLS_SUCCESS : SUNLS_ILL_INPUT;
+    s->last_flag = flag;
+    return flag;
 }
 
 static SUNMatrix m_clone(SUNMatrix A);

@@ -23,9 +23,9 @@
  * blocks A and Bh themselves to be regular, not only M. For CVODE's matrices M = I - gamma J
  * they are: the g rows have a diagonal of exactly 1 and the U rows 1 plus gamma times the
  * friction and advection stiffness, so only cancellation could make a block singular; a
- * second reader measured the solves on CVODE's own matrices to 4e-15 relative (43 000 solves
- * at N = 4 to 200, rtol 1e-3 to 1e-8). Should a block ever be singular, the set-up returns a
- * positive flag and CVODE retries with a smaller step (a recoverable failure).
+ * check of the solves on CVODE's own matrices measured them to 4e-15 relative (43 000 solves
+ * at N = 4 to 200, rtol 1e-3 to 1e-8). Should a block ever be singular, the set-up returns
+ * SUNLS_LUFACT_FAIL and CVODE retries with a smaller step (a recoverable failure).
  *
  * Against the previous solver (one band LU of the whole matrix in that basis, half-bandwidth
  * 5 and fill to 10) this needs the flops of a natural-order band LU (half-bandwidth 2,
@@ -103,7 +103,7 @@ static sunindextype side_setup(mirror_ls *k, const SUNMatrixContent_Band a, int 
         memset(w, 0, sizeof(double) * (size_t)nT);
         for (sunindextype i = nT - 2 < 0 ? 0 : nT - 2; i < nT; i++) w[i] = seen(a, no, i, nT + q);
     }
-    drum_band_solve2(x, s->piv, s->W, x, s->piv, s->W + nT);
+    if (drum_band_solve2(x, s->piv, s->W, x, s->piv, s->W + nT) != 0) return -1;
     for (int r = 0; r < NI; r++)
         for (int q = 0; q < NE; q++) {
             const sunindextype col = nT - NE + q;
@@ -162,15 +162,19 @@ static int ml_setup(SUNLinearSolver S, SUNMatrix A)
     const SUNMatrixContent_Band a = SM_CONTENT_B(A);
     const sunindextype nT = k->nT;
     double Z0[NI][NI], Z1[NI][NI], X[NI][NI];
+    if (!drum_band_shape_ok(a) || a->N != k->n) {
+        k->head.last_flag = SUNLS_ILL_INPUT;
+        return SUNLS_ILL_INPUT;
+    }
     sunindextype flag = side_setup(k, a, 0, Z0);
     if (flag == 0) {
         flag = side_setup(k, a, 1, Z1);
         /* side 1's column j is y's column n-1-j: report it in y's numbering (1 + index) */
-        if (flag != 0) flag = k->n + 1 - flag;
+        if (flag > 0) flag = k->n + 1 - flag;
     }
-    if (flag != 0) {
-        k->head.last_flag = flag;
-        return (int)flag;
+    if (flag != 0) { /* the blocks are built here in the one shape the kernels take: flag > 0 */
+        k->head.last_flag = flag > 0 ? flag : SUNLS_ILL_INPUT;
+        return flag > 0 ? SUNLS_LUFACT_FAIL : SUNLS_ILL_INPUT;
     }
     for (int r = 0; r < NI; r++)
         for (int q = 0; q < NI; q++)
@@ -185,7 +189,7 @@ static int ml_setup(SUNLinearSolver S, SUNMatrix A)
         k->piv[j] = l;
         if (k->S[l][j] == 0.0) {
             k->head.last_flag = nT + j + 1; /* a column of the central block (folded basis) */
-            return (int)k->head.last_flag;
+            return SUNLS_LUFACT_FAIL;
         }
         /* only the columns still to be eliminated: the multipliers stay where the forward
          * solve, which swaps as it goes, expects them */
@@ -232,7 +236,10 @@ static int ml_solve(SUNLinearSolver S, SUNMatrix A, N_Vector x, N_Vector b, sunr
     for (sunindextype i = 1; i < nT; i += 2) bot->y[i] = -bd[n - 1 - i];
     double r[NI], w[NI], xi[NI], xh[NI];
     for (int q = 0; q < NI; q++) r[q] = bd[nT + q];
-    drum_band_solve2(SM_CONTENT_B(top->X), top->piv, top->y, SM_CONTENT_B(bot->X), bot->piv, bot->y);
+    if (drum_band_solve2(SM_CONTENT_B(top->X), top->piv, top->y, SM_CONTENT_B(bot->X), bot->piv, bot->y) != 0) {
+        k->head.last_flag = SUNLS_ILL_INPUT;
+        return SUNLS_ILL_INPUT;
+    }
     for (int q = 0; q < NI; q++)
         r[q] -= coupling(top, nT, q) + k->sg[q] * coupling(bot, nT, NI - 1 - q);
     /* fold, solve, unfold the central block */

@@ -184,10 +184,12 @@ static int case_run(drum *m, double gamma)
         for (sunindextype i = zs[q] - 2; i <= zs[q] + 2; i++)
             if (i >= 0 && i < n) SM_ELEMENT_B(M, i, zs[q]) = 0.0;
         const int flag = SUNLinSolSetup(L, M);
-        /* SUNDIALS' convention: 1 + the index of the singular column, in y's numbering */
-        if (flag != zs[q] + 1)
-            FAIL("a matrix with column %ld zero gave flag %d, not %ld, at N = %d", (long)zs[q], flag,
-                 (long)zs[q] + 1, N);
+        /* SUNDIALS' convention: the recoverable SUNLS_LUFACT_FAIL, with 1 + the index of the
+         * singular column, in y's numbering, as the last flag */
+        const long last = (long)SUNLinSolLastFlag(L);
+        if (flag != SUNLS_LUFACT_FAIL || last != zs[q] + 1)
+            FAIL("a matrix with column %ld zero gave flag %d (last flag %ld), not SUNLS_LUFACT_FAIL (%ld), at "
+                 "N = %d", (long)zs[q], flag, last, (long)zs[q] + 1, N);
     }
 
     SUNLinSolFree(L); SUNLinSolFree(Lm); SUNLinSolFree(Lp);
