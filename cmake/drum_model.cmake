@@ -3,16 +3,29 @@
 # the same sources again with its own instrumentation (and may be configured on its own, with
 # clang, when the main compiler is gcc), so that the two cannot drift apart.
 
-# SUNDIALS is linked statically so the .fmu runs where SUNDIALS is not installed.
-set(_sundials_libs cvode nvecserial sunmatrixband sunlinsolband sunnonlinsolnewton)
+# SUNDIALS is linked statically so the .fmu runs where SUNDIALS is not installed. CVODE 6.x
+# only: SUNDIALS 7 removed CVodeSetErrHandlerFn and changed SUNContext_Create, which
+# src/drum_solver.c calls, so CMake refuses any other major version here.
+# Debian's SUNDIALSConfig.cmake asks for OpenMP on behalf of nvecopenmp, which the model does not
+# link; a compiler without OpenMP (clang without libomp, for the fuzz build) gets a stand-in.
+if(NOT TARGET OpenMP::OpenMP_C)
+  find_package(OpenMP QUIET COMPONENTS C)
+  if(NOT TARGET OpenMP::OpenMP_C)
+    add_library(OpenMP::OpenMP_C INTERFACE IMPORTED)
+  endif()
+endif()
+find_package(SUNDIALS 6.0...<7.0 CONFIG REQUIRED)
 set(SUNDIALS_STATIC_LIBS "")
-foreach(_l IN LISTS _sundials_libs)
-  find_library(SUNDIALS_${_l}_A NAMES libsundials_${_l}.a REQUIRED)
-  list(APPEND SUNDIALS_STATIC_LIBS ${SUNDIALS_${_l}_A})
+foreach(_l cvode nvecserial sunmatrixband sunlinsolband sunnonlinsolnewton)
+  if(NOT TARGET SUNDIALS::${_l}_static)
+    message(FATAL_ERROR "SUNDIALS ${SUNDIALS_VERSION} has no static library ${_l} (SUNDIALS::${_l}_static)")
+  endif()
+  list(APPEND SUNDIALS_STATIC_LIBS SUNDIALS::${_l}_static)
 endforeach()
-find_path(SUNDIALS_INCLUDE_DIR cvode/cvode.h REQUIRED)
+get_target_property(SUNDIALS_INCLUDE_DIR SUNDIALS::cvode_static INTERFACE_INCLUDE_DIRECTORIES)
 # GMRES serves only the study variants (src/study), which the FMU does not link.
-find_library(SUNDIALS_sunlinsolspgmr_A NAMES libsundials_sunlinsolspgmr.a REQUIRED)
+set(SUNDIALS_sunlinsolspgmr_A SUNDIALS::sunlinsolspgmr_static)
+message(STATUS "SUNDIALS ${SUNDIALS_VERSION} (static) from ${SUNDIALS_DIR}")
 
 set(DRUM_MODEL_SOURCES
   drum_params.c
@@ -29,7 +42,7 @@ set(DRUM_MODEL_SOURCES
 get_filename_component(_drum_src ${CMAKE_CURRENT_LIST_DIR}/../src ABSOLUTE)
 list(TRANSFORM DRUM_MODEL_SOURCES PREPEND ${_drum_src}/)
 
-# No fused multiply-adds: Omega -> -Omega mirrors the solution to round-off (MODEL.md fact 5)
+# No fused multiply-adds: Omega -> -Omega mirrors the solution to round-off (docs/model.md section 5, fact 5)
 # only if x and -x go through the same roundings, and a contraction the compiler makes on one
 # side of an expression and not on its mirror breaks that (with -march=native, physics_mirror
 # measured 9e-8 rad against its 1e-9). Baseline x86-64 has no FMA, so this changes nothing there.
