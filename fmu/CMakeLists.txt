@@ -18,6 +18,19 @@ add_custom_command(
   VERBATIM)
 add_custom_target(fmu_vr_table DEPENDS ${DRUMFMU_VR_TABLE})
 
+# The binaries folder is named for the platform (FMI 2.0, section 2.4: linux64, win64, darwin64, ...).
+if(CMAKE_SYSTEM_NAME STREQUAL "Linux")
+  set(_os linux)
+elseif(CMAKE_SYSTEM_NAME STREQUAL "Windows")
+  set(_os win)
+elseif(CMAKE_SYSTEM_NAME STREQUAL "Darwin")
+  set(_os darwin)
+else()
+  message(FATAL_ERROR "FMI 2.0 names no binaries folder for ${CMAKE_SYSTEM_NAME}")
+endif()
+math(EXPR _bits "8 * ${CMAKE_SIZEOF_VOID_P}")
+set(DRUMFMU_PLATFORM ${_os}${_bits} CACHE INTERNAL "the FMU's binaries folder (FMI 2.0 platform name)")
+
 set(_stage ${CMAKE_CURRENT_BINARY_DIR}/stage)
 add_library(RotatingDrum SHARED
   # entry points: the fmi2 functions, each delegating to the services below
@@ -51,7 +64,7 @@ set_target_properties(RotatingDrum PROPERTIES
   PREFIX ""
   OUTPUT_NAME RotatingDrum
   C_VISIBILITY_PRESET hidden
-  LIBRARY_OUTPUT_DIRECTORY ${_stage}/binaries/linux64
+  LIBRARY_OUTPUT_DIRECTORY ${_stage}/binaries/${DRUMFMU_PLATFORM}
   LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/exports.map)
 
 # The archive: the layout FMI 2.0 prescribes, zipped from the staging directory.

@@ -2,6 +2,7 @@
  * is given (--xsd DIR) or found in the installed fmpy package. */
 #include "commands.h"
 #include "fmu_archive.h"
+#include "fmu_binary.h"
 #include "model_description.h"
 #include "util.h"
 #include "validate.h"
@@ -38,9 +39,9 @@ int ds_cmd_validate(const ds_options *o, FILE *out)
     for (int k = 0; k < 2; k++) {
         const md_interface *f = k ? &md.me : &md.cs;
         if (!f->present || !f->model_identifier) continue;
-        char *so = ds_sprintf("%s/binaries/linux64/%s.so", ar.dir, f->model_identifier);
+        char *so = ds_sprintf("%s/binaries/" DS_PLATFORM "/%s.so", ar.dir, f->model_identifier);
         if (access(so, R_OK) != 0)
-            ds_diag_add(&d, DS_WARNING, 0, f->line, "no binaries/linux64/%s.so: the FMU cannot run on this platform",
+            ds_diag_add(&d, DS_WARNING, 0, f->line, "no binaries/" DS_PLATFORM "/%s.so: the FMU cannot run on this platform",
                         f->model_identifier);
         free(so);
     }

@@ -10,7 +10,6 @@
 #include <string.h>
 #include <unistd.h>
 
-#define DS_PLATFORM "linux64"
 
 static void list_platforms(const char *dir, char *buf, size_t n)
 {

@@ -1,10 +1,28 @@
-/* fmu_binary.h: loads binaries/linux64/<modelIdentifier>.so with dlopen (RTLD_LOCAL) and resolves
+/* fmu_binary.h: loads binaries/<platform>/<modelIdentifier>.so (linux64 on 64-bit Linux) with dlopen (RTLD_LOCAL) and resolves
  * the fmi2 functions, naming every one that is missing. */
 #ifndef DRUMSIM_FMU_BINARY_H
 #define DRUMSIM_FMU_BINARY_H
 
 #include "fmi2.h"
 #include "fmi2_functions.h"
+
+/* The binaries folder of the platform drumsim was built for (FMI 2.0, section 2.4). */
+#include <stdint.h>
+
+#if defined(__linux__)
+#define DS_OS "linux"
+#elif defined(_WIN32)
+#define DS_OS "win"
+#elif defined(__APPLE__)
+#define DS_OS "darwin"
+#else
+#error "FMI 2.0 names no binaries folder for this platform"
+#endif
+#if UINTPTR_MAX == 0xFFFFFFFFFFFFFFFFu
+#define DS_PLATFORM DS_OS "64"
+#else
+#define DS_PLATFORM DS_OS "32"
+#endif
 
 typedef struct {
     void *handle;
