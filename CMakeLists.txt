@@ -7,7 +7,13 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
 endif()
-add_compile_options(-Wall -Wextra -Werror)
+add_compile_options(-Wall -Wextra)
+# Off by default so that a newer compiler's new warning does not stop a user's build; CI
+# (tests/run_all.sh with CI=true) turns it on, so no warning gets into the tree.
+option(DRUMFMU_WERROR "Treat compiler warnings as errors" OFF)
+if(DRUMFMU_WERROR)
+  add_compile_options(-Werror)
+endif()
 
 option(DRUMFMU_SANITIZE "Build host tools and tests with ASan and UBSan" OFF)
 

@@ -4,11 +4,15 @@
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
 "$top/tools/setup.sh" --peers
-cmake -S "$top" -B "$top/build" -DCMAKE_BUILD_TYPE=Release >/dev/null
+# CI builds with warnings as errors (DRUMFMU_WERROR); a local run warns and goes on.
+werror=OFF
+if [ "${CI:-}" = true ]; then werror=ON; fi
+cmake -S "$top" -B "$top/build" -DCMAKE_BUILD_TYPE=Release -DDRUMFMU_WERROR=$werror >/dev/null
 cmake --build "$top/build" -j2
 ctest --test-dir "$top/build" --output-on-failure -j2
 if [ "${DRUMFMU_SKIP_SANITIZE:-0}" != 1 ]; then
-  cmake -S "$top" -B "$top/build-sanitize" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDRUMFMU_SANITIZE=ON >/dev/null
+  cmake -S "$top" -B "$top/build-sanitize" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDRUMFMU_SANITIZE=ON \
+    -DDRUMFMU_WERROR=$werror >/dev/null
   cmake --build "$top/build-sanitize" -j2
   # drumsim's own suite already ran under the sanitizers (the drumsim_sanitize test); here
   # the unit tests of src/ and the C hosts of the FMU, physics and stability suites, which
