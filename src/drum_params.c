@@ -6,7 +6,7 @@
 #include <math.h>
 #include <stdio.h>
 
-#define DEG (M_PI / 180.0)
+#define RAD_PER_DEG (M_PI / 180.0)
 
 /* name, min, max, min_open, max_open, is_integer, start */
 static const drum_param_info table[DRUM_P_COUNT] = {
@@ -73,7 +73,7 @@ drum_status drum_params_check(const double p[DRUM_P_COUNT], char *msg, size_t le
     const double mu1 = tan(p[DRUM_P_theta1]);
     if (!(p[DRUM_P_theta1] < p[DRUM_P_theta2])) {
         snprintf(msg, len, "theta1 = %.6g deg must be below theta2 = %.6g deg (0 < theta1 < theta2 < 90 deg)",
-                 p[DRUM_P_theta1] / DEG, p[DRUM_P_theta2] / DEG);
+                 p[DRUM_P_theta1] / RAD_PER_DEG, p[DRUM_P_theta2] / RAD_PER_DEG);
         return DRUM_ERROR;
     }
     if (!(p[DRUM_P_mu_w] <= mu1)) {
@@ -83,12 +83,12 @@ drum_status drum_params_check(const double p[DRUM_P_COUNT], char *msg, size_t le
     }
     if (!(p[DRUM_P_theta_start] > p[DRUM_P_theta1])) {
         snprintf(msg, len, "theta_start = %.6g deg must exceed theta1 = %.6g deg (valid range (theta1, 90 deg))",
-                 p[DRUM_P_theta_start] / DEG, p[DRUM_P_theta1] / DEG);
+                 p[DRUM_P_theta_start] / RAD_PER_DEG, p[DRUM_P_theta1] / RAD_PER_DEG);
         return DRUM_ERROR;
     }
     if (!(fabs(p[DRUM_P_theta_0]) < p[DRUM_P_theta_start])) {
         snprintf(msg, len, "theta_0 = %.6g deg: abs(theta_0) must be below theta_start = %.6g deg",
-                 p[DRUM_P_theta_0] / DEG, p[DRUM_P_theta_start] / DEG);
+                 p[DRUM_P_theta_0] / RAD_PER_DEG, p[DRUM_P_theta_start] / RAD_PER_DEG);
         return DRUM_ERROR;
     }
     /* Each value may be in range and the set still leave the double range on the way, at
