@@ -16,7 +16,7 @@ set(DRUMSIM_PARSER_SOURCES "${DRUMSIM_PARSER_SOURCES}" CACHE INTERNAL "drumsim p
 
 add_library(drumsim_core STATIC
   ${DRUMSIM_PARSER_SOURCES}
-  fmu_archive.c fmu_binary.c fmu.c fmu_instance.c plan.c master.c progress.c
+  fmu_archive.c fmu_binary.c fmu.c slave.c plan.c master.c progress.c
   cmd_info.c cmd_validate.c cmd_run.c cmd_verify.c)
 target_include_directories(drumsim_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/include)
 target_compile_definitions(drumsim_core PRIVATE DRUMSIM_VENV="${DRUMSIM_VENV}")

@@ -6,7 +6,7 @@
 #define DRUMSIM_MASTER_H
 
 #include "csv.h"
-#include "fmu_instance.h"
+#include "slave.h"
 #include "plan.h"
 
 #include <signal.h>

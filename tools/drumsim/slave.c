@@ -1,5 +1,5 @@
-/* fmu_instance.c: see fmu_instance.h. */
-#include "fmu_instance.h"
+/* slave.c: see slave.h. */
+#include "slave.h"
 
 #include "util.h"
 

@@ -1,7 +1,8 @@
-/* fmu_instance.h: one instance of a loaded FMU. Every fmi2 call goes through these wrappers, which
- * keep the FMU's last logged message and, when asked, print each call and its status to stderr. */
-#ifndef DRUMSIM_FMU_INSTANCE_H
-#define DRUMSIM_FMU_INSTANCE_H
+/* slave.h: one instance of a loaded FMU (a co-simulation slave, in FMI 2.0's word). Every fmi2
+ * call goes through these wrappers, which keep the FMU's last logged message and, when asked,
+ * print each call and its status to stderr. */
+#ifndef DRUMSIM_SLAVE_H
+#define DRUMSIM_SLAVE_H
 
 #include "fmu.h"
 
