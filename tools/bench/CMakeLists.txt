@@ -1,6 +1,7 @@
 # Benchmarks: built with the project, run by hand (tools/bench/run_benchmarks.sh), never timed in tests.
-# drum_bench is acc_run under the name the scripts and docs use: one program, one loop.
-add_executable(drum_bench accuracy/acc_run.c)
+# drum_bench: the production model (or a CVODE study variant) on the benchmark's driver loop;
+# run_benchmarks.sh and accuracy/sweep.py run it.
+add_executable(drum_bench drum_bench.c)
 target_link_libraries(drum_bench PRIVATE drum_study)
 add_subdirectory(explicit)
 add_executable(narrow_decay narrow_decay.c)

@@ -1,12 +1,12 @@
-/* acc_run (also built as drum_bench): runs the production model (src/, through drum.h, or
+/* drum_bench: runs the production model (src/, through drum.h, or
  * with variant=K one of CVODE's study variants of src/study/drum_study.h) at a drum rate and prints one key=value line: CPU time, real-time factor, solver
  * counters and the avalanche statistics, the same line as explicit_ref
  * (tools/bench/explicit/bench_report.h). Speed is measured here, never in tests. Also
  *   Omega2=.. switch=..  a drum rate switching every `switch` seconds, Omega first;
  *   series=FILE          theta, flux, torque on the sampling grid and the events;
  *   more digits; event times and angles at full precision.
- * Usage: acc_run [T=600] [h=0.01] [Omega=0.02] [Omega2=.. switch=..] [series=FILE] [NAME=VALUE] */
-#include "../explicit/bench_report.h"
+ * Usage: drum_bench [T=600] [h=0.01] [Omega=0.02] [Omega2=.. switch=..] [series=FILE] [NAME=VALUE] */
+#include "explicit/bench_report.h"
 #include "drum_study.h"
 
 #include <stdint.h>
@@ -32,7 +32,7 @@ static void on_log(void *ctx, drum_log_kind kind, const char *msg)
         else if (sscanf(msg, "pile at rest at t = %lf s, theta_stop = %lf", &t, &th) == 2)
             br_stop(drum_time(the_model), theta);
     } else if (kind != DRUM_LOG_SOLVER) {
-        fprintf(stderr, "acc_run: %s\n", msg);
+        fprintf(stderr, "drum_bench: %s\n", msg);
     }
 }
 
@@ -84,7 +84,7 @@ int main(int argc, char **argv)
     drum_params_default(p);
     br_opts o;
     double variant = 0.0;
-    if (br_parse(argc, argv, p, &o, "acc_run", variant_extra, &variant)) return 2;
+    if (br_parse(argc, argv, p, &o, "drum_bench", variant_extra, &variant)) return 2;
     drum *m = drum_study_create(p, (int)variant, 0.0, on_log, NULL);
     if (!m) return 1;
     const int N = (int)p[DRUM_P_N];

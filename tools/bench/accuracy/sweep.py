@@ -4,9 +4,9 @@
 Its page renders into BUILD/accuracy/accuracy.md (with the plots in BUILD/accuracy/accuracy/);
 docs/accuracy.md is made by wp_study.py and keeps a summary of this study's results as
 measured at cc38eae. Its runs pin solver=3 (cvode) and pick CVODE's linear-solver variants
-of src/study with acc_run's variant=0..4.
+of src/study with drum_bench's variant=0..4.
 
-Runs the production model through tools/bench/accuracy/acc_run (drum_bench's loop with an
+Runs the production model through tools/bench/drum_bench (the benchmark's loop with an
 input switch and theta(t) series), drum_bench itself for one cross-check, and the explicit
 exact-Coulomb scheme tools/bench/explicit/explicit_ref, all as subprocesses that print one
 key=value line. Every timed point is run `--reps` times (default 3) and the median CPU time
@@ -80,7 +80,7 @@ class Runner:
         self.build = build
         self.work = os.path.join(build, "accuracy")
         os.makedirs(os.path.join(self.work, "series"), exist_ok=True)
-        self.bins = {"cvode": os.path.join(build, "tools/bench/accuracy/acc_run"),
+        self.bins = {"cvode": os.path.join(build, "tools/bench/drum_bench"),
                      "explicit": os.path.join(build, "tools/bench/explicit/explicit_ref"),
                      "bench": os.path.join(build, "tools/bench/drum_bench")}
         self.cache_path = os.path.join(self.work, "runs.json")
@@ -163,7 +163,7 @@ def load_series(rec):
 
 
 def errors(rec, ref, scene):
-    """Error measures of rec against ref (both acc_run/explicit_ref records)."""
+    """Error measures of rec against ref (both drum_bench/explicit_ref records)."""
     e = {}
     if not rec or not rec.get("ok") or not ref or not ref.get("ok"):
         return None
@@ -271,7 +271,7 @@ def stage_sweep(R, P):
 
 
 def stage_check(R, P):
-    """drum_bench itself against explicit_ref at N = 200 (the brief's cross-check), and the
+    """drum_bench itself against explicit_ref at N = 200 (the cross-check), and the
     explicit scheme at the reference grid."""
     jobs = []
     for s in ["s1", "s2"]:
@@ -429,10 +429,10 @@ def report(R, P, out_md, out_png, cmdline):
       f"(measured inside the programs), the median of {R.reps} repeats, on this machine with two cores shared "
       "with other work (two runs at a time).\n")
     w("## Programs and scenes\n")
-    w("- `acc_run` (tools/bench/accuracy/acc_run.c): the production model through `drum.h`, on drum_bench's loop "
+    w("- `drum_bench` (tools/bench/drum_bench.c): the production model through `drum.h`, on the benchmark's loop "
       "(sampling step h = 0.01 s, statistics over the whole cycles after the first), with an input that switches "
       "every `switch` seconds and theta, flux and torque written on the sampling grid. The cross-check section "
-      "runs drum_bench itself.")
+      "compares its avalanche statistics with explicit_ref's.")
     w("- `explicit_ref` (tools/bench/explicit/explicit_ref.c): the same semi-discrete model (same grid, same pile "
       "frame, M2 = sum x_i^2 dx) by a fixed-step explicit scheme with exact per-face Coulomb stick-slip projection "
       "and the unregularised D(U); no CVODE, no threshold. dt from the wave-speed bound at CFL `cfl` "
@@ -659,10 +659,10 @@ def report(R, P, out_md, out_png, cmdline):
             continue
         a = SCENES[s]["args"]
         runs = [("drum_bench N=200", R.get("bench", a + ["N=200"]))]
-        runs += [(f"acc_run N=200 rtol=1e-9 u_reg={u}", R.get("cvode", a + ["N=200", "rtol=1e-9", f"u_reg={u}"]))
+        runs += [(f"drum_bench N=200 rtol=1e-9 u_reg={u}", R.get("cvode", a + ["N=200", "rtol=1e-9", f"u_reg={u}"]))
                  for u in ["1e-4", "1e-5"]]
         runs += [(f"explicit N=200 cfl={c}", R.get("explicit", a + ["N=200", f"cfl={c}"])) for c in P["cfls"]]
-        runs += [("reference (acc_run N=1600)", refs[s]),
+        runs += [("reference (drum_bench N=1600)", refs[s]),
                  ("explicit N=1600 cfl=0.5", R.get("explicit", a + ["N=1600", "cfl=0.5"])),
                  ("explicit N=1600 cfl=0.25", R.get("explicit", a + ["N=1600", "cfl=0.25"]))]
         c_small = [R.get("explicit", a + ["N=200", f"cfl={c}"]) for c in P["cfls"][-2:]]
@@ -786,7 +786,7 @@ def report(R, P, out_md, out_png, cmdline):
     for prog in ["cvode", "explicit"]:
         r = R.get(prog, ["Omega=0", "T=1e6", "h=1"])
         if r and r.get("ok"):
-            w(f"- `{'acc_run' if prog == 'cvode' else 'explicit_ref'} Omega=0 T=1e6 h=1` (10^6 communication steps "
+            w(f"- `{'drum_bench' if prog == 'cvode' else 'explicit_ref'} Omega=0 T=1e6 h=1` (10^6 communication steps "
               f"at rest): CPU {fmt(r['cpu'])} s, steps {r['kv']['steps']:.0f}, rhs {r['kv']['rhs']:.0f}.")
     w("")
     fig.tight_layout()

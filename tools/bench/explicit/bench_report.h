@@ -1,6 +1,6 @@
 /* bench_report.h: the driver loop and the key=value report shared by explicit_ref (this
- * folder) and acc_run (tools/bench/accuracy/), so that both print exactly what drum_bench
- * prints, computed the same way, plus the extras the accuracy sweep needs:
+ * folder) and drum_bench (tools/bench/drum_bench.c), so that both print the same line,
+ * computed the same way, with the extras the accuracy sweep needs:
  *   - a piecewise-constant drum rate: Omega for [0, switch), Omega2 for [switch, 2 switch), ...
  *   - series=FILE: "t theta flux torque" on the sampling grid h (full precision), and the
  *     events (release t theta / stop t theta_stop, rad) in FILE.events;
