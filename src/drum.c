@@ -61,6 +61,12 @@ void drum_enter_rest(drum *m)
         m->theta_stop = m->theta;
         drum_logf(m, DRUM_LOG_EVENT, "pile at rest at t = %.9g s, theta_stop = %.6f deg", m->t,
                   m->theta_stop * 180.0 / M_PI);
+        /* once per avalanche, so that a host can follow the integrators' work (logSolver) */
+        long steps, rhs, jac;
+        drum_solver_counters(m, &steps, &rhs, &jac);
+        drum_logf(m, DRUM_LOG_SOLVER, "after avalanche %ld: projection stepper %ld steps, %ld flux evaluations "
+                  "(%ld steps redone); CVODE %ld steps, %ld right-hand sides, %ld Jacobians", m->avalanches,
+                  m->pj_steps, m->pj_evals, m->pj_redone, steps, rhs, jac);
     }
 }
 
