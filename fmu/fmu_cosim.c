@@ -47,7 +47,6 @@ fmi2Status fmi2DoStep(fmi2Component c, fmi2Real t, fmi2Real h, fmi2Boolean noSet
             const double end = fmax(t + h, now);
             switch (drum_advance(s->m, end)) {
             case DRUM_OK: status = fmi2OK; break;
-            case DRUM_WARNING: status = fmi2Warning; break;
             case DRUM_DISCARD:
                 status = fmi2Discard;
                 s->state = FMU_STEP_FAILED;
@@ -55,8 +54,7 @@ fmi2Status fmi2DoStep(fmi2Component c, fmi2Real t, fmi2Real h, fmi2Boolean noSet
                         "fmi2DoStep: the model stopped at t = %s short of %s; restore a saved FMU state or reset",
                         fmu_num(a, drum_time(s->m)), fmu_num(b, end));
                 break;
-            case DRUM_ERROR:
-            default:
+            default: /* DRUM_ERROR: drum_advance never warns */
                 s->state = FMU_ERROR;
                 fmu_log(s, fmi2Error, FMU_LOG_STATUS_ERROR, "fmi2DoStep: the model failed at t = %s",
                         fmu_num(a, drum_time(s->m)));

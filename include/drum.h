@@ -108,8 +108,9 @@ drum_status drum_omega_check(double omega, char *msg, size_t len);
  * refused (logged); DRUM_WARNING when the rate leaves the model's validity (logged once). */
 drum_status drum_set_omega(drum *m, double omega);
 
-/* Advances to t_end >= drum_time(m). On DRUM_DISCARD/DRUM_ERROR the model stays at the
- * last time it reached (drum_time) with a consistent state. */
+/* Advances to t_end >= drum_time(m): DRUM_OK, DRUM_DISCARD or DRUM_ERROR (never DRUM_WARNING).
+ * On DRUM_DISCARD/DRUM_ERROR the model stays at the last time it reached (drum_time) with a
+ * consistent state. */
 drum_status drum_advance(drum *m, double t_end);
 double drum_time(const drum *m);
 
