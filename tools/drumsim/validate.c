@@ -24,44 +24,44 @@ static const char *vr_space_name(md_type t)
     return n[vr_space(t)];
 }
 
-/* qsort has no context argument; the sorts below run one at a time. */
-static const model_description *sort_md;
+/* The sorts order pointers into md->vars, so each comparison has what it needs without a
+ * context (qsort has no context argument, and a static one would make validation
+ * non-reentrant); equal keys keep document order, the order of the pointers. */
+static int cmp_order(const md_variable *x, const md_variable *y) { return x < y ? -1 : x > y; }
 
 static int cmp_vr(const void *a, const void *b)
 {
-    const md_variable *x = &sort_md->vars[*(const size_t *)a], *y = &sort_md->vars[*(const size_t *)b];
+    const md_variable *x = *(const md_variable *const *)a, *y = *(const md_variable *const *)b;
     int sx = vr_space(x->type), sy = vr_space(y->type);
     if (sx != sy) return sx < sy ? -1 : 1;
     if (x->vr != y->vr) return x->vr < y->vr ? -1 : 1;
-    return *(const size_t *)a < *(const size_t *)b ? -1 : 1;
+    return cmp_order(x, y);
 }
 
 static int cmp_name(const void *a, const void *b)
 {
-    const md_variable *x = &sort_md->vars[*(const size_t *)a], *y = &sort_md->vars[*(const size_t *)b];
+    const md_variable *x = *(const md_variable *const *)a, *y = *(const md_variable *const *)b;
     int c = strcmp(x->name, y->name);
-    if (c) return c;
-    return *(const size_t *)a < *(const size_t *)b ? -1 : 1;
+    return c ? c : cmp_order(x, y);
 }
 
 static void check_unique(const model_description *md, ds_diag *d)
 {
     size_t n = md->nvars;
     if (!n) return;
-    size_t *ix = ds_malloc(n * sizeof *ix);
-    for (size_t i = 0; i < n; i++) ix[i] = i;
-    sort_md = md;
+    const md_variable **ix = ds_malloc(n * sizeof *ix);
+    for (size_t i = 0; i < n; i++) ix[i] = &md->vars[i];
     qsort(ix, n, sizeof *ix, cmp_name);
     for (size_t i = 1; i < n; i++) {
-        const md_variable *a = &md->vars[ix[i - 1]], *b = &md->vars[ix[i]];
+        const md_variable *a = ix[i - 1], *b = ix[i];
         if (strcmp(a->name, b->name) == 0)
             ERR(1, b->line, "variable name '%s' (line %ld) is already used by the variable on line %ld: expected unique names",
                 ds_clip(b->name, 60), b->line, a->line);
     }
-    for (size_t i = 0; i < n; i++) ix[i] = i;
+    for (size_t i = 0; i < n; i++) ix[i] = &md->vars[i];
     qsort(ix, n, sizeof *ix, cmp_vr);
     for (size_t i = 1; i < n; i++) {
-        const md_variable *a = &md->vars[ix[i - 1]], *b = &md->vars[ix[i]];
+        const md_variable *a = ix[i - 1], *b = ix[i];
         if (vr_space(a->type) == vr_space(b->type) && a->vr == b->vr)
             ERR(1, b->line,
                 "valueReference %u of %s variable '%s' (line %ld) is already used by '%s' (line %ld): expected unique "
