@@ -1,8 +1,9 @@
 /* Optimised kernels for the serial vector and the band matrix that CVODE calls on every
  * step. Debian's static SUNDIALS libraries are compiled without optimisation (their inner
- * loops keep every index on the stack): a 399-long N_VLinearSum took 1.3 us and a band
- * solve 14 us there. We keep SUNDIALS' data structures and replace only the operations
- * in the ops tables, so every vector CVODE clones from ours inherits them. */
+ * loops keep every index on the stack); with theirs CVODE runs take 3.4 times the CPU time
+ * (docs/architecture.md, "Why src/drum_kernels.c"). We keep SUNDIALS' data structures and
+ * replace only the operations in the ops tables, so every vector CVODE clones from ours
+ * inherits them. */
 #include "drum_internal.h"
 
 #include <math.h>
