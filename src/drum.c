@@ -29,8 +29,8 @@ static void derive_constants(drum *m)
      * so CVODE integrates the same model as the projection stepper while every face is faster
      * than u_lo; u_hi > u_lo keeps the switch from chattering. The dwell, 8 free-fall times
      * sqrt(R/g) (0.97 s at the defaults), is about three times the 0.35 s for which every face
-     * slides in an avalanche at the defaults, so an avalanche does not get there; shorter
-     * dwells (2 sqrt(R/g)) switched inside avalanches and moved theta_stop by 0.01 deg. */
+     * slides in an avalanche at the defaults, so an avalanche does not get there; a dwell of
+     * 2 sqrt(R/g) switches inside avalanches and moves theta_stop by 0.01 deg. */
     c->u_hi = 5.0 * c->eps;
     c->u_lo = 3.0 * c->eps;
     c->dwell = (int)p[DRUM_P_solver] == DRUM_SOLVER_AUTO ? 8.0 * sqrt(c->R / c->g) : INFINITY;
@@ -233,13 +233,12 @@ drum_status drum_set_omega(drum *m, double omega)
     }
     /* A jump in the input is a jump in the right-hand side. A large one restarts the BDF
      * history; a small one is left to BDF's error control, which absorbs it with a shorter
-     * step. Measured (docs/benchmarks.md, "Input changes"): for changes of 0.1 to 1 percent
-     * every communication step, as a motor controller's output makes them, a restart each
-     * step cost 12 percent more steps at 0.01 s and 2.2 times at 1 ms, and it was the less
-     * accurate (theta_stop off by 7e-5 deg at 0.01 s, 6e-4 deg at 1 ms, against 1e-5 and
-     * 7e-6 without); at 10 percent both err alike, and at 50 percent and more (0 <-> 0.1
-     * rad/s) only the restart agrees with tighter tolerances. So: a restart for changes
-     * above 5 percent of the larger rate. */
+     * step. For changes of 0.1 to 1 percent every communication step, as a motor controller
+     * makes them, a restart each step costs 12 percent more steps at 0.01 s and 2.2 times at
+     * 1 ms, and is the less accurate (theta_stop off by 7e-5 deg at 0.01 s, 6e-4 deg at 1 ms,
+     * against 1e-5 and 7e-6 without); at 10 percent both err alike, and at 50 percent and more
+     * (0 <-> 0.1 rad/s) only the restart agrees with tighter tolerances. So: a restart for
+     * changes above 5 percent of the larger rate (docs/benchmarks.md, "Input changes"). */
     const double jump = fabs(omega - m->omega);
     if (jump > DRUM_OMEGA_JUMP * fmax(fabs(omega), fabs(m->omega)) && m->regime == REGIME_FLOWING)
         m->need_reinit = 1;

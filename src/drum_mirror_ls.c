@@ -27,8 +27,8 @@
  * at N = 4 to 200, rtol 1e-3 to 1e-8). Should a block ever be singular, the set-up returns
  * SUNLS_LUFACT_FAIL and CVODE retries with a smaller step (a recoverable failure).
  *
- * Against the previous solver (one band LU of the whole matrix in that basis, half-bandwidth
- * 5 and fill to 10) this needs the flops of a natural-order band LU (half-bandwidth 2,
+ * Against one band LU of the whole matrix in that basis (half-bandwidth 5 and fill to 10)
+ * this needs the flops of a natural-order band LU (half-bandwidth 2,
  * fill to 4) plus two solves per side at each set-up and two short updates per solve. */
 #include "drum_internal.h"
 

@@ -26,7 +26,7 @@ static const drum_param_info table[DRUM_P_COUNT] = {
     [DRUM_P_u_reg] = {"u_reg", 1e-9, 0.01, 0, 0, 0, 1e-4}, /* below 1e-9 m/s the creep is round-off */
     [DRUM_P_max_steps] = {"max_steps", 1.0, 1e9, 0, 0, 1, 500000.0},
     [DRUM_P_solver] = {"solver", DRUM_SOLVER_AUTO, DRUM_SOLVER_CVODE, 0, 0, 1, DRUM_SOLVER_AUTO},
-    /* above 0.6 the arrest fails: at 0.8 the pile never stopped at N = 100 to 400 */
+    /* above 0.6 the arrest fails: at 0.8 the pile never stops at N = 100 to 400 */
     [DRUM_P_cfl] = {"cfl", 0.0, 0.6, 1, 0, 0, 0.4},
     [DRUM_P_order] = {"order", 1.0, 2.0, 0, 0, 1, 2.0},
 };

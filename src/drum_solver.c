@@ -239,9 +239,8 @@ drum_status drum_solver_advance(drum *m, double t_end, long *budget, double *t_r
     *t_reached = tret;
     /* A failure before the first step leaves the pile holding the state at m->t, and that is
      * kept: CVODE's y is then its history with the failed prediction taken back, y + h f - h f,
-     * which loses y where h f is large. A loaded flowing state with U_4 = 1e150 m/s came back
-     * from its discard with theta moved from 0.6117 to 0.6044 rad and the mass from -6e-19 to
-     * 1e-10 m2, another with theta_dot = NaN. */
+     * which loses y where h f is large: a flowing state with U_4 = 1e150 m/s would come back
+     * from its discard with theta moved from 0.6117 to 0.6044 rad and mass in the pile. */
     if (flag >= 0 || tret > m->t) drum_solver_to_pile(m);
     if (flag == CV_SUCCESS) {
         *t_reached = t_end;

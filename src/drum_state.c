@@ -127,8 +127,7 @@ drum_status drum_state_load(drum *m, const unsigned char *buf, size_t len)
     }
     /* A count beyond 2^53 is no longer exact in the double output that reports it, and no run
      * gets there (9e15 CVODE steps). Nearer 2^63 the next release or step would overflow the
-     * signed counters: avalanches = 2^63 - 1 loaded, and the release after it was undefined
-     * behaviour (UBSan: 9223372036854775807 + 1 in drum_release). */
+     * signed counters (avalanches = 2^63 - 1, then one more release). */
     static const char *const count_name[4] = {"avalanches", "steps", "rhs_evals", "jac_evals"};
     for (int k = 0; k < 4; k++)
         if (count[k] > COUNT_MAX) {
@@ -172,8 +171,8 @@ drum_status drum_state_load(drum *m, const unsigned char *buf, size_t len)
     }
     U[0] = U[N] = 0.0;
     /* U^2 must be finite too: the depth D(U) takes the fifth root of U^2 + u_reg^2 with
-     * drum_root5, which is valid for finite arguments only (U_13 = -1.1e227 loaded, and gave
-     * finite but meaningless outputs, theta_dot = 6.7e288, then a NaN after its discard). */
+     * drum_root5, which is valid for finite arguments only (U_13 = -1.1e227 gives finite but
+     * meaningless outputs, theta_dot = 6.7e288, then a NaN after its discard). */
     for (uint32_t k = 1; k < N; k++) {
         U[k] = get_f64(b);
         finite = finite && isfinite(U[k] * U[k]);
@@ -234,8 +233,8 @@ drum_status drum_state_load(drum *m, const unsigned char *buf, size_t len)
     cand.pj_valid = 0;
     cand.pj_c = pj_c;
     cand.pj_moved = (int)moved;
-    /* Finite values can still overflow what is made of them (h = 1e185 gave torque = inf, as
-     * fmi2OK); a state the model reached has finite outputs, so one that has not is refused. */
+    /* Finite values can still overflow what is made of them (h = 1e185 makes torque = inf); a
+     * state the model reached has finite outputs, so one that has not is refused. */
     double y[DRUM_Y_COUNT];
     int bad_output = -1;
     /* Inside a projection step the outputs need the step from ts, which must reach t. It is
