@@ -50,35 +50,6 @@ static void v_scale(sunrealtype c, N_Vector x, N_Vector z)
     }
     for (sunindextype i = 0; i < n; i++) zd[i] = c * xd[i];
 }
-static void v_abs(N_Vector x, N_Vector z)
-{
-    const sunindextype n = LEN(x);
-    const double *xd = DAT(x);
-    double *zd = DAT(z);
-    for (sunindextype i = 0; i < n; i++) zd[i] = fabs(xd[i]);
-}
-static void v_inv(N_Vector x, N_Vector z)
-{
-    const sunindextype n = LEN(x);
-    const double *xd = DAT(x);
-    double *zd = DAT(z);
-    for (sunindextype i = 0; i < n; i++) zd[i] = 1.0 / xd[i];
-}
-static void v_addconst(N_Vector x, sunrealtype b, N_Vector z)
-{
-    const sunindextype n = LEN(x);
-    const double *xd = DAT(x);
-    double *zd = DAT(z);
-    for (sunindextype i = 0; i < n; i++) zd[i] = xd[i] + b;
-}
-static sunrealtype v_maxnorm(N_Vector x)
-{
-    const sunindextype n = LEN(x);
-    const double *xd = DAT(x);
-    double m = 0.0;
-    for (sunindextype i = 0; i < n; i++) m = fmax(m, fabs(xd[i]));
-    return m;
-}
 /* Summed in mirror pairs (i, n-1-i): the model's unknowns reversed are its mirror image,
  * and a norm that does not see the order keeps Omega -> -Omega runs on the same steps. */
 static sunrealtype v_wsqrsum(N_Vector x, N_Vector w)
@@ -97,14 +68,6 @@ static sunrealtype v_wsqrsum(N_Vector x, N_Vector w)
     return s;
 }
 static sunrealtype v_wrmsnorm(N_Vector x, N_Vector w) { return sqrt(v_wsqrsum(x, w) / (double)LEN(x)); }
-static sunrealtype v_min(N_Vector x)
-{
-    const sunindextype n = LEN(x);
-    const double *xd = DAT(x);
-    double m = xd[0];
-    for (sunindextype i = 1; i < n; i++) m = fmin(m, xd[i]);
-    return m;
-}
 static int v_linearcombination(int nv, sunrealtype *c, N_Vector *X, N_Vector z)
 {
     const sunindextype n = LEN(z);
@@ -139,12 +102,11 @@ static int v_scalevectorarray(int nv, sunrealtype *c, N_Vector *X, N_Vector *Z)
     for (int k = 0; k < nv; k++) v_scale(c[k], X[k], Z[k]);
     return 0;
 }
-static int v_linearsumvectorarray(int nv, sunrealtype a, N_Vector *X, sunrealtype b, N_Vector *Y, N_Vector *Z)
-{
-    for (int k = 0; k < nv; k++) v_linearsum(a, X[k], b, Y[k], Z[k]);
-    return 0;
-}
 
+/* Only the operations CVODE calls with the model's set-up (user error weights, the band or
+ * GMRES linear solvers, Newton or fixed-point iteration): counted over the five variants of
+ * src/study, no call reached abs, inv, addconst, maxnorm, min or linearsumvectorarray, which
+ * stay SUNDIALS' own. */
 void drum_kernels_vector(N_Vector v)
 {
     N_Vector_Ops o = v->ops;
@@ -153,16 +115,10 @@ void drum_kernels_vector(N_Vector v)
     o->nvprod = v_prod;
     o->nvdiv = v_div;
     o->nvscale = v_scale;
-    o->nvabs = v_abs;
-    o->nvinv = v_inv;
-    o->nvaddconst = v_addconst;
-    o->nvmaxnorm = v_maxnorm;
     o->nvwrmsnorm = v_wrmsnorm;
-    o->nvmin = v_min;
     o->nvlinearcombination = v_linearcombination;
     o->nvscaleaddmulti = v_scaleaddmulti;
     o->nvscalevectorarray = v_scalevectorarray;
-    o->nvlinearsumvectorarray = v_linearsumvectorarray;
 }
 
 /* Band storage (sunmatrix_band.h): element (i, j) is cols[j][i - j + s_mu]. */
