@@ -1,8 +1,9 @@
 /* Optimised kernels for the serial vector and the band matrix that CVODE calls on every
  * step. Debian's static SUNDIALS libraries are compiled without optimisation (their inner
- * loops keep every index on the stack): a 399-long N_VLinearSum took 1.3 us and a band
- * solve 14 us there. We keep SUNDIALS' data structures and replace only the operations
- * in the ops tables, so every vector CVODE clones from ours inherits them. */
+ * loops keep every index on the stack); with theirs CVODE runs take 3.4 times the CPU time
+ * (docs/architecture.md, "Why src/drum_kernels.c"). We keep SUNDIALS' data structures and
+ * replace only the operations in the ops tables, so every vector CVODE clones from ours
+ * inherits them. */
 #include "drum_internal.h"
 
 #include <math.h>
@@ -49,35 +50,6 @@ static void v_scale(sunrealtype c, N_Vector x, N_Vector z)
     }
     for (sunindextype i = 0; i < n; i++) zd[i] = c * xd[i];
 }
-static void v_abs(N_Vector x, N_Vector z)
-{
-    const sunindextype n = LEN(x);
-    const double *xd = DAT(x);
-    double *zd = DAT(z);
-    for (sunindextype i = 0; i < n; i++) zd[i] = fabs(xd[i]);
-}
-static void v_inv(N_Vector x, N_Vector z)
-{
-    const sunindextype n = LEN(x);
-    const double *xd = DAT(x);
-    double *zd = DAT(z);
-    for (sunindextype i = 0; i < n; i++) zd[i] = 1.0 / xd[i];
-}
-static void v_addconst(N_Vector x, sunrealtype b, N_Vector z)
-{
-    const sunindextype n = LEN(x);
-    const double *xd = DAT(x);
-    double *zd = DAT(z);
-    for (sunindextype i = 0; i < n; i++) zd[i] = xd[i] + b;
-}
-static sunrealtype v_maxnorm(N_Vector x)
-{
-    const sunindextype n = LEN(x);
-    const double *xd = DAT(x);
-    double m = 0.0;
-    for (sunindextype i = 0; i < n; i++) m = fmax(m, fabs(xd[i]));
-    return m;
-}
 /* Summed in mirror pairs (i, n-1-i): the model's unknowns reversed are its mirror image,
  * and a norm that does not see the order keeps Omega -> -Omega runs on the same steps. */
 static sunrealtype v_wsqrsum(N_Vector x, N_Vector w)
@@ -96,14 +68,6 @@ static sunrealtype v_wsqrsum(N_Vector x, N_Vector w)
     return s;
 }
 static sunrealtype v_wrmsnorm(N_Vector x, N_Vector w) { return sqrt(v_wsqrsum(x, w) / (double)LEN(x)); }
-static sunrealtype v_min(N_Vector x)
-{
-    const sunindextype n = LEN(x);
-    const double *xd = DAT(x);
-    double m = xd[0];
-    for (sunindextype i = 1; i < n; i++) m = fmin(m, xd[i]);
-    return m;
-}
 static int v_linearcombination(int nv, sunrealtype *c, N_Vector *X, N_Vector z)
 {
     const sunindextype n = LEN(z);
@@ -138,12 +102,11 @@ static int v_scalevectorarray(int nv, sunrealtype *c, N_Vector *X, N_Vector *Z)
     for (int k = 0; k < nv; k++) v_scale(c[k], X[k], Z[k]);
     return 0;
 }
-static int v_linearsumvectorarray(int nv, sunrealtype a, N_Vector *X, sunrealtype b, N_Vector *Y, N_Vector *Z)
-{
-    for (int k = 0; k < nv; k++) v_linearsum(a, X[k], b, Y[k], Z[k]);
-    return 0;
-}
 
+/* Only the operations CVODE calls with the model's set-up (user error weights, the band or
+ * GMRES linear solvers, Newton or fixed-point iteration): counted over the five variants of
+ * src/study, no call reached abs, inv, addconst, maxnorm, min or linearsumvectorarray, which
+ * stay SUNDIALS' own. */
 void drum_kernels_vector(N_Vector v)
 {
     N_Vector_Ops o = v->ops;
@@ -152,16 +115,10 @@ void drum_kernels_vector(N_Vector v)
     o->nvprod = v_prod;
     o->nvdiv = v_div;
     o->nvscale = v_scale;
-    o->nvabs = v_abs;
-    o->nvinv = v_inv;
-    o->nvaddconst = v_addconst;
-    o->nvmaxnorm = v_maxnorm;
     o->nvwrmsnorm = v_wrmsnorm;
-    o->nvmin = v_min;
     o->nvlinearcombination = v_linearcombination;
     o->nvscaleaddmulti = v_scaleaddmulti;
     o->nvscalevectorarray = v_scalevectorarray;
-    o->nvlinearsumvectorarray = v_linearsumvectorarray;
 }
 
 /* Band storage (sunmatrix_band.h): element (i, j) is cols[j][i - j + s_mu]. */
@@ -227,20 +184,24 @@ static inline __attribute__((always_inline)) sunindextype lu_fixed(SUNMatrixCont
     return 0;
 }
 
-/* LU with partial pivoting within the band; returns 0, or 1 + the first zero column.
- * The diagonal is kept as its reciprocal: back substitution is a chain of dependent rows,
- * and a division in each link was a third of the solve's time. */
+/* LU with partial pivoting within the band. The diagonal is kept as its reciprocal: back
+ * substitution is a chain of dependent rows, and a division in each link was a third of the
+ * solve's time. Only the model's shape (BAND_HALF = 2: ml = 2, s_mu = 4) is built. */
 sunindextype drum_band_lu(SUNMatrixContent_Band a, sunindextype *piv)
 {
-    if (a->ml == 2 && a->s_mu == 4) return lu_fixed(a, piv, 2, 4);
-    return a->N + 1; /* no other shape is ever built (BAND_HALF) */
+    if (!drum_band_shape_ok(a)) return -1;
+    return lu_fixed(a, piv, 2, 4);
 }
 
+/* SUNDIALS' convention for a direct solver: a singular matrix is the recoverable
+ * SUNLS_LUFACT_FAIL (CVODE retries with a smaller step), with 1 + the zero column kept as the
+ * last flag; a matrix of another shape is an unrecoverable SUNLS_ILL_INPUT. */
 static int ls_setup(SUNLinearSolver S, SUNMatrix A)
 {
     SUNLinearSolverContent_Band s = (SUNLinearSolverContent_Band)S->content;
-    s->last_flag = drum_band_lu(SM_CONTENT_B(A), s->pivots);
-    return s->last_flag == 0 ? SUNLS_SUCCESS : (int)s->last_flag;
+    const sunindextype flag = drum_band_lu(SM_CONTENT_B(A), s->pivots);
+    s->last_flag = flag < 0 ? SUNLS_ILL_INPUT : flag;
+    return flag == 0 ? SUNLS_SUCCESS : (flag > 0 ? SUNLS_LUFACT_FAIL : SUNLS_ILL_INPUT);
 }
 
 /* Substitutions for the one shape the model builds, ml = 2 and s_mu = 4 (CVODE's matrix and
@@ -358,25 +319,24 @@ static inline __attribute__((always_inline)) void solve_chains(chain *c, int nc,
         for (int q = 0; q < nc; q++) back_row(c[q].a, c[q].x, k, k < SMU ? k : SMU);
 }
 
-void drum_band_solve(const SUNMatrixContent_Band a, const sunindextype *piv, double *xd)
+int drum_band_solve(const SUNMatrixContent_Band a, const sunindextype *piv, double *xd)
 {
-    if (a->ml != SOLVE_ML || a->s_mu != SOLVE_SMU) return; /* no other shape is factored (drum_band_lu) */
+    if (!drum_band_shape_ok(a)) return -1; /* drum_band_lu factored no such matrix */
     chain c = {.a = a, .piv = piv, .x = xd};
     solve_chains(&c, 1, a->N);
+    return 0;
 }
 
 /* Two solves with factors of the same size in one pass; each system sees exactly the
  * operations of drum_band_solve, in the same order. */
-void drum_band_solve2(const SUNMatrixContent_Band a, const sunindextype *pa, double *xa,
-                      const SUNMatrixContent_Band b, const sunindextype *pb, double *xb)
+int drum_band_solve2(const SUNMatrixContent_Band a, const sunindextype *pa, double *xa,
+                     const SUNMatrixContent_Band b, const sunindextype *pb, double *xb)
 {
-    if (b->N != a->N || a->ml != SOLVE_ML || a->s_mu != SOLVE_SMU || b->ml != SOLVE_ML || b->s_mu != SOLVE_SMU) {
-        drum_band_solve(a, pa, xa);
-        drum_band_solve(b, pb, xb);
-        return;
-    }
+    if (!drum_band_shape_ok(a) || !drum_band_shape_ok(b)) return -1;
+    if (b->N != a->N) return drum_band_solve(a, pa, xa) | drum_band_solve(b, pb, xb);
     chain c[2] = {{.a = a, .piv = pa, .x = xa}, {.a = b, .piv = pb, .x = xb}};
     solve_chains(c, 2, a->N);
+    return 0;
 }
 
 static int ls_solve(SUNLinearSolver S, SUNMatrix A, N_Vector x, N_Vector b, sunrealtype tol)
@@ -385,9 +345,9 @@ static int ls_solve(SUNLinearSolver S, SUNMatrix A, N_Vector x, N_Vector b, sunr
     SUNLinearSolverContent_Band s = (SUNLinearSolverContent_Band)S->content;
     double *xd = DAT(x);
     if (xd != DAT(b)) memcpy(xd, DAT(b), sizeof(double) * (size_t)NV_LENGTH_S(x));
-    drum_band_solve(SM_CONTENT_B(A), s->pivots, xd);
-    s->last_flag = SUNLS_SUCCESS;
-    return SUNLS_SUCCESS;
+    const int flag = drum_band_solve(SM_CONTENT_B(A), s->pivots, xd) == 0 ? SUNLS_SUCCESS : SUNLS_ILL_INPUT;
+    s->last_flag = flag;
+    return flag;
 }
 
 static SUNMatrix m_clone(SUNMatrix A);

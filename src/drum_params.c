@@ -1,4 +1,4 @@
-/* Parameter table and validation (docs/model.md section 1). Ranges here must match
+/* Parameter table and the validation of parameters and input (docs/model.md section 1). Ranges here must match
  * modelDescription/modelDescription.xml; tests/fmu checks the two agree. */
 #include "drum.h"
 
@@ -6,7 +6,7 @@
 #include <math.h>
 #include <stdio.h>
 
-#define DEG (M_PI / 180.0)
+#define RAD_PER_DEG (M_PI / 180.0)
 
 /* name, min, max, min_open, max_open, is_integer, start */
 static const drum_param_info table[DRUM_P_COUNT] = {
@@ -26,7 +26,7 @@ static const drum_param_info table[DRUM_P_COUNT] = {
     [DRUM_P_u_reg] = {"u_reg", 1e-9, 0.01, 0, 0, 0, 1e-4}, /* below 1e-9 m/s the creep is round-off */
     [DRUM_P_max_steps] = {"max_steps", 1.0, 1e9, 0, 0, 1, 500000.0},
     [DRUM_P_solver] = {"solver", DRUM_SOLVER_AUTO, DRUM_SOLVER_CVODE, 0, 0, 1, DRUM_SOLVER_AUTO},
-    /* above 0.6 the arrest fails: at 0.8 the pile never stopped at N = 100 to 400 */
+    /* above 0.6 the arrest fails: at 0.8 the pile never stops at N = 100 to 400 */
     [DRUM_P_cfl] = {"cfl", 0.0, 0.6, 1, 0, 0, 0.4},
     [DRUM_P_order] = {"order", 1.0, 2.0, 0, 0, 1, 2.0},
 };
@@ -59,6 +59,13 @@ drum_status drum_param_check_one(drum_param_id id, double v, char *msg, size_t l
     return DRUM_ERROR;
 }
 
+drum_status drum_omega_check(double omega, char *msg, size_t len)
+{
+    if (isfinite(omega)) return DRUM_OK;
+    snprintf(msg, len, "Omega = %g rad/s is not finite (valid range: any finite value)", omega);
+    return DRUM_ERROR;
+}
+
 drum_status drum_params_check(const double p[DRUM_P_COUNT], char *msg, size_t len)
 {
     for (int i = 0; i < DRUM_P_COUNT; i++)
@@ -66,7 +73,7 @@ drum_status drum_params_check(const double p[DRUM_P_COUNT], char *msg, size_t le
     const double mu1 = tan(p[DRUM_P_theta1]);
     if (!(p[DRUM_P_theta1] < p[DRUM_P_theta2])) {
         snprintf(msg, len, "theta1 = %.6g deg must be below theta2 = %.6g deg (0 < theta1 < theta2 < 90 deg)",
-                 p[DRUM_P_theta1] / DEG, p[DRUM_P_theta2] / DEG);
+                 p[DRUM_P_theta1] / RAD_PER_DEG, p[DRUM_P_theta2] / RAD_PER_DEG);
         return DRUM_ERROR;
     }
     if (!(p[DRUM_P_mu_w] <= mu1)) {
@@ -76,12 +83,12 @@ drum_status drum_params_check(const double p[DRUM_P_COUNT], char *msg, size_t le
     }
     if (!(p[DRUM_P_theta_start] > p[DRUM_P_theta1])) {
         snprintf(msg, len, "theta_start = %.6g deg must exceed theta1 = %.6g deg (valid range (theta1, 90 deg))",
-                 p[DRUM_P_theta_start] / DEG, p[DRUM_P_theta1] / DEG);
+                 p[DRUM_P_theta_start] / RAD_PER_DEG, p[DRUM_P_theta1] / RAD_PER_DEG);
         return DRUM_ERROR;
     }
     if (!(fabs(p[DRUM_P_theta_0]) < p[DRUM_P_theta_start])) {
         snprintf(msg, len, "theta_0 = %.6g deg: abs(theta_0) must be below theta_start = %.6g deg",
-                 p[DRUM_P_theta_0] / DEG, p[DRUM_P_theta_start] / DEG);
+                 p[DRUM_P_theta_0] / RAD_PER_DEG, p[DRUM_P_theta_start] / RAD_PER_DEG);
         return DRUM_ERROR;
     }
     /* Each value may be in range and the set still leave the double range on the way, at
