@@ -33,4 +33,7 @@ list(TRANSFORM DRUM_MODEL_SOURCES PREPEND ${_drum_src}/)
 # only if x and -x go through the same roundings, and a contraction the compiler makes on one
 # side of an expression and not on its mirror breaks that (with -march=native, physics_mirror
 # measured 9e-8 rad against its 1e-9). Baseline x86-64 has no FMA, so this changes nothing there.
-set(DRUM_MODEL_COMPILE_OPTIONS -ffp-contract=off)
+# -fno-trapping-math and -fno-math-errno let the projection stepper's loops vectorize (a select
+# may then evaluate both sides, and sqrt need not set errno); neither changes a result: the model
+# reads no floating-point flags and no errno.
+set(DRUM_MODEL_COMPILE_OPTIONS -ffp-contract=off -fno-trapping-math -fno-math-errno)

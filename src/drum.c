@@ -104,6 +104,8 @@ static void free_storage(drum *m)
     free(m->pj_phi);
     free(m->pj_psi);
     free(m->pj_Uh);
+    free(m->pj_V);
+    free(m->pj_R);
     m->x = m->h = m->U = m->Dw = m->Qw = m->pj_h = m->pj_U = m->pj_phi = m->pj_psi = m->pj_Uh = NULL;
 }
 
@@ -123,6 +125,8 @@ static drum_status build(drum *m, const double p[DRUM_P_COUNT])
     m->pj_phi = malloc(sizeof(double) * (size_t)(N + 1));
     m->pj_psi = malloc(sizeof(double) * (size_t)N);
     m->pj_Uh = malloc(sizeof(double) * (size_t)(N + 1));
+    m->pj_V = malloc(sizeof(double) * (size_t)(N + 1));
+    m->pj_R = malloc(sizeof(double) * (size_t)(N + 1));
     if (!m->x || !m->h || !m->U || !m->Dw || !m->Qw || !m->pj_h || !m->pj_U || !m->pj_phi || !m->pj_psi ||
         !m->pj_Uh) {
         drum_logf(m, DRUM_LOG_ERROR, "out of memory for N = %d cells", N);

@@ -144,6 +144,7 @@ struct drum {
     int pj_moved;          /* a face has moved since the release */
     int pj_moves;          /* one moves at the end of the look-ahead step */
     double *pj_h, *pj_U, *pj_Uh, *pj_phi, *pj_psi;
+    double *pj_V, *pj_R;
     long pj_steps, pj_evals, pj_redone;
 };
 

@@ -52,12 +52,24 @@
 #include "drum_root5.h"
 
 #include <math.h>
+#include <stdint.h>
 #include <string.h>
 
 #define PROJ_REDO 8
 #define PROJ_CMIN_SCALE 0.1 /* c_min = 0.1 sqrt(g R) */
 #define PROJ_MAX_TURN 0.01  /* rad: the drum's turn in one step, at most */
 #define PROJ_C_ABSURD 1000.0 /* wave speeds past this many sqrt(g R) are refused */
+
+/* The kick's and the drift's loops are written without branches so that they vectorize; on
+ * x86-64 a second copy of each is built for AVX2 and chosen when the library loads (an ifunc).
+ * Vector lanes round as scalars do, and no fused multiply-add is made (-ffp-contract=off), so
+ * both copies give the same bits; the sums whose order matters (F) stay in order.
+ * -DDRUM_NO_VECTOR_CLONES builds the plain copy alone, to check that. */
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && defined(__ELF__) && !defined(DRUM_NO_VECTOR_CLONES)
+#define PROJ_VECTOR_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define PROJ_VECTOR_CLONES
+#endif
 
 static inline double minmod(double a, double b)
 {
@@ -110,9 +122,17 @@ static double max_speed(const drum *m, const double *U, const drum_frame *f)
 
 /* The momentum update ("kick") of length dt at the surface (h, theta): U -> Un with the
  * friction projection; Q gets U D(U) of the new velocities and, with_cw, cw their wave
- * speeds (0 where a face sticks), for the drift's dissipation. Returns the largest wave speed; *alpha is the fraction of the kick at
- * which the last face that stuck in it did so, *umin the slowest face after it. */
-static double kick(drum *m, const drum_frame *f, double dt, const double *h, const double *U, double *Un,
+ * speeds (0 where a face sticks), for the drift's dissipation. Returns the largest wave speed;
+ * *alpha is the fraction of the kick at which the last face that stuck in it did so, *umin
+ * the slowest face after it.
+ *
+ * The work is done in passes over the faces, each but the last without branches so that it
+ * vectorizes (the kick is most of the run time): the explicit forces V and r = |V| - k G mu1;
+ * one Halley step of the face equation from the fitted start, on every face; the velocities,
+ * fluxes and wave speeds from it; then, face by face, the few faces that stuck (their arrest
+ * time) or that wall_root takes further, whose values it recomputes the way wall_root does.
+ * Every face gets the value the face-by-face loop would give it, to the bit. */
+PROJ_VECTOR_CLONES static double kick(drum *m, const drum_frame *f, double dt, const double *h, const double *U, double *Un,
                    int with_cw, double *alpha, double *umin_out)
 {
     const drum_const *c = &m->c;
@@ -120,48 +140,73 @@ static double kick(drum *m, const drum_frame *f, double dt, const double *h, con
     const double inv_dx = 1.0 / c->dx, adv = 2.75 * inv_dx;
     const double fc = dt * f->G * c->mu1;
     const double bw = dt * f->G * c->delta * f->dcoef;
-    const double dtG = dt * f->G;
+    const double dtG = dt * f->G, tt = f->tt, dcoef = f->dcoef;
     const double gc = c->g * f->ct;
-    double *phi = m->pj_phi, *Q = m->Qw, *cw = m->Dw;
-    const int muscl = (int)m->p[DRUM_P_order] == 2;
+    double *restrict phi = m->pj_phi, *restrict Q = m->Qw, *restrict cw = m->Dw;
+    double *restrict Vv = m->pj_V, *restrict Rv = m->pj_R, *restrict Wv = Un;
+    const double half = (int)m->p[DRUM_P_order] == 2 ? 0.5 : 0.0;
 
     phi[0] = phi[N] = 0.0;
-    if (muscl)
+    if (half != 0.0)
         for (int j = 1; j < N; j++) phi[j] = minmod(U[j] - U[j - 1], U[j + 1] - U[j]);
-    double amax = 0.0, umax = 0.0, umin = INFINITY;
-    Q[0] = Q[N] = cw[0] = cw[N] = 0.0;
+    else
+        for (int j = 1; j < N; j++) phi[j] = 0.0;
+    /* the explicit forces, face by face, without branches so that the loop vectorizes */
     for (int j = 1; j < N; j++) {
         const double u = U[j];
-        double dU = 0.0;
-        if (u > 0.0) dU = (u - U[j - 1]) + (muscl ? 0.5 * (phi[j] - phi[j - 1]) : 0.0);
-        else if (u < 0.0) dU = (U[j + 1] - u) - (muscl ? 0.5 * (phi[j + 1] - phi[j]) : 0.0);
+        const double dUp = (u - U[j - 1]) + half * (phi[j] - phi[j - 1]);
+        const double dUm = (U[j + 1] - u) - half * (phi[j + 1] - phi[j]);
+        const double dU = u > 0.0 ? dUp : u < 0.0 ? dUm : 0.0;
         const double s = (h[j] - h[j - 1]) * inv_dx;
-        const double V = u + (dtG * (f->tt - s) - dt * adv * u * dU);
-        const double r = fabs(V) - fc;
+        const double V = u + (dtG * (tt - s) - dt * adv * u * dU);
+        Vv[j] = V;
+        Rv[j] = fabs(V) - fc;
+    }
+    /* one Halley step from the fitted start, for every face (a placeholder r where it sticks) */
+    for (int j = 1; j < N; j++) {
+        const double rj = Rv[j];
+        const double r = rj > 0.0 ? rj : 1.0;
+        const double w0 = drum_root5_start(r);
+        Wv[j] = halley(w0, r, bw);
+        Rv[j] = bw * w0 * w0 <= 0.005 * r ? 1.0 : -1.0; /* -1: wall_root takes more steps */
+    }
+    /* the new velocities, fluxes and wave speeds where one step sufficed, again without branches */
+    Q[0] = Q[N] = cw[0] = cw[N] = 0.0;
+    for (int j = 1; j < N; j++) {
+        const double V = Vv[j], r = fabs(V) - fc, w = Wv[j];
+        const double w2 = w * w, w5 = w2 * w2 * w;
+        const double un = V > 0.0 ? w5 : -w5;
+        const double D = dcoef * w2; /* D0 |U|^(2/5) */
+        const double a = 1.375 * w5, cj = a + sqrt(a * a + gc * D);
+        Un[j] = r <= 0.0 ? 0.0 : un;
+        Q[j] = r <= 0.0 ? 0.0 : D * un;
+        if (with_cw) cw[j] = r <= 0.0 ? 0.0 : cj;
+    }
+    /* the faces that need more (those wall_root takes further, those that stuck), and the
+     * extreme speeds */
+    double amax = 0.0, umax = 0.0, umin = INFINITY;
+    for (int j = 1; j < N; j++) {
+        const double u = U[j], V = Vv[j], r = fabs(V) - fc;
         if (r <= 0.0) {
-            Un[j] = Q[j] = 0.0;
-            if (with_cw) cw[j] = 0.0;
-            umin = 0.0;
             /* a face that moved and stuck: where its velocity path reached zero */
             if (u != 0.0) {
                 const double u1 = u > 0.0 ? V - fc : V + fc;
                 const double a = u * u1 <= 0.0 ? u / (u - u1) : 1.0;
                 if (a > amax) amax = a;
             }
-            continue;
-        }
-        const double w = wall_root(r, bw);
-        const double w2 = w * w, w5 = w2 * w2 * w;
-        const double un = V > 0.0 ? w5 : -w5;
-        const double D = f->dcoef * w2; /* D0 |U|^(2/5) */
-        Un[j] = un;
-        Q[j] = D * un;
-        if (with_cw) {
+        } else if (Rv[j] < 0.0) {
+            const double w = wall_root(r, bw);
+            const double w2 = w * w, w5 = w2 * w2 * w;
+            const double un = V > 0.0 ? w5 : -w5;
+            const double D = dcoef * w2;
             const double a = 1.375 * w5;
-            cw[j] = a + sqrt(a * a + gc * D);
+            Un[j] = un;
+            Q[j] = D * un;
+            if (with_cw) cw[j] = a + sqrt(a * a + gc * D);
         }
-        if (w5 > umax) umax = w5;
-        if (w5 < umin) umin = w5;
+        const double w5 = fabs(Un[j]);
+        umax = w5 > umax ? w5 : umax;
+        umin = w5 < umin ? w5 : umin;
     }
     Un[0] = Un[N] = 0.0;
     *alpha = amax;
@@ -176,7 +221,7 @@ static double kick(drum *m, const drum_frame *f, double dt, const double *h, con
  * a pile at rest is exactly at rest. Without it the centred surface update leaves grid-scale
  * ripples behind the avalanche's fronts, which the arrest freezes into the deposit; at N =
  * 400 one of them left a face past the Coulomb limit, creeping, and the pile never stopped. */
-static void drift(drum *m, double dt, const double *h, double theta, double *hn, double *thn)
+PROJ_VECTOR_CLONES static void drift(drum *m, double dt, const double *h, double theta, double *hn, double *thn)
 {
     const drum_const *c = &m->c;
     const int N = c->N;

@@ -17,19 +17,28 @@
 #include <string.h>
 
 /* r^(1/5) to the fit's 3e-6 relative, without the correction and its division: a start for
- * an iteration that corrects it anyway (drum_proj.c's wall root). */
+ * an iteration that corrects it anyway (drum_proj.c's wall root). Written with bit casts,
+ * exact double arithmetic and selects, no table and no integer division, so that a loop over
+ * faces vectorizes; tests/model/test_root5.c holds it to a table-driven version to the bit. */
 static inline double drum_root5_start(double r)
 {
-    static const double two_k5[5] = {1.0, 1.1486983549970351, 1.3195079107728942, 1.515716566510398,
-                                     1.7411011265922482};
+    const double two52 = 4503599627370496.0;
     uint64_t b;
     memcpy(&b, &r, sizeof b);
-    const int e = (int)((b >> 52) & 0x7ff) - 1023;
+    /* the biased exponent E = e + 1023 as a double, exactly, and the mantissa m in [1, 2) */
+    const uint64_t eb = UINT64_C(0x4330000000000000) | (b >> 52);
+    double E;
+    memcpy(&E, &eb, sizeof E);
+    E -= two52;
     b = (b & UINT64_C(0x000fffffffffffff)) | UINT64_C(0x3ff0000000000000);
     double m;
     memcpy(&m, &b, sizeof m);
-    const int q = (e + 1025) / 5 - 205;
-    const int k = e - 5 * q;
+    /* q = floor((e + 1025) / 5) - 205 and k = e - 5 q: the nearest integer by the 2^52 shift,
+     * one less where that rounded up (every value here is an exact small integer) */
+    double qn = ((E + 2.0) * 0.2 + two52) - two52;
+    qn = qn * 5.0 > E + 2.0 ? qn - 1.0 : qn;
+    const double q = qn - 205.0;
+    const double k = (E - 1023.0) - 5.0 * q;
     const double t = m - 1.5;
     double y = 0.0041277875176758847;
     y = y * t - 0.0079218799956158725;
@@ -37,8 +46,18 @@ static inline double drum_root5_start(double r)
     y = y * t - 0.038496867492678027;
     y = y * t + 0.14459783337661977;
     y = y * t + 1.0844710206605761;
-    y *= two_k5[k];
-    uint64_t s = (uint64_t)(q + 1023) << 52;
+    /* 2^(k/5) */
+    double f = 1.7411011265922482;
+    f = k < 3.5 ? 1.515716566510398 : f;
+    f = k < 2.5 ? 1.3195079107728942 : f;
+    f = k < 1.5 ? 1.1486983549970351 : f;
+    f = k < 0.5 ? 1.0 : f;
+    y *= f;
+    /* 2^q, from the bits of the double q + 1023 + 2^52, whose low bits hold q + 1023 */
+    const double qb = q + 1023.0 + two52;
+    uint64_t s;
+    memcpy(&s, &qb, sizeof s);
+    s <<= 52;
     double p2;
     memcpy(&p2, &s, sizeof p2);
     return y * p2;
