@@ -25,6 +25,7 @@ set(DRUM_MODEL_SOURCES
   drum_state.c
   drum_kernels.c
   drum_mirror_ls.c
+  drum_tss.c
 )
 get_filename_component(_drum_src ${CMAKE_CURRENT_LIST_DIR}/../src ABSOLUTE)
 list(TRANSFORM DRUM_MODEL_SOURCES PREPEND ${_drum_src}/)

@@ -13,6 +13,8 @@ foreach(_t IN LISTS _phys_tests)
   add_dependencies(test_phys_${_t} fmu_unpacked)
   add_test(NAME physics_${_t} COMMAND test_phys_${_t} ${_so})
 endforeach()
+# its reference is the steady TSS model of src/drum_tss.c
+target_link_libraries(test_phys_lowflux PRIVATE drum_model)
 
 # The avalanche against tools/bench/explicit's independent solution of the same model.
 add_executable(test_phys_explicit test_phys_explicit.c)

@@ -1,19 +1,19 @@
 /* docs/model.md section 5, fact 6: in steady continuous flow the pile angle is section 3's low-flux
- * least-squares angle, up to the discretisation error. The reference is computed here from
- * docs/model.md section 2 (the TSS model) alone, with none of the FMU's code: so this joins the inertial model
- * (eq. 82's depth-velocity law, eq. 85's friction) to an independent statement of the same
- * physics, which the identities of facts 1 to 5 cannot do (a wrong coefficient in U(D)
- * keeps every invariant and flux identity).
+ * least-squares angle, up to the discretisation error. The reference is the steady TSS model
+ * (src/drum_tss.c, the FMU's quasi_steady level and drumsim steady use it too) with the
+ * low-flux closure and the least-squares line, which shares no code with the inertial model's
+ * integrators: so this joins the inertial model (eq. 82's depth-velocity law, eq. 85's friction)
+ * to an independent statement of the same physics, which the identities of facts 1 to 5 cannot
+ * do (a wrong coefficient in U(D) keeps every invariant and flux identity).
  *
  * Reference. Low-flux surface slope s(x) = (35 C / 2)^(2/7) (1 - (x/R)^2)^(2/7) (eq. 66), with
  * C = Omega R^2 d / (4 I0 sqrt(g cos theta)) (delta / dmu)^(5/2), and the least-squares angle
- * tan(theta) = mu1 + dmu <s>_w, weight (3 / (4 R^3)) (R^2 - x^2). The weighted mean has a
- * closed form: <s>_w = (35 C / 2)^(2/7) (3/4) B(1/2, 16/7), B the beta function
- * (integral over [-1, 1] of (1 - xi^2)^(9/7)). theta enters C through cos(theta): a fixed
- * point, which contracts fast (dC/dtheta is small), iterated to 1e-15 rad.
+ * tan(theta) = mu1 + dmu <s>_w, weight (3 / (4 R^3)) (R^2 - x^2); theta enters C through
+ * cos(theta), and drum_tss_solve takes the root in theta to a few ulp. tests/model/test_tss_angle.c
+ * holds that solver to the closed form <s>_w = (35 C / 2)^(2/7) (3/4) B(1/2, 16/7) to 1e-14.
  *
  * Runs: Omega = 0.3 rad/s (above the avalanching range at every grid), from rest at the
- * defaults, 40 s, at N = 200 and 400. Measured in the fourth session: theta - theta_TSS =
+ * defaults, 40 s, at N = 200 and 400. Measured: theta - theta_TSS =
  * +0.00925, +0.00456, +0.00226, +0.00113 deg at N = 100, 200, 400, 800: first order, about
  * 0.91 deg / N, from the first-order slope and upwind terms at the walls. Checks:
  *  1. the error halves from N = 200 to 400: ratio in [1.7, 2.3] (measured 2.02). A first-order
@@ -24,28 +24,26 @@
  *     error in U(D) moves the steady angle by 0.27 deg) fails it;
  *  3. both runs are steady: theta moves by less than 1e-6 deg over the last 10 s (CVODE has
  *     settled onto the steady state by then: at about 17 s at N = 200, 11 s at N = 400). */
+#include "drum_tss.h"
 #include "phys.h"
 
 #include <math.h>
 
-static double param(phys_inst *s, const char *name) { return phys_param(s, name); }
-
-/* theta_TSS [rad] for the parameters of an open instance, at drum rate omega. */
+/* theta_TSS [rad] for the parameters of an open instance, at drum rate omega; NaN if the
+ * solver refuses them. */
 static double tss_angle(phys_inst *s, double omega)
 {
-    const double R = param(s, "R"), W = param(s, "W"), d = param(s, "d"), I0 = param(s, "I0"), g = param(s, "g");
-    const double mu1 = tan(param(s, "theta1")), mu2 = tan(param(s, "theta2")), mu_w = param(s, "mu_w");
-    const double dmu = mu2 - mu1, delta = mu_w / W;
-    const double a = 16.0 / 7.0; /* B(1/2, a) = integral of (1 - xi^2)^(a - 1) over [-1, 1] */
-    const double beta = tgamma(0.5) * tgamma(a) / tgamma(0.5 + a);
-    double theta = atan(mu1), prev = 0.0;
-    for (int k = 0; k < 100 && fabs(theta - prev) > 1e-15; k++) {
-        prev = theta;
-        const double C = omega * R * R * d / (4.0 * I0 * sqrt(g * cos(theta))) * pow(delta / dmu, 2.5);
-        const double s_w = pow(35.0 * C / 2.0, 2.0 / 7.0) * 0.75 * beta;
-        theta = atan(mu1 + dmu * s_w);
+    double p[DRUM_P_COUNT];
+    drum_params_default(p);
+    const drum_param_info *info = drum_param_table();
+    for (int i = 0; i < DRUM_P_COUNT; i++) p[i] = phys_param(s, info[i].name);
+    drum_tss t;
+    char msg[512];
+    if (drum_tss_solve(&t, p, omega, DRUM_TSS_LEAST_SQUARES, DRUM_TSS_LOW_FLUX, msg, sizeof msg) != DRUM_OK) {
+        printf("the TSS solver refuses: %s\n", msg);
+        return NAN;
     }
-    return theta;
+    return t.theta;
 }
 
 /* Steady angle [rad] of the FMU at grid n, and its drift over the last 10 s. */
