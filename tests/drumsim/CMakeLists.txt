@@ -346,3 +346,22 @@ if(NOT DRUMFMU_SANITIZE)
   # About half a minute on 2 cores; `ctest -LE slow` leaves it out.
   set_tests_properties(drumsim_sanitize PROPERTIES TIMEOUT 1200 RUN_SERIAL TRUE LABELS "drumsim;sanitize;slow")
 endif()
+
+# ---- drumsim steady: the steady TSS model's tables (no FMU), and its bad input
+if(DRUMSIM_PYTHON3)
+  add_test(NAME drumsim_steady COMMAND ${DRUMSIM_PYTHON3} ${_src}/check_steady.py ${_drumsim})
+endif()
+add_test(NAME drumsim_steady_bound COMMAND ${_expect} fail "W = 0[.]004 m: .*C = [0-9.]+ .*not below the bound 2/15"
+         ${_drumsim} steady --width 4mm)
+add_test(NAME drumsim_steady_bound_flux COMMAND ${_expect} fail "W = 0[.]017 m: .*[(]Q = 0[.]02 m2/s[)]: C = 0[.]13.*reaches the bound 2/15"
+         ${_drumsim} steady --width 17mm --flux 20000mm2/s)
+add_test(NAME drumsim_steady_bad_unit COMMAND ${_expect} fail "--set W: '3deg' has the unit 'deg', expected m, mm"
+         ${_drumsim} steady --set W=3deg)
+add_test(NAME drumsim_steady_bad_param COMMAND ${_expect} fail "theta1 = .* is outside its valid range"
+         ${_drumsim} steady --set theta1=-5deg)
+add_test(NAME drumsim_steady_bad_range COMMAND ${_expect} fail "--flux '1:2': expected A:B:N"
+         ${_drumsim} steady --flux 1:2)
+add_test(NAME drumsim_steady_bad_angle COMMAND ${_expect} fail "--angle 'lsq': expected mean-slope, least-squares or both"
+         ${_drumsim} steady --angle lsq)
+add_test(NAME drumsim_steady_negative_width COMMAND ${_expect} fail "W = -0[.]031 m must be positive"
+         ${_drumsim} steady --width -31mm)

@@ -17,10 +17,11 @@ set(DRUMSIM_PARSER_SOURCES "${DRUMSIM_PARSER_SOURCES}" CACHE INTERNAL "drumsim p
 add_library(drumsim_core STATIC
   ${DRUMSIM_PARSER_SOURCES}
   fmu_archive.c fmu_binary.c fmu.c fmu_instance.c plan.c master.c progress.c
-  cmd_info.c cmd_validate.c cmd_run.c cmd_verify.c)
+  cmd_info.c cmd_validate.c cmd_run.c cmd_verify.c cmd_steady.c)
 target_include_directories(drumsim_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/include)
 target_compile_definitions(drumsim_core PRIVATE DRUMSIM_VENV="${DRUMSIM_VENV}")
-target_link_libraries(drumsim_core PUBLIC PkgConfig::LIBZIP PkgConfig::LIBXML2 ${CMAKE_DL_LIBS} m)
+# drum_model: the steady TSS model of src/drum_tss.c, for drumsim steady
+target_link_libraries(drumsim_core PUBLIC PkgConfig::LIBZIP PkgConfig::LIBXML2 ${CMAKE_DL_LIBS} drum_model m)
 
 add_executable(drumsim cli.c)
 target_link_libraries(drumsim PRIVATE drumsim_core)

@@ -29,6 +29,7 @@ static const char usage[] =
     "  info FMU                              model, capabilities, inputs, outputs, parameters\n"
     "  run FMU [options]                     co-simulate and write CSV (standard output by default)\n"
     "  verify FMU --reference REF.csv        run REF.scene, compare with REF.csv, exercise reset/instances/state\n"
+    "  steady [options]                      the steady TSS model's theta(Q) as CSV, no FMU (drumsim steady --help)\n"
     "\n"
     "run and verify options:\n"
     "  --scene FILE            experiment from a scene file (see tools/scenes/)\n"
@@ -127,8 +128,9 @@ int main(int argc, char **argv)
         return argc < 2 ? 2 : 0;
     }
     const char *cmd = argv[1];
+    if (strcmp(cmd, "steady") == 0) return ds_cmd_steady(argc - 1, argv + 1);
     if (strcmp(cmd, "validate") && strcmp(cmd, "info") && strcmp(cmd, "run") && strcmp(cmd, "verify")) {
-        fprintf(stderr, "drumsim: unknown command '%s': expected validate, info, run or verify (drumsim help)\n", cmd);
+        fprintf(stderr, "drumsim: unknown command '%s': expected validate, info, run, verify or steady (drumsim help)\n", cmd);
         return 2;
     }
     ds_options o;

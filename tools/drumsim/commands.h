@@ -25,6 +25,8 @@ int ds_cmd_validate(const ds_options *o, FILE *out);
 int ds_cmd_info(const ds_options *o, FILE *out);
 int ds_cmd_run(const ds_options *o);
 int ds_cmd_verify(const ds_options *o, FILE *out);
+/* drumsim steady: parses its own options (argv[0] is "steady"); needs no FMU. */
+int ds_cmd_steady(int argc, char **argv);
 
 /* The scene to run: --scene FILE (or the given path), amended by the options. */
 int ds_build_scene(const ds_options *o, const char *scene_path, ds_scene *sc, char *err);
