@@ -26,7 +26,11 @@ static const char steady_usage[] =
     "  --closure WHICH         full (q of eq. 57, default) or low-flux (eq. 66, the inertial model's)\n"
     "  --set NAME=VALUE        a model parameter (R=69mm, theta1=24.5deg, mu_w=0.2)\n"
     "  --output-file CSV       where the table goes (default standard output)\n"
+    "  --profile N             instead of the table: the solution for one width and one flux on N + 1\n"
+    "                          points across the drum: x, s, h, Y, D, u at the surface, theta\n"
+    "                          (one --angle, default mean-slope: the report's)\n"
     "  --display               W in mm, Q in mm2/s, Q/W^(5/2) in mm^-1/2 s^-1, theta in deg\n"
+    "                          (--profile: x, h, Y, D in mm, u in mm/s)\n"
     "One row per width and flux: W, Q, Q_W52 = Q / W^(5/2), Omega, then theta and C for each angle.\n"
     "A width or flux without a steady solution (C >= 2/15, report eq. 59) is an error (exit 2).\n";
 
@@ -141,14 +145,55 @@ static int set_param(double p[DRUM_P_COUNT], const char *arg, char *err)
     return ds_fail(err, "--set '%s': no model parameter named '%.*s'", ds_clip(arg, 60), (int)(eq - arg), arg);
 }
 
-enum { S_WIDTH = 300, S_FLUX, S_COLLAPSE, S_ANGLE, S_CLOSURE, S_SET, S_OUT, S_DISPLAY, S_HELP };
+/* One solution on n + 1 points across the drum; 0, or 2 with err. */
+static int write_profile(const double *p0, double W, double Q, drum_tss_angle angle, drum_tss_closure closure,
+                         long n, int display, const char *out_path, char *err)
+{
+    double p[DRUM_P_COUNT];
+    memcpy(p, p0, sizeof p);
+    p[DRUM_P_W] = W;
+    const double R = p[DRUM_P_R], omega = 2.0 * Q / (R * R);
+    drum_tss t;
+    char why[1024];
+    if (drum_params_check(p, why, sizeof why) == DRUM_ERROR) return ds_fail(err, "W = %g m: %s", W, why), 2;
+    if (drum_tss_solve(&t, p, omega, angle, closure, why, sizeof why) != DRUM_OK)
+        return ds_fail(err, "W = %g m: %s", W, why), 2;
+    double *rows = ds_calloc((size_t)n + 1, 6 * sizeof *rows);
+    for (long i = 0; i <= n; i++) {
+        /* the end points exactly at the walls */
+        const double x = i == n ? R : (i == 0 ? -R : R * (2.0 * i - n) / n);
+        double *r = rows + 6 * i;
+        r[0] = x, r[1] = drum_tss_s(&t, x), r[2] = drum_tss_h(&t, x), r[3] = drum_tss_Y(&t, x);
+        r[4] = drum_tss_D(&t, x), r[5] = drum_tss_u(&t, x, r[2]);
+    }
+    FILE *out = out_path ? fopen(out_path, "w") : stdout;
+    if (!out) {
+        free(rows);
+        return ds_fail(err, "--output-file %s: cannot open for writing", ds_clip(out_path, 200)), 2;
+    }
+    const double k = display ? 1e3 : 1.0, k_th = display ? 180.0 / M_PI : 1.0;
+    fprintf(out, display ? "x [mm],s,h [mm],Y [mm],D [mm],u_surface [mm/s],theta [deg]\n" : "x,s,h,Y,D,u_surface,theta\n");
+    for (long i = 0; i <= n; i++) {
+        const double *r = rows + 6 * i;
+        fprintf(out, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", r[0] * k, r[1], r[2] * k, r[3] * k, r[4] * k, r[5] * k,
+                t.theta * k_th);
+    }
+    free(rows);
+    const int bad = fflush(out) != 0 || ferror(out);
+    if (out != stdout) fclose(out);
+    if (bad) return ds_fail(err, "writing %s failed", out_path ? ds_clip(out_path, 200) : "standard output"), 2;
+    return 0;
+}
+
+enum { S_WIDTH = 300, S_FLUX, S_COLLAPSE, S_ANGLE, S_CLOSURE, S_SET, S_OUT, S_DISPLAY, S_PROFILE, S_HELP };
 
 static const struct option steady_opts[] = {
     {"width", required_argument, 0, S_WIDTH},      {"flux", required_argument, 0, S_FLUX},
     {"collapse", required_argument, 0, S_COLLAPSE}, {"angle", required_argument, 0, S_ANGLE},
     {"closure", required_argument, 0, S_CLOSURE},  {"set", required_argument, 0, S_SET},
     {"output-file", required_argument, 0, S_OUT},  {"display", no_argument, 0, S_DISPLAY},
-    {"help", no_argument, 0, S_HELP},               {0, 0, 0, 0},
+    {"profile", required_argument, 0, S_PROFILE},  {"help", no_argument, 0, S_HELP},
+    {0, 0, 0, 0},
 };
 
 int ds_cmd_steady(int argc, char **argv)
@@ -156,7 +201,8 @@ int ds_cmd_steady(int argc, char **argv)
     double p[DRUM_P_COUNT];
     drum_params_default(p);
     dlist widths = {0}, values = {0};
-    int collapse = 0, display = 0, angles = 3, status = 2, c; /* angles: bit 0 mean slope, bit 1 least squares */
+    int collapse = 0, display = 0, angles = 3, angle_given = 0, status = 2, c; /* angles: bit 0 mean slope, bit 1 least squares */
+    long profile = 0;
     drum_tss_closure closure = DRUM_TSS_FULL;
     const char *out_path = NULL;
     char err[DS_ERRLEN];
@@ -177,6 +223,13 @@ int ds_cmd_steady(int argc, char **argv)
             else if (strcmp(optarg, "both") == 0) angles = 3;
             else {
                 ds_fail(err, "--angle '%s': expected mean-slope, least-squares or both", ds_clip(optarg, 40));
+                goto fail;
+            }
+            angle_given = 1;
+            break;
+        case S_PROFILE:
+            if (ds_parse_long(optarg, &profile) || profile < 2 || profile > 1000000) {
+                ds_fail(err, "--profile '%s': expected a whole number of intervals in [2, 1000000]", ds_clip(optarg, 40));
                 goto fail;
             }
             break;
@@ -211,6 +264,19 @@ int ds_cmd_steady(int argc, char **argv)
             ds_fail(err, "%s: %g must be >= 0", collapse ? "--collapse" : "--flux", values.v[i]);
             goto fail;
         }
+    if (profile) {
+        if (!angle_given) angles = 1;
+        if (angles == 3 || widths.n != 1 || values.n != 1 || collapse) {
+            ds_fail(err, "--profile needs one --width, one --flux and one --angle (mean-slope or least-squares); "
+                    "got %zu width(s), %zu flux(es)%s%s", widths.n, values.n, angles == 3 ? ", both angles" : "",
+                    collapse ? ", --collapse" : "");
+            goto fail;
+        }
+        status = write_profile(p, widths.v[0], values.v[0], angles == 1 ? DRUM_TSS_MEAN_SLOPE : DRUM_TSS_LEAST_SQUARES,
+                               closure, profile, display, out_path, err);
+        if (status) goto fail;
+        goto done;
+    }
     /* Everything is solved before anything is written: an error leaves no partial table. */
     const size_t nrow = widths.n * values.n, ncol = 8;
     rows = ds_calloc(nrow ? nrow : 1, ncol * sizeof *rows);
