@@ -14,6 +14,9 @@
      slope's (measured: the surface is steepest at the walls, where the weight is small).
   5. --display writes the same table in deg, mm and mm2/s.
   6. A failing row leaves no output file behind, and the error names W, C and 2/15.
+  7. --profile: the table's angle, h odd (both definitions integrate h from the centre),
+     h(R) = 0 for the mean slope (eq. 41), D = h - Y (to the rounding of the subtraction) and
+     zero at the walls, where the flux Omega (R^2 - x^2) / 2 vanishes.
 """
 import csv, io, math, os, subprocess, sys, tempfile
 
@@ -111,6 +114,24 @@ with tempfile.TemporaryDirectory() as tmp:
     check(not os.path.exists(path), "a failing table left %s behind" % path)
     check(len(r.stderr.strip().splitlines()) == 1 and "W = 0.017 m" in r.stderr and "C = " in r.stderr and "2/15" in r.stderr,
           "the error does not name W, C and the bound in one line")
+
+# 7.
+tab = steady("--width", "31mm", "--flux", "300mm2/s")[0]
+for angle, col in (("mean-slope", "theta_mean_slope"), ("least-squares", "theta_least_squares")):
+    pr = steady("--profile", "40", "--width", "31mm", "--flux", "300mm2/s", "--angle", angle)
+    x = [float(r["x"]) for r in pr]
+    h = [float(r["h"]) for r in pr]
+    check(len(pr) == 41 and x[0] == -R and x[-1] == R, "profile grid wrong")
+    check(all(float(r["theta"]) == float(tab[col]) for r in pr), "%s: profile theta differs from the table" % angle)
+    check(all(h[i] == -h[40 - i] for i in range(41)), "%s: h is not odd" % angle)
+    check(all(abs(float(r["D"]) - (float(r["h"]) - float(r["Y"]))) <= 1e-16 + 1e-15 * float(r["D"]) for r in pr),
+          "%s: D != h - Y" % angle)
+    check(float(pr[0]["D"]) == 0 and float(pr[-1]["D"]) == 0 and float(pr[20]["D"]) > 0, "%s: D at the walls" % angle)
+    if angle == "mean-slope":
+        check(abs(h[-1]) < 1e-15, "mean slope: h(R) = %g" % h[-1])
+    print("7. --profile %s: theta %s rad, D(0) = %.4f mm, h(R) = %.4f mm" % (angle, pr[0]["theta"], 1e3 * float(pr[20]["D"]), 1e3 * h[-1]))
+r = subprocess.run([drumsim, "steady", "--profile", "40"], capture_output=True, text=True)
+check(r.returncode == 2 and "--profile needs one --width" in r.stderr, "--profile without one width is not refused")
 
 print("check_steady: %s" % ("FAILED" if fails else "passed"))
 sys.exit(1 if fails else 0)
