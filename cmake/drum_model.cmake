@@ -26,6 +26,7 @@ set(DRUM_MODEL_SOURCES
   drum_kernels.c
   drum_mirror_ls.c
   drum_tss.c
+  drum_qs.c
 )
 get_filename_component(_drum_src ${CMAKE_CURRENT_LIST_DIR}/../src ABSOLUTE)
 list(TRANSFORM DRUM_MODEL_SOURCES PREPEND ${_drum_src}/)

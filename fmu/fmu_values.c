@@ -166,6 +166,8 @@ static fmi2Status set_values(fmu *s, const char *fn, fmu_type type, const fmi2Va
 {
     fmi2Status status = arguments_ok(s, fn, vr, nvr, in.r) ? fmi2OK : fmi2Error;
     int inputs_changed = 0;
+    double in_before[FMU_IN_COUNT]; /* a value the model refuses leaves the old one */
+    memcpy(in_before, s->in, sizeof in_before);
     for (size_t k = 0; status == fmi2OK && k < nvr; k++) {
         const fmu_var *v = lookup(s, fn, vr[k], type);
         if (!v || !settable(s, fn, v, in_value(type, in, k))) status = fmi2Error;
@@ -181,7 +183,10 @@ static fmi2Status set_values(fmu *s, const char *fn, fmu_type type, const fmi2Va
             inputs_changed = 1;
         }
     }
-    if (status == fmi2OK && inputs_changed) status = fmu_model_apply_inputs(s);
+    if (status == fmi2OK && inputs_changed) {
+        status = fmu_model_apply_inputs(s);
+        if (status == fmi2Error) memcpy(s->in, in_before, sizeof in_before);
+    }
     return status;
 }
 

@@ -34,6 +34,7 @@ typedef enum {
     DRUM_P_solver,      /* integrator of the flowing regime, see drum_solver [1] */
     DRUM_P_cfl,         /* projection stepper: Courant number of its time step [1] */
     DRUM_P_order,       /* projection stepper: order of the advection term, 1 or 2 [1] */
+    DRUM_P_model,       /* fidelity level, see drum_model_level [1] */
     DRUM_P_COUNT
 } drum_param_id;
 
@@ -63,6 +64,14 @@ typedef enum {
     DRUM_SOLVER_PROJECTION = 2,   /* the projection stepper only: exact Coulomb friction */
     DRUM_SOLVER_CVODE = 3,        /* CVODE only: BDF with regularised friction (the cross-check) */
 } drum_solver;
+
+/* The fidelity level (DRUM_P_model; docs/model.md, "The quasi_steady level"), the values of the
+ * FMU's parameter model. */
+typedef enum {
+    DRUM_MODEL_INERTIAL = 1,     /* the depth-averaged inertial avalanche model (the PDE) */
+    DRUM_MODEL_QUASI_STEADY = 2, /* no PDE: theta relaxes towards the steady TSS angle of the current
+                                    Omega; O(1) per advance */
+} drum_model_level;
 
 typedef enum { DRUM_OK = 0, DRUM_WARNING = 1, DRUM_DISCARD = 2, DRUM_ERROR = 3 } drum_status;
 

@@ -222,6 +222,12 @@
       description="Projection stepper: spatial order of the advection term, 1 upwind, 2 minmod-limited MUSCL">
       <Integer min="1" max="2" start="2"/>
     </ScalarVariable>
+
+    <!-- fidelity level, index 33 -->
+    <ScalarVariable name="model" valueReference="32" causality="parameter" variability="fixed" initial="exact"
+      description="Fidelity level: 1 inertial (the depth-averaged avalanche model), 2 quasi_steady (no PDE: theta relaxes towards the steady TSS angle of the current Omega, O(1) per step, for long runs that need the mean load; valid in continuous flow). An Integer, not an Enumeration: INTO-CPS Maestro 2's Initializer fails on Enumeration parameters">
+      <Integer min="1" max="2" start="1"/>
+    </ScalarVariable>
   </ModelVariables>
 
   <ModelStructure>

@@ -159,7 +159,8 @@ drum *drum_create_with(const double p[DRUM_P_COUNT], double t0, drum_logger log,
     m->log_ctx = log_ctx;
     m->study = study;
     m->t = t0;
-    if (build(m, p) != DRUM_OK || drum_restart(m, t0) != DRUM_OK) {
+    if (build(m, p) != DRUM_OK || drum_restart(m, t0) != DRUM_OK ||
+        ((int)p[DRUM_P_model] == DRUM_MODEL_QUASI_STEADY && drum_qs_init(m) != DRUM_OK)) {
         drum_free(m);
         return NULL;
     }
@@ -207,6 +208,18 @@ drum_status drum_set_omega(drum *m, double omega)
     if (!isfinite(omega)) {
         drum_logf(m, DRUM_LOG_ERROR, "Omega = %g rad/s is not finite (valid range: any finite value)", omega);
         return DRUM_ERROR;
+    }
+    if ((int)m->p[DRUM_P_model] == DRUM_MODEL_QUASI_STEADY) {
+        const drum_status qs = drum_qs_check_omega(m, omega);
+        if (qs == DRUM_ERROR) return qs;
+        const int warned = check_validity(m, omega);
+        m->out_valid = 0;
+        if (m->regime == REGIME_REST && omega != m->omega) {
+            m->rest_t = m->t;
+            m->rest_theta = m->theta;
+        }
+        m->omega = omega;
+        return warned || qs == DRUM_WARNING ? DRUM_WARNING : DRUM_OK;
     }
     const int warned = check_validity(m, omega);
     m->out_valid = 0;
@@ -274,6 +287,7 @@ drum_status drum_advance(drum *m, double t_end)
     }
     double *theta = &m->theta;
     m->out_valid = 0;
+    if ((int)m->p[DRUM_P_model] == DRUM_MODEL_QUASI_STEADY) return drum_qs_advance(m, t_end);
     /* the work of one advance is bounded, whichever integrator does it */
     long budget = (long)m->p[DRUM_P_max_steps];
     while (m->t < t_end) {

@@ -144,7 +144,14 @@ struct drum {
     int pj_moved;          /* a face has moved since the release */
     int pj_moves;          /* one moves at the end of the look-ahead step */
     double *pj_h, *pj_U, *pj_Uh, *pj_phi, *pj_psi;
-    long pj_steps, pj_evals, pj_redone;
+    long pj_steps, pj_evals, pj_redone; /* quasi_steady: pj_steps counts its advances */
+
+    /* The quasi_steady level (drum_qs.c), constants made at creation. */
+    double qs_C1;          /* C of eq. 63 per unit |Omega| at theta = 0 */
+    double qs_kw;          /* <s>_w / s(0) of the low-flux surface, (3/4) B(1/2, 16/7) */
+    double qs_J;           /* integral(h^2 dx) / (2 R^3 dmu^2 s(0)^2) of the low-flux surface */
+    double qs_omega_av;    /* estimate of the Omega below which the inertial model avalanches */
+    int qs_warned;         /* its validity warning is given once until Omega is back in range */
 };
 
 /* Counters stop at 2^53: beyond it a count is no longer exact in the double output that
@@ -231,6 +238,16 @@ int drum_solver_reinit(drum *m);
  * has not taken yet) */
 void drum_outputs_of(const drum *m, double out[DRUM_Y_COUNT]);
 const char *drum_output_name(drum_output_id id);
+
+/* drum_qs.c: the quasi_steady level */
+drum_status drum_qs_init(drum *m);
+/* DRUM_ERROR (logged, nothing changed) for an Omega without a steady solution; DRUM_WARNING,
+ * once, for one outside the level's validity. */
+drum_status drum_qs_check_omega(drum *m, double omega);
+drum_status drum_qs_advance(drum *m, double t_end);
+void drum_qs_outputs(const drum *m, double out[DRUM_Y_COUNT]);
+/* The steady angle and relaxation time the level uses at omega (tau = INFINITY at 0). */
+void drum_qs_steady(const drum *m, double omega, double *theta_ss, double *tau);
 
 /* drum_log.c */
 void drum_logf(const drum *m, drum_log_kind kind, const char *fmt, ...)

@@ -49,6 +49,10 @@ static void outputs_of_state(const drum *m, const double *hh, const double *UU, 
 
 void drum_outputs_of(const drum *m, double out[DRUM_Y_COUNT])
 {
+    if ((int)m->p[DRUM_P_model] == DRUM_MODEL_QUASI_STEADY) {
+        drum_qs_outputs(m, out);
+        return;
+    }
     const int flowing = m->regime == REGIME_FLOWING;
     outputs_of_state(m, m->h, m->U, m->theta, flowing, out);
     /* Inside a projection step (drum_proj.c): the outputs interpolate linearly between the

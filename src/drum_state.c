@@ -3,7 +3,7 @@
  *
  *   offset  size      field
  *   0       4         magic "DRMS"
- *   4       4         format version (u32) = 2
+ *   4       4         format version (u32) = 3 (3: with the parameter model)
  *   8       4         N (u32)
  *   12      4         regime (u32): 0 at rest, 1 flowing
  *   16      8 P       parameters in drum_param_id order (f64), P = DRUM_P_COUNT
@@ -34,7 +34,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define STATE_VERSION 2u
+#define STATE_VERSION 3u
 #define HEADER_BYTES 16u
 #define COUNT_MAX ((uint64_t)DRUM_COUNT_MAX)
 
@@ -131,8 +131,9 @@ drum_status drum_state_load(drum *m, const unsigned char *buf, size_t len)
     const uint32_t regime = get_u32(&b);
     if (version != STATE_VERSION) {
         drum_logf(m, DRUM_LOG_ERROR, "drum state format version %u, this model reads version %u only%s", version,
-                  STATE_VERSION, version < STATE_VERSION ? " (an older build's state: it lacks the integrator "
-                  "in charge and the projection stepper's time, and cannot be continued exactly)" : "");
+                  STATE_VERSION, version == 1 ? " (an older build's state: it lacks the integrator "
+                  "in charge and the projection stepper's time, and cannot be continued exactly)" :
+                  version == 2 ? " (an older build's state: it lacks the parameter model, the fidelity level)" : "");
         return DRUM_ERROR;
     }
     if (N < 4 || N > 100000 || len != size_for((int)N) || regime > 1) {

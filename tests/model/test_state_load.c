@@ -317,7 +317,7 @@ int main(void)
     expect("flowing, U_5 = -1.1e227", S_FLOWING, u_square_overflows, 0, "velocity");
     expect("flowing, U_5 = 1e154", S_FLOWING, u_square_finite, 1, "");
     expect("theta_stop = NaN", S_STOPPED, theta_stop_nan, 0, "theta_stop");
-    expect("format version 1", S_FLOWING, version_1, 0, "version 1, this model reads version 2");
+    expect("format version 1", S_FLOWING, version_1, 0, "version 1, this model reads version 3");
     expect("integrator 7", S_FLOWING, integ_unknown, 0, "unknown integrator");
     expect("theta_stop = inf", S_FLOWING, theta_stop_inf, 0, "theta_stop");
     expect("at rest, h = +-1 cm", S_STOPPED, h_cm, 1, "");

@@ -6,15 +6,16 @@ add_library(phys_testkit STATIC phys.c)
 target_link_libraries(phys_testkit PUBLIC fmu_testkit)
 target_include_directories(phys_testkit PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
-set(_phys_tests rest invariants steady lowflux mean_flux mirror regularisation comm_step controller ramp)
+set(_phys_tests rest invariants steady lowflux mean_flux mirror regularisation comm_step controller ramp quasi_steady)
 foreach(_t IN LISTS _phys_tests)
   add_executable(test_phys_${_t} test_phys_${_t}.c)
   target_link_libraries(test_phys_${_t} PRIVATE phys_testkit)
   add_dependencies(test_phys_${_t} fmu_unpacked)
   add_test(NAME physics_${_t} COMMAND test_phys_${_t} ${_so})
 endforeach()
-# its reference is the steady TSS model of src/drum_tss.c
+# their reference is the steady TSS model of src/drum_tss.c
 target_link_libraries(test_phys_lowflux PRIVATE drum_model)
+target_link_libraries(test_phys_quasi_steady PRIVATE drum_model)
 
 # The avalanche against tools/bench/explicit's independent solution of the same model.
 add_executable(test_phys_explicit test_phys_explicit.c)
@@ -39,5 +40,6 @@ endif()
 
 # Each test keeps well under 20 s of CPU on one core; the limit is for a loaded machine.
 set_tests_properties(physics_rest physics_invariants physics_steady physics_lowflux physics_mean_flux physics_mirror
-                     physics_regularisation physics_comm_step physics_controller physics_ramp PROPERTIES TIMEOUT 120
+                     physics_regularisation physics_comm_step physics_controller physics_ramp physics_quasi_steady
+                     PROPERTIES TIMEOUT 120
                      LABELS physics)
