@@ -41,6 +41,13 @@ foreach(_t sequence bad_input instances resources state reset logging dostep_arg
   add_test(NAME fmu_${_t} COMMAND test_fmu_${_t} ${_so})
 endforeach()
 add_test(NAME fmu_state_counters COMMAND test_fmu_state ${_so} --counters)
+# The suites that do not depend on avalanches again on the quasi_steady level (model = 2; every
+# instance test_init_mode makes gets it). The others run the default scene's avalanching
+# Omega = 0.02 rad/s, outside that level's validity, where it warns by design.
+foreach(_t bad_input resources reset dostep_args reentry forged_state)
+  add_test(NAME fmu_${_t}_quasi_steady COMMAND test_fmu_${_t} ${_so})
+  set_tests_properties(fmu_${_t}_quasi_steady PROPERTIES ENVIRONMENT DRUMFMU_TEST_MODEL=2)
+endforeach()
 
 # These two compare the FMU's values against the model's own table.
 target_link_libraries(test_fmu_xml_model PRIVATE drum_model)

@@ -101,6 +101,13 @@ fmi2Component test_init_mode(fmu_api *api, const char *name, const fmi2CallbackF
     if (c) {
         CHECK(api->SetupExperiment(c, fmi2False, 0.0, 0.0, fmi2False, 0.0) == fmi2OK);
         CHECK(api->EnterInitializationMode(c) == fmi2OK);
+        /* DRUMFMU_TEST_MODEL=2 runs a suite on the quasi_steady level (tests/fmu/CMakeLists.txt) */
+        const char *level = getenv("DRUMFMU_TEST_MODEL");
+        if (level && *level) {
+            const fmi2ValueReference vr = test_vr("model");
+            const fmi2Integer v = (fmi2Integer)strtol(level, NULL, 10);
+            CHECK(api->SetInteger(c, &vr, 1, &v) == fmi2OK);
+        }
     }
     return c;
 }

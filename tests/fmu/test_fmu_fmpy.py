@@ -79,6 +79,23 @@ def main(fmu):
     if abs(r2["theta"][-1] - 0.1) > 1e-12:
         failures.append(f"theta_0 = 0.1 and Omega = 0 gave theta(1) = {r2['theta'][-1]}")
 
+    # The quasi_steady level (model = 2) through fmpy's master, with validation: from rest at
+    # 0.3 rad/s it turns with the drum to theta_start (35 deg) at t = (35 - 30) deg / 0.3 rad/s
+    # = 0.291 s, then settles on its steady angle (relaxation time 0.66 s: after 20 s nothing
+    # of the release is left) with the steady flux Omega R^2 / 2 (1e-12 relative: its flux is
+    # (Omega - theta_dot) R^2 / 2 and theta_dot is zero to rounding there).
+    r3 = simulate_fmu(fmu, stop_time=20.0, step_size=0.01, start_values={"model": 2, "Omega": 0.3},
+                      output=["theta", "flux", "flowing"], validate=True)
+    q_ss = 0.3 * 0.144**2 / 2
+    t3, flow3 = r3["time"], r3["flowing"]
+    first = t3[np.argmax(flow3 > 0)]
+    if not (0.291 < first < 0.30 + 1e-9 and flow3[-1] == 1):
+        failures.append(f"quasi_steady: released at t = {first} s (expected the step after 0.291 s), flowing {flow3[-1]}")
+    if abs(r3["flux"][-1] / q_ss - 1) > 1e-12:
+        failures.append(f"quasi_steady: flux {r3['flux'][-1]} against Omega R^2 / 2 = {q_ss}")
+    print(f"quasi_steady: released at {first:.2f} s; at 20 s theta = {np.degrees(r3['theta'][-1]):.6f} deg, "
+          f"flux / (Omega R^2 / 2) - 1 = {r3['flux'][-1] / q_ss - 1:.1e}")
+
     for f in failures:
         print("FAIL:", f)
     print(f"test_fmu_fmpy: {'all checks passed' if not failures else str(len(failures)) + ' check(s) failed'}")
