@@ -106,7 +106,7 @@ static void gauss_legendre(double *x, double *w, int n)
             dp = n * (z * p1 - p0) / (z * z - 1.0);
             const double dz = p1 / dp;
             z -= dz;
-            if (fabs(dz) < 1e-16) break;
+            if (fabs(dz) < 1e-15) break; /* quadratic: the step after |dz| = 1e-8 is at rounding */
         }
         x[i] = z;
         w[i] = 2.0 / ((1.0 - z * z) * dp * dp);

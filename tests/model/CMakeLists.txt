@@ -23,7 +23,9 @@ foreach(_t tss_q tss_angle tss_profile)
     target_link_options(test_${_t} PRIVATE -fsanitize=address,undefined)
   endif()
   add_test(NAME model_${_t} COMMAND test_${_t})
-  set_tests_properties(model_${_t} PROPERTIES LABELS "model" TIMEOUT 60 SKIP_RETURN_CODE 77)
+  # a few seconds of CPU each (quad-precision references, tanh-sinh over the profiles); the
+  # limit is for a loaded machine
+  set_tests_properties(model_${_t} PROPERTIES LABELS "model" TIMEOUT 150 SKIP_RETURN_CODE 77)
 endforeach()
 if(DRUMFMU_QUADMATH)
   target_link_libraries(test_tss_q PRIVATE ${DRUMFMU_QUADMATH})

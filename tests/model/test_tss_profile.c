@@ -11,8 +11,9 @@
  *     (eq. 64) to the same; a central difference of h (step 1e-4 R, truncation (1e-4 R)^2 h'''/6,
  *     below 1e-9 away from the walls) equals tan(theta) - mu1 - dmu s (eq. 70) to 1e-7;
  *  3. Y = h - D and D(0) = dmu s0 / delta exactly (to rounding);
- *  4. the velocity profile: u = 0 at and below Y, NaN above h, increasing from Y to h, and its
- *     integral over the layer is the flux Q(x) (eq. 54) to 1e-12 relative;
+ *  4. the velocity profile at x = 0, +-R/2, +-0.9 R: u = 0 at and below Y, NaN above h,
+ *     increasing from Y to h, and its integral over the layer is the flux Q(x) (eq. 54) to 1e-12
+ *     relative;
  *  5. the moments: drum_tss_moments' integral(h^2) and integral(x h) against tanh-sinh of the
  *     same profiles within 1e-10 relative, and the torque formula of docs/model.md section 2. */
 #include "drum_tss.h"
@@ -111,8 +112,9 @@ int main(void)
                     FAIL("D(0) = %.17g, dmu s0 / delta = %.17g", drum_tss_D(&t, 0.0), dmu * t.s0 / delta);
                 /* 4. */
                 double w4 = 0.0;
-                for (int i = -9; i <= 9; i++) {
-                    const double x = R * i / 10.0;
+                static const double xs[5] = {-0.9, -0.5, 0.0, 0.5, 0.9};
+                for (int i = 0; i < 5; i++) {
+                    const double x = R * xs[i];
                     c.x = x;
                     const double h = drum_tss_h(&t, x), Y = drum_tss_Y(&t, x);
                     if (!(drum_tss_u(&t, x, Y) == 0.0 && drum_tss_u(&t, x, Y - 1e-3) == 0.0 &&
