@@ -114,6 +114,13 @@ double drum_time(const drum *m);
  * calls per step pays for one evaluation. */
 void drum_outputs(drum *m, double y[DRUM_Y_COUNT]);
 
+/* The profile at drum_time(m), in the frame that turns with the pile (docs/model.md section 3):
+ * the cell centres x_i and the surface h_i measured from the least-squares line of slope theta
+ * [m], N values each, and the layer depth D(U_j) of eq. 82 on the faces x = -R + j dx, j = 0..N
+ * (N + 1 values, 0 at rest) [m]. Inside a step of the projection stepper both interpolate as the
+ * outputs do. Any pointer may be NULL. Returns N. */
+int drum_profile(const drum *m, double *x, double *h, double *D);
+
 /* Serialized state: a versioned, explicit byte format (no pointers), see src/drum_state.c.
  * Loading re-initialises the solver from the stored state. It loads only into an instance
  * made with the state's parameters, N included, and only a state the model could be in;
