@@ -52,6 +52,7 @@ typedef enum {
     DRUM_Y_steps,       /* integrator steps taken so far (both integrators) */
     DRUM_Y_rhs_evals,   /* right-hand-side (or projection flux) evaluations so far */
     DRUM_Y_jac_evals,   /* Jacobian evaluations so far */
+    DRUM_Y_inertia,     /* the bed's moment of inertia about the drum axis [kg m2] */
     DRUM_Y_COUNT
 } drum_output_id;
 

@@ -50,6 +50,9 @@
     <Unit name="m3">
       <BaseUnit m="3"/>
     </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
     <Unit name="N.m">
       <BaseUnit kg="1" m="2" s="-2"/>
     </Unit>
@@ -222,6 +225,12 @@
       description="Projection stepper: spatial order of the advection term, 1 upwind, 2 minmod-limited MUSCL">
       <Integer min="1" max="2" start="2"/>
     </ScalarVariable>
+
+    <!-- output, index 33 -->
+    <ScalarVariable name="inertia" valueReference="34" causality="output" variability="continuous"
+      description="Moment of inertia of the bed about the drum axis, for a drive that adds it to its own">
+      <Real unit="kg.m2"/>
+    </ScalarVariable>
   </ModelVariables>
 
   <ModelStructure>
@@ -234,6 +243,7 @@
       <Unknown index="7"/>
       <Unknown index="8"/>
       <Unknown index="9"/>
+      <Unknown index="33"/>
     </Outputs>
     <!-- FMI 2.0: outputs with initial calculated or approx, calculated parameters, and (for
          Model Exchange) states and derivatives. Locals are not listed. -->
@@ -246,6 +256,7 @@
       <Unknown index="7"/>
       <Unknown index="8"/>
       <Unknown index="9"/>
+      <Unknown index="33"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>
