@@ -234,19 +234,25 @@
   </ModelVariables>
 
   <ModelStructure>
+    <!-- Which outputs the input Omega (index 1) reaches directly, within one instant: only
+         theta_dot = Omega - F / M2 (docs/model.md section 3), with the constant factor 1. The
+         others follow from the state, which Omega changes only over a doStep, so a master that
+         looks for algebraic loops may feed them back to Omega. -->
     <Outputs>
-      <Unknown index="2"/>
-      <Unknown index="3"/>
-      <Unknown index="4"/>
-      <Unknown index="5"/>
-      <Unknown index="6"/>
-      <Unknown index="7"/>
-      <Unknown index="8"/>
-      <Unknown index="9"/>
-      <Unknown index="33"/>
+      <Unknown index="2" dependencies=""/>
+      <Unknown index="3" dependencies=""/>
+      <Unknown index="4" dependencies=""/>
+      <Unknown index="5" dependencies="1" dependenciesKind="constant"/>
+      <Unknown index="6" dependencies=""/>
+      <Unknown index="7" dependencies=""/>
+      <Unknown index="8" dependencies=""/>
+      <Unknown index="9" dependencies=""/>
+      <Unknown index="33" dependencies=""/>
     </Outputs>
     <!-- FMI 2.0: outputs with initial calculated or approx, calculated parameters, and (for
-         Model Exchange) states and derivatives. Locals are not listed. -->
+         Model Exchange) states and derivatives. Locals are not listed. No dependencies are
+         given here: at initialisation the outputs follow from the parameters and theta_dot
+         from Omega too, so they may depend on every known, which is what an absent list says. -->
     <InitialUnknowns>
       <Unknown index="2"/>
       <Unknown index="3"/>

@@ -57,6 +57,7 @@ drumsim_pack(nobinary ${_src}/fixtures/tiny.xml "")
 drumsim_pack(md_malformed ${_src}/fixtures/md_malformed.xml drumsim_tiny_so)
 drumsim_pack(md_no_structure ${_src}/fixtures/md_no_structure.xml drumsim_tiny_so)
 drumsim_pack(md_dup_vr ${_src}/fixtures/md_dup_vr.xml drumsim_tiny_so)
+drumsim_pack(md_bad_dep ${_src}/fixtures/md_bad_dep.xml drumsim_tiny_so)
 add_custom_target(drumsim_test_fixtures ALL DEPENDS ${_fixture_fmus})
 set(_tiny ${_fx}/tiny.fmu)
 
@@ -74,6 +75,10 @@ add_test(NAME drumsim_verify_nothing_compared COMMAND ${_expect} findings "FAIL 
          ${_drumsim} verify ${_tiny} --reference ${_src}/fixtures/only_time.csv)
 add_test(NAME drumsim_validate_findings COMMAND ${_expect} findings "valueReference 0 of Real variable 'x0'.*already used by 'T'"
          ${_drumsim} validate ${_fx}/md_dup_vr.fmu)
+# An output that depends directly on a parameter: the dependency on the input u passes, T does not.
+add_test(NAME drumsim_validate_output_dependency COMMAND ${_expect} findings
+         "index=6 [(]'x'[)] depends on 'T' [(]index 1[)], which is neither an input nor a continuous state"
+         ${_drumsim} validate ${_fx}/md_bad_dep.fmu)
 
 # ---- broken inputs: each a clear one-line error and a non-zero exit, never a crash
 set(_fix ${_src}/fixtures)
@@ -212,7 +217,7 @@ if(TARGET RotatingDrum_fmu AND DEFINED DRUMFMU_FMU)
   endif()
   # --display: values in display units, and the unit in every column header.
   add_test(NAME drumsim_run_display_headers
-           COMMAND ${_expect} ok "^\"time \\[s\\]\",\"theta \\[deg\\]\",\"flux \\[m2/s\\]\",.*\"flowing \\[1\\]\",.*\"depth \\[mm\\]\"$"
+           COMMAND ${_expect} ok "^\"time \\[s\\]\",\"theta \\[deg\\]\",\"flux \\[m2/s\\]\",.*\"flowing \\[1\\]\",.*\"depth \\[mm\\]\",\"inertia \\[kg.m2\\]\"$"
                    ${_drumsim} run ${_drum} --stop-time 1 --display)
   add_test(NAME drumsim_run_display_values
            COMMAND ${_expect} ok "^0,29\\.9999999999999[0-9]*,0$"

@@ -327,9 +327,10 @@ static void check_units_and_types(const model_description *md, ds_diag *d)
     }
 }
 
-/* Checks one ModelStructure list; marks[] gets 1 for each variable (0-based) listed. */
+/* Checks one ModelStructure list; marks[] gets 1 for each variable (0-based) listed.
+ * deps_known: the list's dependencies may name only inputs and continuous states. */
 static void check_list(const model_description *md, const char *what, const md_unknown *u, size_t n,
-                       unsigned char *marks, ds_diag *d)
+                       unsigned char *marks, int deps_known, ds_diag *d)
 {
     unsigned prev = 0;
     for (size_t i = 0; i < n; i++) {
@@ -351,6 +352,19 @@ static void check_list(const model_description *md, const char *what, const md_u
             if (k->deps[j] < 1 || k->deps[j] > md->nvars)
                 ERR(0, k->line, "ModelStructure/%s line %ld: dependency %u is not a variable index (expected 1..%zu)", what,
                     k->line, k->deps[j], md->nvars);
+        /* FMI 2.0 section 2.2.8: an output or a derivative depends directly only on inputs and
+         * continuous states; the rest of its value comes through the state. */
+        if (deps_known)
+            for (size_t j = 0; j < k->ndeps; j++) {
+                const unsigned dj = k->deps[j];
+                if (dj < 1 || dj > md->nvars || md->vars[dj - 1].causality == MD_INPUT) continue;
+                int is_state = 0;
+                for (size_t v = 0; v < md->nvars && !is_state; v++) is_state = md->vars[v].derivative == dj;
+                if (!is_state)
+                    ERR(0, k->line, "ModelStructure/%s line %ld: index=%u ('%s') depends on '%s' (index %u), which is "
+                        "neither an input nor a continuous state: expected only those", what, k->line, k->index,
+                        ds_clip(md->vars[k->index - 1].name, 60), ds_clip(md->vars[dj - 1].name, 60), dj);
+            }
         if (k->kinds_given && !k->deps_given)
             ERR(0, k->line, "ModelStructure/%s line %ld: dependenciesKind without dependencies", what, k->line);
         else if (k->kinds_given && k->nkinds != k->ndeps)
@@ -363,9 +377,9 @@ static void check_structure(const model_description *md, ds_diag *d)
 {
     size_t n = md->nvars;
     unsigned char *out = ds_calloc(n + 1, 1), *der = ds_calloc(n + 1, 1), *ini = ds_calloc(n + 1, 1);
-    check_list(md, "Outputs", md->outputs, md->noutputs, out, d);
-    check_list(md, "Derivatives", md->derivatives, md->nderivatives, der, d);
-    check_list(md, "InitialUnknowns", md->initial_unknowns, md->ninitial_unknowns, ini, d);
+    check_list(md, "Outputs", md->outputs, md->noutputs, out, 1, d);
+    check_list(md, "Derivatives", md->derivatives, md->nderivatives, der, 1, d);
+    check_list(md, "InitialUnknowns", md->initial_unknowns, md->ninitial_unknowns, ini, 0, d);
     unsigned char *expect_ini = ds_calloc(n + 1, 1);
     for (size_t i = 0; i < n; i++) {
         const md_variable *v = &md->vars[i];
