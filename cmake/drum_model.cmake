@@ -23,6 +23,7 @@ set(DRUM_MODEL_SOURCES
   drum_solver.c
   drum_outputs.c
   drum_profile.c
+  drum_steady.c
   drum_state.c
   drum_kernels.c
   drum_mirror_ls.c

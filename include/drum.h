@@ -34,6 +34,7 @@ typedef enum {
     DRUM_P_solver,      /* integrator of the flowing regime, see drum_solver [1] */
     DRUM_P_cfl,         /* projection stepper: Courant number of its time step [1] */
     DRUM_P_order,       /* projection stepper: order of the advection term, 1 or 2 [1] */
+    DRUM_P_start,       /* initial state, see drum_start [1] */
     DRUM_P_COUNT
 } drum_param_id;
 
@@ -65,6 +66,13 @@ typedef enum {
     DRUM_SOLVER_CVODE = 3,        /* CVODE only: BDF with regularised friction (the cross-check) */
 } drum_solver;
 
+/* The initial state (DRUM_P_start), the values of the FMU's parameter start. */
+typedef enum {
+    DRUM_START_REST = 1,   /* the pile at rest and flat at theta_0 */
+    DRUM_START_STEADY = 2, /* steady continuous flow at the Omega set before the first advance
+                              (docs/model.md, "Starting in steady flow") */
+} drum_start;
+
 typedef enum { DRUM_OK = 0, DRUM_WARNING = 1, DRUM_DISCARD = 2, DRUM_ERROR = 3 } drum_status;
 
 /* What a message is about; the FMU maps these to its log categories. */
@@ -95,7 +103,8 @@ drum_status drum_param_check_one(drum_param_id id, double value, char *msg, size
  * scale). DRUM_WARNING for legal but doubtful values (W > R). */
 drum_status drum_params_check(const double p[DRUM_P_COUNT], char *msg, size_t len);
 
-/* Creates a model at the initial state (pile at rest, flat, theta = theta_0) at time t0.
+/* Creates a model at the initial state (pile at rest, flat, theta = theta_0; with start =
+ * steady, that state until drum_set_omega or drum_advance puts it in steady flow) at time t0.
  * Returns NULL, after logging why, when the parameters are invalid or memory runs out. */
 drum *drum_create(const double p[DRUM_P_COUNT], double t0, drum_logger log, void *log_ctx);
 void drum_free(drum *m);
@@ -103,7 +112,10 @@ void drum_free(drum *m);
 drum_status drum_restart(drum *m, double t0);
 
 /* Drum rate [rad/s]; held constant until the next call. Non-finite values are refused;
- * DRUM_WARNING when the rate leaves the model's validity (logged once). */
+ * DRUM_WARNING when the rate leaves the model's validity (logged once). With start = steady,
+ * each call before the first drum_advance puts the pile in steady continuous flow at the new
+ * rate: DRUM_WARNING (and the pile at rest at theta_0) at Omega = 0, where no such flow exists;
+ * DRUM_ERROR (the state left as it was) where the steady angle lies beyond 86 deg. */
 drum_status drum_set_omega(drum *m, double omega);
 
 /* Advances to t_end >= drum_time(m). On DRUM_DISCARD/DRUM_ERROR the model stays at the

@@ -170,7 +170,7 @@
       <Real unit="m/s2" min="0" max="1000" start="9.81"/>
     </ScalarVariable>
     <ScalarVariable name="rho_b" valueReference="19" causality="parameter" variability="fixed" initial="exact"
-      description="Bulk density of the bed, rho_b &gt; 0; used for the torque only">
+      description="Bulk density of the bed, rho_b &gt; 0; used for the torque and the inertia only">
       <Real unit="kg/m3" min="0" max="100000" start="1500"/>
     </ScalarVariable>
     <ScalarVariable name="N" valueReference="20" causality="parameter" variability="fixed" initial="exact"
@@ -226,7 +226,13 @@
       <Integer min="1" max="2" start="2"/>
     </ScalarVariable>
 
-    <!-- output, index 33 -->
+    <!-- initial state, index 33 -->
+    <ScalarVariable name="start" valueReference="33" causality="parameter" variability="fixed" initial="exact"
+      description="Initial state: 1 rest (the pile at rest and flat at theta_0), 2 steady (steady continuous flow at the Omega set before the first doStep, so that a user of the continuous regime skips the transient; at Omega = 0 a warning, and the pile starts at rest)">
+      <Integer min="1" max="2" start="1"/>
+    </ScalarVariable>
+
+    <!-- output, index 34 -->
     <ScalarVariable name="inertia" valueReference="34" causality="output" variability="continuous"
       description="Moment of inertia of the bed about the drum axis, for a drive that adds it to its own">
       <Real unit="kg.m2"/>
@@ -247,7 +253,7 @@
       <Unknown index="7" dependencies=""/>
       <Unknown index="8" dependencies=""/>
       <Unknown index="9" dependencies=""/>
-      <Unknown index="33" dependencies=""/>
+      <Unknown index="34" dependencies=""/>
     </Outputs>
     <!-- FMI 2.0: outputs with initial calculated or approx, calculated parameters, and (for
          Model Exchange) states and derivatives. Locals are not listed. No dependencies are
@@ -262,7 +268,7 @@
       <Unknown index="7"/>
       <Unknown index="8"/>
       <Unknown index="9"/>
-      <Unknown index="33"/>
+      <Unknown index="34"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

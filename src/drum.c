@@ -75,6 +75,41 @@ static void release(drum *m)
               m->theta * 180.0 / M_PI);
 }
 
+/* start = steady (drum_steady.c): the pile in steady continuous flow at omega, handed to the
+ * integrator that carries continuous flow, CVODE unless solver = projection. */
+static drum_status start_steady(drum *m, double omega)
+{
+    m->out_valid = 0;
+    if (omega == 0.0) {
+        if (m->regime == REGIME_FLOWING) {
+            memset(m->h, 0, sizeof(double) * (size_t)m->c.N);
+            m->theta = m->p[DRUM_P_theta_0];
+            drum_enter_rest(m);
+        }
+        drum_logf(m, DRUM_LOG_WARNING, "start = steady at Omega = 0 rad/s: no continuous flow is steady in a drum "
+                  "at rest; the pile starts at rest at theta_0 = %.6g deg", m->p[DRUM_P_theta_0] * 180.0 / M_PI);
+        return DRUM_WARNING;
+    }
+    double umin;
+    const drum_status st = drum_steady_state(m, omega, &umin);
+    if (st != DRUM_OK) return st;
+    const int solver = (int)m->p[DRUM_P_solver];
+    m->regime = REGIME_FLOWING;
+    m->integ = solver == DRUM_SOLVER_PROJECTION ? INTEG_PROJ : INTEG_CVODE;
+    drum_proj_begin(m, 1);
+    m->need_reinit = 1;
+    drum_logf(m, DRUM_LOG_EVENT, "start = steady at Omega = %g rad/s: theta = %.9f deg, slowest face %.3g m/s", omega,
+              m->theta * 180.0 / M_PI, umin);
+    /* auto hands a face slower than u_lo to the projection stepper, whose steady state differs */
+    if (solver == DRUM_SOLVER_AUTO && umin < m->c.u_hi) {
+        drum_logf(m, DRUM_LOG_WARNING, "start = steady at Omega = %g rad/s: the slowest face of the steady flow "
+                  "slides at %.3g m/s, below the %.3g m/s that keeps CVODE in charge with solver = auto; the run "
+                  "will leave this state for the projection stepper's", omega, umin, m->c.u_hi);
+        return DRUM_WARNING;
+    }
+    return DRUM_OK;
+}
+
 drum_status drum_restart(drum *m, double t0)
 {
     m->out_valid = 0;
@@ -88,6 +123,7 @@ drum_status drum_restart(drum *m, double t0)
     m->pj_steps = m->pj_evals = m->pj_redone = 0;
     m->integ = INTEG_PROJ;
     drum_enter_rest(m);
+    m->start_pending = (int)m->p[DRUM_P_start] == DRUM_START_STEADY;
     return drum_solver_reinit(m) == 0 ? DRUM_OK : DRUM_ERROR;
 }
 
@@ -245,7 +281,8 @@ drum_status drum_set_omega(drum *m, double omega)
         jump * drum_solver_lead(m) > m->p[DRUM_P_rtol] * (fabs(m->theta) + 1.5 * m->c.dx / m->c.R))
         m->need_reinit = 1;
     m->omega = omega;
-    return warned ? DRUM_WARNING : DRUM_OK;
+    const drum_status st = m->start_pending ? start_steady(m, omega) : DRUM_OK;
+    return st != DRUM_OK ? st : warned ? DRUM_WARNING : DRUM_OK;
 }
 
 double drum_time(const drum *m) { return m->t; }
@@ -271,6 +308,14 @@ drum_status drum_advance(drum *m, double t_end)
     if (!(t_end >= m->t) || !isfinite(t_end)) {
         drum_logf(m, DRUM_LOG_ERROR, "cannot advance from t = %.17g to t = %.17g", m->t, t_end);
         return DRUM_ERROR;
+    }
+    if (m->start_pending) {
+        /* start = steady without a drum_set_omega since the start: at the rate the model holds */
+        m->start_pending = 0;
+        if (m->regime == REGIME_REST && m->omega != 0.0 && start_steady(m, m->omega) >= DRUM_DISCARD) {
+            m->start_pending = 1;
+            return DRUM_ERROR;
+        }
     }
     double *theta = &m->theta;
     m->out_valid = 0;

@@ -127,6 +127,7 @@ struct drum {
     int out_valid;         /* out_cache holds the outputs of the current state */
     int warned_validity;   /* the validity warning is given once until Omega is back in range */
     int need_reinit;       /* set at a regime switch, an input jump or after a failure */
+    int start_pending;     /* start = steady and no advance yet: a new Omega makes a new steady state */
     /* Solver counters accumulated over every CVODE run. CVodeReInit clears the step and RHS
      * counts at once but the Jacobian count only inside the next CVode call, so totals are
      * advanced by differences read after each CVode call, from zero after each ReInit. */
@@ -212,6 +213,11 @@ static inline double drum_proj_next_time(const drum *m)
 {
     return m->pj_stop ? m->ts + m->pj_alpha * m->pj_dt : m->ts + m->pj_dt;
 }
+
+/* drum_steady.c: the steady continuous flow at omega of the discrete equations of the integrator
+ * that carries it (solver and order), into h, U and theta; *umin the slowest face. On DRUM_ERROR
+ * (logged) the state is unchanged. */
+drum_status drum_steady_state(drum *m, double omega, double *umin);
 
 /* drum_mirror_ls.c */
 SUNLinearSolver drum_mirror_ls_create(drum *m);

@@ -29,6 +29,7 @@ static const drum_param_info table[DRUM_P_COUNT] = {
     /* above 0.6 the arrest fails: at 0.8 the pile never stopped at N = 100 to 400 */
     [DRUM_P_cfl] = {"cfl", 0.0, 0.6, 1, 0, 0, 0.4},
     [DRUM_P_order] = {"order", 1.0, 2.0, 0, 0, 1, 2.0},
+    [DRUM_P_start] = {"start", DRUM_START_REST, DRUM_START_STEADY, 0, 0, 1, DRUM_START_REST},
 };
 
 const drum_param_info *drum_param_table(void) { return table; }

@@ -341,6 +341,7 @@ drum_status drum_state_load(drum *m, const unsigned char *buf, size_t len)
     m->pj_c = cand.pj_c;
     m->pj_moved = cand.pj_moved;
     m->pj_moves = cand.pj_moves;
+    m->start_pending = 0; /* the loaded state is the start */
     if (drum_solver_reinit(m) != 0) return DRUM_ERROR;
     m->tot_steps = s;
     m->tot_rhs = r;

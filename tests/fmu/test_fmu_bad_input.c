@@ -18,7 +18,10 @@ static void fmt(char *out, size_t len, double x) { snprintf(out, len, "%.17g", x
 static double other_valid(const drum_param_info *t)
 {
     double mid = 0.5 * (t->start + t->max);
-    return t->is_integer ? 2.0 * floor(mid / 2.0) : mid;
+    if (!t->is_integer) return mid;
+    /* even, as N must be; a range as narrow as start's [1, 2] has no even value inside below mid */
+    const double even = 2.0 * floor(mid / 2.0);
+    return even >= t->min ? even : ceil(mid);
 }
 
 static void expect_refused(fmu_api *api, fmi2Component c, const drum_param_info *t, double bad, double kept)
