@@ -35,6 +35,7 @@ typedef enum {
     DRUM_P_cfl,         /* projection stepper: Courant number of its time step [1] */
     DRUM_P_order,       /* projection stepper: order of the advection term, 1 or 2 [1] */
     DRUM_P_model,       /* fidelity level, see drum_model_level [1] */
+    DRUM_P_start,       /* initial state, see drum_start [1] */
     DRUM_P_COUNT
 } drum_param_id;
 
@@ -53,6 +54,7 @@ typedef enum {
     DRUM_Y_steps,       /* integrator steps taken so far (both integrators) */
     DRUM_Y_rhs_evals,   /* right-hand-side (or projection flux) evaluations so far */
     DRUM_Y_jac_evals,   /* Jacobian evaluations so far */
+    DRUM_Y_inertia,     /* the bed's moment of inertia about the drum axis [kg m2] */
     DRUM_Y_COUNT
 } drum_output_id;
 
@@ -72,6 +74,13 @@ typedef enum {
     DRUM_MODEL_QUASI_STEADY = 2, /* no PDE: theta relaxes towards the steady TSS angle of the current
                                     Omega; O(1) per advance */
 } drum_model_level;
+
+/* The initial state (DRUM_P_start), the values of the FMU's parameter start. */
+typedef enum {
+    DRUM_START_REST = 1,   /* the pile at rest and flat at theta_0 */
+    DRUM_START_STEADY = 2, /* steady continuous flow at the Omega set before the first advance
+                              (docs/model.md, "Starting in steady flow") */
+} drum_start;
 
 typedef enum { DRUM_OK = 0, DRUM_WARNING = 1, DRUM_DISCARD = 2, DRUM_ERROR = 3 } drum_status;
 
@@ -103,7 +112,8 @@ drum_status drum_param_check_one(drum_param_id id, double value, char *msg, size
  * scale). DRUM_WARNING for legal but doubtful values (W > R). */
 drum_status drum_params_check(const double p[DRUM_P_COUNT], char *msg, size_t len);
 
-/* Creates a model at the initial state (pile at rest, flat, theta = theta_0) at time t0.
+/* Creates a model at the initial state (pile at rest, flat, theta = theta_0; with start =
+ * steady, that state until drum_set_omega or drum_advance puts it in steady flow) at time t0.
  * Returns NULL, after logging why, when the parameters are invalid or memory runs out. */
 drum *drum_create(const double p[DRUM_P_COUNT], double t0, drum_logger log, void *log_ctx);
 void drum_free(drum *m);
@@ -114,7 +124,11 @@ drum_status drum_restart(drum *m, double t0);
  * message naming the value and the valid range. */
 drum_status drum_omega_check(double omega, char *msg, size_t len);
 /* Drum rate [rad/s]; held constant until the next call. A value drum_omega_check refuses is
- * refused (logged); DRUM_WARNING when the rate leaves the model's validity (logged once). */
+ * refused (logged); DRUM_WARNING when the rate leaves the model's validity (logged once). With
+ * start = steady, each call before the first drum_advance puts the pile in steady continuous
+ * flow at the new rate: DRUM_WARNING (and the pile at rest at theta_0) at Omega = 0, where no
+ * such flow exists; DRUM_ERROR (the state left as it was) where the steady angle lies beyond
+ * 86 deg. */
 drum_status drum_set_omega(drum *m, double omega);
 
 /* Advances to t_end >= drum_time(m): DRUM_OK, DRUM_DISCARD or DRUM_ERROR (never DRUM_WARNING).
@@ -126,6 +140,13 @@ double drum_time(const drum *m);
 /* Computed once per state and cached: a master reading its outputs with several fmi2Get
  * calls per step pays for one evaluation. */
 void drum_outputs(drum *m, double y[DRUM_Y_COUNT]);
+
+/* The profile at drum_time(m), in the frame that turns with the pile (docs/model.md section 3):
+ * the cell centres x_i and the surface h_i measured from the least-squares line of slope theta
+ * [m], N values each, and the layer depth D(U_j) of eq. 82 on the faces x = -R + j dx, j = 0..N
+ * (N + 1 values, 0 at rest) [m]. Inside a step of the projection stepper both interpolate as the
+ * outputs do. Any pointer may be NULL. Returns N. */
+int drum_profile(const drum *m, double *x, double *h, double *D);
 
 /* Serialized state: a versioned, explicit byte format (no pointers), see src/drum_state.c.
  * Loading re-initialises the solver from the stored state. It loads only into an instance

@@ -50,6 +50,9 @@
     <Unit name="m3">
       <BaseUnit m="3"/>
     </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
     <Unit name="N.m">
       <BaseUnit kg="1" m="2" s="-2"/>
     </Unit>
@@ -167,7 +170,7 @@
       <Real unit="m/s2" min="0" max="1000" start="9.81"/>
     </ScalarVariable>
     <ScalarVariable name="rho_b" valueReference="19" causality="parameter" variability="fixed" initial="exact"
-      description="Bulk density of the bed, rho_b &gt; 0; used for the torque only">
+      description="Bulk density of the bed, rho_b &gt; 0; used for the torque and the inertia only">
       <Real unit="kg/m3" min="0" max="100000" start="1500"/>
     </ScalarVariable>
     <ScalarVariable name="N" valueReference="20" causality="parameter" variability="fixed" initial="exact"
@@ -228,21 +231,40 @@
       description="Fidelity level: 1 inertial (the depth-averaged avalanche model), 2 quasi_steady (no PDE: theta relaxes towards the steady TSS angle of the current Omega, O(1) per step, for long runs that need the mean load; valid in continuous flow). An Integer, not an Enumeration: INTO-CPS Maestro 2's Initializer fails on Enumeration parameters">
       <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
+
+    <!-- initial state, index 34 -->
+    <ScalarVariable name="start" valueReference="33" causality="parameter" variability="fixed" initial="exact"
+      description="Initial state: 1 rest (the pile at rest and flat at theta_0), 2 steady (steady continuous flow at the Omega set before the first doStep, so that a user of the continuous regime skips the transient; at Omega = 0 a warning, and the pile starts at rest)">
+      <Integer min="1" max="2" start="1"/>
+    </ScalarVariable>
+
+    <!-- output, index 35 -->
+    <ScalarVariable name="inertia" valueReference="34" causality="output" variability="continuous"
+      description="Moment of inertia of the bed about the drum axis, for a drive that adds it to its own">
+      <Real unit="kg.m2"/>
+    </ScalarVariable>
   </ModelVariables>
 
   <ModelStructure>
+    <!-- Which outputs the input Omega (index 1) reaches directly, within one instant: only
+         theta_dot = Omega - F / M2 (docs/model.md section 3), with the constant factor 1. The
+         others follow from the state, which Omega changes only over a doStep, so a master that
+         looks for algebraic loops may feed them back to Omega. -->
     <Outputs>
-      <Unknown index="2"/>
-      <Unknown index="3"/>
-      <Unknown index="4"/>
-      <Unknown index="5"/>
-      <Unknown index="6"/>
-      <Unknown index="7"/>
-      <Unknown index="8"/>
-      <Unknown index="9"/>
+      <Unknown index="2" dependencies=""/>
+      <Unknown index="3" dependencies=""/>
+      <Unknown index="4" dependencies=""/>
+      <Unknown index="5" dependencies="1" dependenciesKind="constant"/>
+      <Unknown index="6" dependencies=""/>
+      <Unknown index="7" dependencies=""/>
+      <Unknown index="8" dependencies=""/>
+      <Unknown index="9" dependencies=""/>
+      <Unknown index="35" dependencies=""/>
     </Outputs>
     <!-- FMI 2.0: outputs with initial calculated or approx, calculated parameters, and (for
-         Model Exchange) states and derivatives. Locals are not listed. -->
+         Model Exchange) states and derivatives. Locals are not listed. No dependencies are
+         given here: at initialisation the outputs follow from the parameters and theta_dot
+         from Omega too, so they may depend on every known, which is what an absent list says. -->
     <InitialUnknowns>
       <Unknown index="2"/>
       <Unknown index="3"/>
@@ -252,6 +274,7 @@
       <Unknown index="7"/>
       <Unknown index="8"/>
       <Unknown index="9"/>
+      <Unknown index="35"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -3,7 +3,7 @@
  *
  *   offset  size      field
  *   0       4         magic "DRMS"
- *   4       4         format version (u32) = 3 (3: with the parameter model)
+ *   4       4         format version (u32) = 3 (3: with the parameters model and start)
  *   8       4         N (u32)
  *   12      4         regime (u32): 0 at rest, 1 flowing
  *   16      8 P       parameters in drum_param_id order (f64), P = DRUM_P_COUNT
@@ -305,6 +305,7 @@ drum_status drum_state_load(drum *m, const unsigned char *buf, size_t len)
     m->pj_c = cand.pj_c;
     m->pj_moved = cand.pj_moved;
     m->pj_moves = cand.pj_moves;
+    m->start_pending = 0; /* the loaded state is the start */
     if (drum_solver_reinit(m) != 0) return DRUM_ERROR;
     m->tot_steps = s;
     m->tot_rhs = r;

@@ -16,3 +16,5 @@ foreach(_layer src:drum_model fmu:RotatingDrum drumsim:drumsim_core+drumsim)
   add_test(NAME layers_${_name} COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_cycles.py ${_name}
                                         ${_objs} COMMAND_EXPAND_LISTS)
 endforeach()
+
+add_subdirectory(reproduction)

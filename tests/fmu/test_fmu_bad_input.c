@@ -19,8 +19,9 @@ static double other_valid(const drum_param_info *t)
 {
     double mid = 0.5 * (t->start + t->max);
     if (!t->is_integer) return mid;
-    const double even = 2.0 * floor(mid / 2.0); /* N must be even */
-    return even >= t->min ? even : t->max;      /* model: start 1, range [1, 2] */
+    /* even, as N must be; a range as narrow as start's [1, 2] has no even value inside below mid */
+    const double even = 2.0 * floor(mid / 2.0);
+    return even >= t->min ? even : ceil(mid);
 }
 
 static void expect_refused(fmu_api *api, fmi2Component c, const drum_param_info *t, double bad, double kept)
