@@ -217,4 +217,8 @@ void drum_qs_outputs(const drum *m, double out[DRUM_Y_COUNT])
     out[DRUM_Y_steps] = (double)m->pj_steps;
     out[DRUM_Y_rhs_evals] = 0.0;
     out[DRUM_Y_jac_evals] = 0.0;
+    /* The steady surface is odd in x about the chord (its slope is even, as the flux
+     * Q0 (1 - (x/R)^2) is), so x^2 h and h^3 integrate to zero over the drum: the bed's
+     * moment of inertia is that of the flat half-filled cylinder (drum_outputs.c). */
+    out[DRUM_Y_inertia] = m->p[DRUM_P_rho_b] * m->p[DRUM_P_W] * 0.25 * M_PI * R3 * c->R;
 }

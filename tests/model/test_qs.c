@@ -11,7 +11,12 @@
  *  4. the relaxation time's two limits (src/drum_qs.c): in the overdamped narrow drum at low
  *     flux tau tends to the kinematic d(theta_ss)/d(Omega) from below (the slow root is
  *     w0^2/gamma (1 + w0^2/gamma^2 + ...)): within 12 % at W = 17 mm, Omega = 0.01 rad/s; and in the wide drum at high
- *     flux to the envelope 0.92 x 7 Q / (g cos(theta) delta D^2) exactly (underdamped). */
+ *     flux to the envelope 0.92 x 7 Q / (g cos(theta) delta D^2) exactly (underdamped);
+ *  5. every output is finite, at rest and flowing, and the bed's moment of inertia is the flat
+ *     half cylinder's rho_b W pi R^4 / 4 (the steady surface is odd about the chord) to 4 ulp,
+ *     and near the inertial model's in steady flow at 0.3 rad/s: that surface has an even part,
+ *     from the advection term (11/4) U U_x, which the low-flux closure leaves out; measured
+ *     1.6e-3 relative, the bound twice that. */
 #include "drum_internal.h"
 #include "drum_tss.h"
 
@@ -124,6 +129,29 @@ int main(void)
     }
     drum_free(nar);
     drum_free(wide);
+    /* 5. */
+    drum *q5 = make(0.110, 0.3, DRUM_MODEL_QUASI_STEADY), *i5 = make(0.110, 0.3, DRUM_MODEL_INERTIAL);
+    if (q5 && i5) {
+        const double flat = q5->p[DRUM_P_rho_b] * q5->p[DRUM_P_W] * 0.25 * M_PI * pow(q5->c.R, 4.0);
+        for (int k = 0; k < 2; k++) {
+            double y[DRUM_Y_COUNT];
+            drum_advance(q5, k == 0 ? 0.5 : 60.0);
+            drum_outputs(q5, y);
+            for (int i = 0; i < DRUM_Y_COUNT; i++)
+                if (!isfinite(y[i])) FAIL("quasi_steady output %s = %g at t = %g s", drum_output_name((drum_output_id)i), y[i], drum_time(q5));
+            if (!(fabs(y[DRUM_Y_inertia] - flat) <= 4.0 * DBL_EPSILON * flat))
+                FAIL("quasi_steady inertia %.17g, the flat bed's %.17g", y[DRUM_Y_inertia], flat);
+        }
+        drum_advance(i5, 60.0);
+        double yi[DRUM_Y_COUNT];
+        drum_outputs(i5, yi);
+        printf("5. inertia: quasi_steady %.9g, inertial in steady flow %.9g kg m2\n", flat, yi[DRUM_Y_inertia]);
+        if (!(fabs(yi[DRUM_Y_inertia] / flat - 1.0) <= 3.2e-3)) FAIL("the inertial model's steady inertia %.9g is not near %.9g", yi[DRUM_Y_inertia], flat);
+    } else {
+        FAIL("no instances for check 5");
+    }
+    drum_free(q5);
+    drum_free(i5);
     printf("%s\n", failures ? "test_qs: FAILED" : "test_qs: passed");
     return failures ? 1 : 0;
 }
