@@ -96,6 +96,15 @@ static drum_status start_steady(drum *m, double omega)
                   "at rest; the pile starts at rest at theta_0 = %.6g deg", m->p[DRUM_P_theta_0] * 180.0 / M_PI);
         return DRUM_WARNING;
     }
+    if ((int)m->p[DRUM_P_model] == DRUM_MODEL_QUASI_STEADY) {
+        /* the level's own steady angle, not the PDE's (they differ by the grid's error) */
+        double tau;
+        drum_qs_steady(m, omega, &m->theta, &tau);
+        m->regime = REGIME_FLOWING;
+        drum_logf(m, DRUM_LOG_EVENT, "start = steady at Omega = %g rad/s: theta = %.9f deg (quasi_steady)", omega,
+                  m->theta * 180.0 / M_PI);
+        return DRUM_OK;
+    }
     double umin;
     const drum_status st = drum_steady_state(m, omega, &umin);
     if (st != DRUM_OK) return st;

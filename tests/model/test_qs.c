@@ -16,7 +16,9 @@
  *     half cylinder's rho_b W pi R^4 / 4 (the steady surface is odd about the chord) to 4 ulp,
  *     and near the inertial model's in steady flow at 0.3 rad/s: that surface has an even part,
  *     from the advection term (11/4) U U_x, which the low-flux closure leaves out; measured
- *     1.6e-3 relative, the bound twice that. */
+ *     1.6e-3 relative, the bound twice that;
+ *  6. with start = steady it starts at its own steady angle and stays there to 4 ulp (the
+ *     relaxation multiplies a zero offset), flowing, with no release counted. */
 #include "drum_internal.h"
 #include "drum_tss.h"
 
@@ -152,6 +154,30 @@ int main(void)
     }
     drum_free(q5);
     drum_free(i5);
+    /* 6. */
+    {
+        double p[DRUM_P_COUNT];
+        drum_params_default(p);
+        p[DRUM_P_model] = DRUM_MODEL_QUASI_STEADY;
+        p[DRUM_P_start] = DRUM_START_STEADY;
+        drum *s6 = drum_create(p, 0.0, NULL, NULL);
+        if (s6 && drum_set_omega(s6, 0.3) == DRUM_OK) {
+            double th, tau, worst = 0.0, y[DRUM_Y_COUNT];
+            drum_qs_steady(s6, 0.3, &th, &tau);
+            for (int k = 0; k <= 20; k++) {
+                drum_advance(s6, 0.1 * k);
+                drum_outputs(s6, y);
+                worst = fmax(worst, fabs(y[DRUM_Y_theta] - th));
+                if (y[DRUM_Y_flowing] != 1.0 || y[DRUM_Y_avalanches] != 0.0)
+                    FAIL("start = steady: flowing %g, avalanches %g at t = %g s", y[DRUM_Y_flowing], y[DRUM_Y_avalanches], 0.1 * k);
+            }
+            printf("6. start = steady at 0.3 rad/s: theta_ss %.12f deg, worst offset %.3g rad over 2 s\n", th * 180.0 / M_PI, worst);
+            if (!(worst <= 4.0 * DBL_EPSILON * th)) FAIL("start = steady left theta_ss by %.3g rad", worst);
+        } else {
+            FAIL("no quasi_steady instance with start = steady");
+        }
+        drum_free(s6);
+    }
     printf("%s\n", failures ? "test_qs: FAILED" : "test_qs: passed");
     return failures ? 1 : 0;
 }
