@@ -1,0 +1,15 @@
+# The example FMUs beside RotatingDrum, held to its rules: fmpy's validator, the fmi2-only
+# symbol table, libc and libm only, and an independent reference (tools/examples/*/reference.py).
+# Named fmu_motor_* so that the sanitizer pass over fmu_ runs them against the instrumented build.
+set(_motor_so ${PROJECT_BINARY_DIR}/tools/examples/DCMotorPI/stage/binaries/linux64/DCMotorPI.so)
+set(_motor_src ${PROJECT_SOURCE_DIR}/tools/examples/DCMotorPI)
+add_test(NAME fmu_motor_exports COMMAND sh ${PROJECT_SOURCE_DIR}/tests/fmu/check_exports.sh ${_motor_so})
+add_test(NAME fmu_motor_deps COMMAND sh ${PROJECT_SOURCE_DIR}/tests/fmu/check_deps.sh ${_motor_so})
+# The reference is RK4 at 1e-5 s with the switches located; `reference.py --estimate` gives
+# |ref(1e-5) - ref(2e-5)| = 3.6e-9 A, 2.6e-9 V, 2.6e-11 rad/s, about 15 times the error of
+# ref(1e-5) (fourth order), and the FMU is exact to round-off: 1e-8 covers all three.
+add_test(NAME fmu_motor_verify COMMAND drumsim verify ${DCMOTOR_FMU} --reference ${_motor_src}/DCMotorPI_ref.csv
+                                       --rtol 0 --atol 1e-8)
+if(EXISTS ${DRUMFMU_PYTHON})
+  add_test(NAME fmu_motor_fmpy COMMAND ${DRUMFMU_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_motor_fmu.py ${DCMOTOR_FMU})
+endif()

@@ -1,0 +1,2 @@
+# Examples built with the product: the companion FMUs of the coupled drum.
+add_subdirectory(DCMotorPI)
