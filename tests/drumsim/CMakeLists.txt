@@ -288,9 +288,10 @@ endif()
 
 # ---- libFuzzer: the parsers and the model's state loader, a short bounded run each, seeded from
 # corpus/ (committed). fuzz_state runs fuzz_drum_state, the model's drum_state_load, hence no drumsim_ prefix.
-set(_fuzzers fuzz_scene fuzz_csv fuzz_model_description fuzz_zip_cdir fuzz_drum_state)
-set(_corpora scene csv model_description zip_cdir drum_state)
-set(_fuzz_tests drumsim_fuzz_scene drumsim_fuzz_csv drumsim_fuzz_model_description drumsim_fuzz_zip_cdir fuzz_state)
+set(_fuzzers fuzz_scene fuzz_csv fuzz_model_description fuzz_zip_cdir fuzz_drum_state fuzz_ssd)
+set(_corpora scene csv model_description zip_cdir drum_state ssd)
+set(_fuzz_tests drumsim_fuzz_scene drumsim_fuzz_csv drumsim_fuzz_model_description drumsim_fuzz_zip_cdir fuzz_state
+                drumsim_fuzz_ssd)
 if(CMAKE_C_COMPILER_ID MATCHES "Clang")
   add_subdirectory(fuzz)
   set(_fuzz_bin ${CMAKE_CURRENT_BINARY_DIR}/fuzz)

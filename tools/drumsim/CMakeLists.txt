@@ -10,14 +10,15 @@ get_filename_component(DRUMSIM_VENV "${_drumsim_venv_bin}" DIRECTORY)
 
 # The parsers alone (no dlopen, no libzip): what the fuzz targets link.
 set(DRUMSIM_PARSER_SOURCES util.c diag.c numparse.c units.c model_description.c validate.c csv.c input_signal.c scene.c
-    zip_cdir.c)
+    zip_cdir.c ssd.c)
 list(TRANSFORM DRUMSIM_PARSER_SOURCES PREPEND "${CMAKE_CURRENT_SOURCE_DIR}/")
 set(DRUMSIM_PARSER_SOURCES "${DRUMSIM_PARSER_SOURCES}" CACHE INTERNAL "drumsim parser sources")
 
 add_library(drumsim_core STATIC
   ${DRUMSIM_PARSER_SOURCES}
   fmu_archive.c fmu_binary.c fmu.c fmu_instance.c plan.c master.c progress.c
-  cmd_info.c cmd_validate.c cmd_run.c cmd_verify.c)
+  system.c system_plan.c system_master.c
+  cmd_info.c cmd_validate.c cmd_run.c cmd_verify.c cmd_system.c)
 target_include_directories(drumsim_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/include)
 target_compile_definitions(drumsim_core PRIVATE DRUMSIM_VENV="${DRUMSIM_VENV}")
 target_link_libraries(drumsim_core PUBLIC PkgConfig::LIBZIP PkgConfig::LIBXML2 ${CMAKE_DL_LIBS} m)

@@ -29,6 +29,7 @@ static const char usage[] =
     "  info FMU                              model, capabilities, inputs, outputs, parameters\n"
     "  run FMU [options]                     co-simulate and write CSV (standard output by default)\n"
     "  verify FMU --reference REF.csv        run REF.scene, compare with REF.csv, exercise reset/instances/state\n"
+    "  system FILE.ssp [options]             co-simulate an SSP system of FMUs and write CSV (every connector)\n"
     "\n"
     "run and verify options:\n"
     "  --scene FILE            experiment from a scene file (see tools/scenes/)\n"
@@ -47,12 +48,14 @@ static const char usage[] =
     "  --log                   instantiate with loggingOn and print every message the FMU logs\n"
     "  --preload LIB           dlopen LIB globally before the FMU (e.g. the libpython a pythonfmu FMU needs)\n"
     "  --no-progress           never draw the progress bar\n"
-    "verify: --tol X (sets both), --rtol X (default 1e-6), --atol X (default 1e-9)\n";
+    "verify: --tol X (sets both), --rtol X (default 1e-6), --atol X (default 1e-9)\n"
+    "system: the run options but --refine; --set INSTANCE.NAME=VALUE for a component, NAME=VALUE for a system\n"
+    "        input; --algorithm gauss-seidel (default) or jacobi; --stats (wall time, each FMU's share)\n";
 
 enum {
     O_SCENE = 256, O_START, O_STOP, O_STEP, O_OI, O_SET, O_INPUT, O_OUTPUT, O_OUTFILE, O_TOL, O_NOSTOP,
     O_LOGCALLS, O_LOG, O_PRELOAD, O_NOPROGRESS, O_REF, O_TOLBOTH, O_RTOL, O_ATOL, O_XSD, O_NOXSD, O_HELP,
-    O_DISPLAY, O_REFINE, O_REFINE_ON
+    O_DISPLAY, O_REFINE, O_REFINE_ON, O_ALGORITHM, O_STATS
 };
 
 static const struct option long_opts[] = {
@@ -81,6 +84,8 @@ static const struct option long_opts[] = {
     {"display", no_argument, 0, O_DISPLAY},
     {"refine", required_argument, 0, O_REFINE},
     {"refine-on", required_argument, 0, O_REFINE_ON},
+    {"algorithm", required_argument, 0, O_ALGORITHM},
+    {"stats", no_argument, 0, O_STATS},
     {0, 0, 0, 0},
 };
 
@@ -127,8 +132,10 @@ int main(int argc, char **argv)
         return argc < 2 ? 2 : 0;
     }
     const char *cmd = argv[1];
-    if (strcmp(cmd, "validate") && strcmp(cmd, "info") && strcmp(cmd, "run") && strcmp(cmd, "verify")) {
-        fprintf(stderr, "drumsim: unknown command '%s': expected validate, info, run or verify (drumsim help)\n", cmd);
+    if (strcmp(cmd, "validate") && strcmp(cmd, "info") && strcmp(cmd, "run") && strcmp(cmd, "verify") &&
+        strcmp(cmd, "system")) {
+        fprintf(stderr, "drumsim: unknown command '%s': expected validate, info, run, verify or system (drumsim help)\n",
+                cmd);
         return 2;
     }
     ds_options o;
@@ -196,6 +203,15 @@ int main(int argc, char **argv)
             free(o.overrides.refine_on);
             o.overrides.refine_on = ds_strdup(optarg);
             break;
+        case O_ALGORITHM:
+            if (strcmp(optarg, "jacobi") == 0) o.jacobi = 1;
+            else if (strcmp(optarg, "gauss-seidel") == 0) o.jacobi = 0;
+            else {
+                fprintf(stderr, "drumsim: --algorithm %s: expected gauss-seidel or jacobi\n", optarg);
+                goto out;
+            }
+            break;
+        case O_STATS: o.stats = 1; break;
         case O_LOGCALLS: o.log_calls = 1; break;
         case O_LOG: o.logging_on = 1; break;
         case O_PRELOAD:
@@ -242,6 +258,7 @@ int main(int argc, char **argv)
     if (strcmp(cmd, "validate") == 0) status = ds_cmd_validate(&o, stdout);
     else if (strcmp(cmd, "info") == 0) status = ds_cmd_info(&o, stdout);
     else if (strcmp(cmd, "run") == 0) status = ds_cmd_run(&o);
+    else if (strcmp(cmd, "system") == 0) status = ds_cmd_system(&o);
     else status = ds_cmd_verify(&o, stdout);
 out:
     ds_scene_free(&o.overrides);

@@ -15,6 +15,8 @@ typedef struct {
     int no_xsd;
     int log_calls, logging_on, no_stop_time, progress;
     int display; /* run --display: values and headers in display units */
+    int jacobi;  /* system --algorithm jacobi (default gauss-seidel) */
+    int stats;   /* system --stats: wall time and each component's share on stderr */
     double rtol, atol;
     ds_scene overrides; /* options that amend the scene (times, --set, --input-file, --output) */
     int has_input_file;
@@ -25,6 +27,7 @@ int ds_cmd_validate(const ds_options *o, FILE *out);
 int ds_cmd_info(const ds_options *o, FILE *out);
 int ds_cmd_run(const ds_options *o);
 int ds_cmd_verify(const ds_options *o, FILE *out);
+int ds_cmd_system(const ds_options *o);
 
 /* The scene to run: --scene FILE (or the given path), amended by the options. */
 int ds_build_scene(const ds_options *o, const char *scene_path, ds_scene *sc, char *err);

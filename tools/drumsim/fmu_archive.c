@@ -309,30 +309,32 @@ static int check_cdir(const char *path, zip_t *za, char *err)
 
 /* Why libzip refused the archive at path: what our own reading finds wrong (libzip says "No such
  * file" for a zip64 field without its extra field), else libzip's word. */
-static int refused(const char *path, int code, char *err)
+static int refused(const char *path, const char *kind, int code, char *err)
 {
     char why[DS_ERRLEN];
     if (check_cdir(path, NULL, why) != 0) return ds_fail(err, "'%s' is not a readable zip archive: %s", path, why);
-    return ds_fail(err, "'%s' is not a readable zip archive: %s (expected an FMU, which is a zip file)", path,
-                   zip_error_text(code, why, sizeof why));
+    return ds_fail(err, "'%s' is not a readable zip archive: %s (expected an %s, which is a zip file)", path,
+                   zip_error_text(code, why, sizeof why), kind);
 }
 
-int fmu_archive_open(const char *path, fmu_archive *a, char *err)
+/* Unpacks path, which must hold top (modelDescription.xml for an FMU, SystemStructure.ssd for an
+ * SSP) at its top level; kind names the archive in messages. */
+static int archive_open(const char *path, const char *top, const char *kind, fmu_archive *a, char *err)
 {
     memset(a, 0, sizeof *a);
     struct stat st;
     if (stat(path, &st) != 0) return ds_fail(err, "cannot open FMU '%s': %s", path, strerror(errno));
     if (S_ISDIR(st.st_mode)) {
-        char *md = ds_sprintf("%s/modelDescription.xml", path);
+        char *md = ds_sprintf("%s/%s", path, top);
         int ok = access(md, R_OK) == 0;
         free(md);
-        if (!ok) return ds_fail(err, "folder '%s' has no modelDescription.xml: expected an .fmu file or an unpacked FMU", path);
+        if (!ok) return ds_fail(err, "folder '%s' has no %s: expected an .%s file or an unpacked %s", path, top, kind, kind);
         a->dir = ds_strdup(path);
         return 0;
     }
     if (!S_ISREG(st.st_mode)) /* a FIFO or a device: libzip would refuse it, zip_cdir block on it */
-        return ds_fail(err, "'%s' is neither a regular file nor a folder: expected an .fmu file or an unpacked FMU",
-                       path);
+        return ds_fail(err, "'%s' is neither a regular file nor a folder: expected an .%s file or an unpacked %s",
+                       path, kind, kind);
     int code = 0;
     /* No ZIP_CHECKCONS: it refuses valid archives (Info-ZIP's streamed ones, with data
      * descriptors), and does not check what check_cdir checks (entries that overlap). A truncated
@@ -340,7 +342,7 @@ int fmu_archive_open(const char *path, fmu_archive *a, char *err)
      * we trust come from the central directory, and check_cdir refuses entries whose header or
      * data the file cannot hold where it says. */
     zip_t *za = zip_open(path, ZIP_RDONLY, &code);
-    if (!za) return refused(path, code, err);
+    if (!za) return refused(path, kind, code, err);
     zip_int64_t n = zip_get_num_entries(za, 0);
     char e2[DS_ERRLEN];
     if (n < 0 || check_entries(za, n, e2) != 0 || check_cdir(path, za, e2) != 0) {
@@ -371,11 +373,21 @@ int fmu_archive_open(const char *path, fmu_archive *a, char *err)
     }
     zip_discard(za);
     if (rc == 0) {
-        char *md = ds_sprintf("%s/modelDescription.xml", a->dir);
+        char *md = ds_sprintf("%s/%s", a->dir, top);
         if (access(md, R_OK) != 0)
-            rc = ds_fail(err, "'%s' has no modelDescription.xml at its top level, expected one in every FMU", path);
+            rc = ds_fail(err, "'%s' has no %s at its top level, expected one in every %s", path, top, kind);
         free(md);
     }
     if (rc) fmu_archive_remove(a);
     return rc;
+}
+
+int fmu_archive_open(const char *path, fmu_archive *a, char *err)
+{
+    return archive_open(path, "modelDescription.xml", "FMU", a, err);
+}
+
+int ssp_archive_open(const char *path, fmu_archive *a, char *err)
+{
+    return archive_open(path, "SystemStructure.ssd", "SSP", a, err);
 }

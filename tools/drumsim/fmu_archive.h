@@ -18,6 +18,8 @@ typedef struct {
 #define DS_ZIP_MAX_TOTAL_SIZE (4ull << 30) /* 4 GiB */
 
 int fmu_archive_open(const char *path, fmu_archive *a, char *err);
+/* The same for an SSP archive (.ssp), which holds SystemStructure.ssd at its top level. */
+int ssp_archive_open(const char *path, fmu_archive *a, char *err);
 void fmu_archive_remove(fmu_archive *a);
 
 /* Installs handlers for the fatal signals (SIGSEGV, SIGBUS, SIGILL, SIGFPE, SIGABRT) that remove the

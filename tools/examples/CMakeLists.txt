@@ -1,2 +1,3 @@
 # Examples built with the product: the companion FMUs of the coupled drum.
 add_subdirectory(DCMotorPI)
+add_subdirectory(DrumMotor)

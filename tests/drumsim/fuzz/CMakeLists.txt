@@ -1,4 +1,4 @@
-# libFuzzer targets for drumsim's parsers (scene, CSV, modelDescription.xml, a zip's central directory) and for the
+# libFuzzer targets for drumsim's parsers (scene, CSV, modelDescription.xml, SystemStructure.ssd, a zip's central directory) and for the
 # model's state loader (drum_state_load, fed the bytes a master gives fmi2DeSerializeFMUstate). Built either as part
 # of the main tree when its compiler supports -fsanitize=fuzzer (clang), or as a project of its own:
 #   cmake -S tests/drumsim/fuzz -B build-fuzz -DCMAKE_C_COMPILER=clang && cmake --build build-fuzz
@@ -28,7 +28,8 @@ if(DRUMSIM_HAS_LIBFUZZER)
   find_package(PkgConfig REQUIRED)
   pkg_check_modules(FUZZ_LIBXML2 REQUIRED IMPORTED_TARGET libxml-2.0)
   set(_ds ${_top}/tools/drumsim)
-  set(_parsers util.c diag.c numparse.c units.c model_description.c validate.c csv.c input_signal.c scene.c zip_cdir.c)
+  set(_parsers util.c diag.c numparse.c units.c model_description.c validate.c csv.c input_signal.c scene.c zip_cdir.c
+      ssd.c)
   list(TRANSFORM _parsers PREPEND ${_ds}/)
   set(_instrument -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
   add_library(drumsim_fuzz_parsers STATIC ${_parsers})
@@ -41,8 +42,9 @@ if(DRUMSIM_HAS_LIBFUZZER)
   target_include_directories(drum_fuzz_model PUBLIC ${_top}/include PRIVATE ${SUNDIALS_INCLUDE_DIR})
   target_compile_options(drum_fuzz_model PRIVATE ${DRUM_MODEL_COMPILE_OPTIONS} PUBLIC ${_instrument})
   target_link_libraries(drum_fuzz_model PUBLIC ${SUNDIALS_STATIC_LIBS} m)
-  set(_targets fuzz_scene fuzz_csv fuzz_model_description fuzz_zip_cdir fuzz_drum_state)
-  set(_libs drumsim_fuzz_parsers drumsim_fuzz_parsers drumsim_fuzz_parsers drumsim_fuzz_parsers drum_fuzz_model)
+  set(_targets fuzz_scene fuzz_csv fuzz_model_description fuzz_zip_cdir fuzz_drum_state fuzz_ssd)
+  set(_libs drumsim_fuzz_parsers drumsim_fuzz_parsers drumsim_fuzz_parsers drumsim_fuzz_parsers drum_fuzz_model
+            drumsim_fuzz_parsers)
   foreach(_f _lib IN ZIP_LISTS _targets _libs)
     add_executable(${_f} ${_f}.c)
     target_compile_options(${_f} PRIVATE -fsanitize=fuzzer)

@@ -16,7 +16,7 @@ static void save(const motor_inst *in, motor_saved *s)
     memcpy(s->tag, TAG, sizeof TAG);
     s->size = sizeof *s;
     s->m = in->m;
-    s->m.cache_h = 0; /* the cache is rebuilt on demand */
+    memset(s->m.cache_h, 0, sizeof s->m.cache_h); /* the cache is rebuilt on demand */
     s->t = in->t;
     s->phase = (int)in->phase;
 }
@@ -39,7 +39,7 @@ static const char *check(const motor_saved *s)
 static void restore(motor_inst *in, const motor_saved *s)
 {
     in->m = s->m;
-    in->m.cache_h = 0;
+    memset(in->m.cache_h, 0, sizeof in->m.cache_h);
     in->t = s->t;
     in->phase = (motor_phase)s->phase;
 }

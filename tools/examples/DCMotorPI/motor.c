@@ -171,7 +171,7 @@ int motor_prepare(motor *m, char *why, unsigned n)
     /* Half the fastest time constant: between two probes the switching function, a sum of
      * exponentials and damped oscillations no faster than rho, cannot cross and re-cross. */
     m->probe = rho > 0 ? 0.5 / rho : 1.0;
-    m->cache_h = 0;
+    memset(m->cache_h, 0, sizeof m->cache_h);
     return 0;
 }
 
@@ -244,13 +244,14 @@ long motor_step(motor *m, double h)
     if (nsub < 1) nsub = 1;
     if (nsub > 1000000) nsub = 1000000;
     double hs = h / (double)nsub;
-    if (hs != m->cache_h) {
-        for (int s = -1; s <= 1; s++) propagator(m, s, hs, m->cache_e[s + 1]);
-        m->cache_h = hs;
-    }
     int s = mode_of(m, v_of(m, m->x));
     long switches = 0;
-    for (long k = 0; k < nsub; k++) switches += advance(m, &s, hs, m->cache_e[s + 1]);
+    /* A mode's propagator is computed when first needed for this sub-interval: a master's
+     * steps t_{n+1} - t_n differ in their last bits, and only the mode in use pays for that. */
+    for (long k = 0; k < nsub; k++) {
+        if (m->cache_h[s + 1] != hs) propagator(m, s, hs, m->cache_e[s + 1]), m->cache_h[s + 1] = hs;
+        switches += advance(m, &s, hs, m->cache_e[s + 1]);
+    }
     m->mode = s;
     m->switches += switches;
     return switches;

@@ -24,7 +24,7 @@ typedef struct {
     double x[3];          /* i [A], w [rad/s], z [rad] */
     int mode;             /* -1, 0, +1: the limiter's state at x */
     double probe;         /* sub-interval of a step short enough to see every switch [s] */
-    double cache_h;       /* sub-interval the cached exponentials are for; 0 none */
+    double cache_h[3];    /* per mode, the sub-interval its cached propagator is for; 0 none */
     double cache_e[3][18]; /* per mode: exp(A hs) and its integral over [0, hs], row-major 3x3 */
     long switches;        /* limiter switches so far */
 } motor;
