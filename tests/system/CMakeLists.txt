@@ -11,3 +11,23 @@ if(EXISTS ${DRUMFMU_PYTHON})
                                          ${DRUMMOTOR_SSP} ${CMAKE_CURRENT_BINARY_DIR}/bad_input)
   set_tests_properties(system_drumsim system_bad_input PROPERTIES TIMEOUT 600)
 endif()
+
+# The same system in other masters, each against drumsim system --algorithm jacobi (tolerance
+# derived in peer_kit.py); a test whose peer is missing exits 77.
+if(EXISTS ${DRUMFMU_PYTHON})
+  set(_ex ${PROJECT_SOURCE_DIR}/tools/examples/DrumMotor)
+  add_test(NAME system_fmpy COMMAND ${DRUMFMU_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_fmpy_ssp.py $<TARGET_FILE:drumsim>
+                                    ${DRUMMOTOR_SSP} ${CMAKE_CURRENT_BINARY_DIR}/fmpy)
+  add_test(NAME system_libcosim COMMAND ${DRUMFMU_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_libcosim_ssp.py
+                                        $<TARGET_FILE:drumsim> ${_ex}/make_ssp.py ${DRUMFMU_FMU} ${DCMOTOR_FMU}
+                                        ${CMAKE_CURRENT_BINARY_DIR}/libcosim)
+  add_test(NAME system_maestro COMMAND ${DRUMFMU_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_maestro_ssp.py
+                                       $<TARGET_FILE:drumsim> ${_ex}/make_ssp.py ${_ex}/ssp_to_maestro.py ${DRUMFMU_FMU}
+                                       ${DCMOTOR_FMU} ${PROJECT_SOURCE_DIR}/.peers/maestro.jar
+                                       ${CMAKE_CURRENT_BINARY_DIR}/maestro)
+  add_test(NAME system_container COMMAND ${DRUMFMU_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_container.py
+                                         $<TARGET_FILE:drumsim> ${DRUMMOTOR_SSP} ${DRUMFMU_FMU} ${DCMOTOR_FMU}
+                                         ${CMAKE_CURRENT_BINARY_DIR}/container)
+  set_tests_properties(system_fmpy system_libcosim system_maestro system_container PROPERTIES SKIP_RETURN_CODE 77
+                       TIMEOUT 900)
+endif()

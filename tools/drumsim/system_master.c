@@ -169,6 +169,16 @@ static int initialize(ds_sysim *m, char *err)
     m->initialized = 1;
     for (size_t i = 0; i < s->ncomps; i++)
         if (get_outputs(m, (int)i, err)) return -1;
+    /* An input no connection drives keeps what was set (or its start value): read it once for
+     * the CSV. */
+    for (size_t i = 0; i < s->ncomps; i++)
+        for (size_t j = 0; j < s->comps[i].sc->nconns; j++) {
+            ds_port q = {(int)i, j};
+            ssd_kind kind = s->comps[i].sc->conns[j].kind;
+            if ((kind == SSD_INPUT || kind == SSD_PARAMETER) && !is_driven(s, q) &&
+                get_var(m, (int)i, s->comps[i].vars[j], &m->val[i][j], err))
+                return -1;
+        }
     record(m, p->t0);
     return 0;
 }

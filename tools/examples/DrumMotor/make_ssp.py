@@ -16,8 +16,12 @@ Parameters given with --set INSTANCE.NAME=VALUE become the component's Parameter
 inline ssv:ParameterSet. The file is written with the standard library's ElementTree; the test
 tests/system/check_ssp_schema.py validates it against the SSP 1.0 schema that fmpy ships.
 
+--no-system-input leaves out the system's connector and its connection, for masters that read
+only connections between components (libcosim): the set point is then the motor's own
+Omega_ref, its start value or one bound with --set motor.Omega_ref=V.
+
 Usage: make_ssp.py --drum RotatingDrum.fmu --motor DCMotorPI.fmu -o DrumMotor.ssp
-                   [--set drum.theta_0=0.3] [--stop-time 120] [--step 0.01]
+                   [--set drum.theta_0=0.3] [--stop-time 120] [--no-system-input]
 """
 import argparse
 import sys
@@ -75,14 +79,15 @@ def bindings(comp, values):
         ET.SubElement(p, q(SSV, "Real"), value=repr(float(value)))
 
 
-def ssd(sets, stop_time, step):
+def ssd(sets, stop_time, system_input=True):
     ET.register_namespace("ssd", SSD)
     ET.register_namespace("ssc", SSC)
     ET.register_namespace("ssv", SSV)
     root = ET.Element(q(SSD, "SystemStructureDescription"), version="1.0", name="DrumMotor")
     system = ET.SubElement(root, q(SSD, "System"), name="DrumMotor",
                            description="RotatingDrum driven by a DC motor under PI speed control")
-    connectors(system, [("Omega_ref", "input", "Real", "rad/s")])
+    if system_input:
+        connectors(system, [("Omega_ref", "input", "Real", "rad/s")])
     elements = ET.SubElement(system, q(SSD, "Elements"))
     for name, source, items in (("motor", "resources/DCMotorPI.fmu", MOTOR),
                                 ("drum", "resources/RotatingDrum.fmu", DRUM)):
@@ -92,6 +97,8 @@ def ssd(sets, stop_time, step):
         bindings(comp, [(n, v) for inst, n, v in sets if inst == name])
     conns = ET.SubElement(system, q(SSD, "Connections"))
     for se, sc, ee, ec in CONNECTIONS:
+        if se is None and not system_input:
+            continue
         c = ET.SubElement(conns, q(SSD, "Connection"), startConnector=sc, endElement=ee, endConnector=ec)
         if se:
             c.set("startElement", se)
@@ -123,10 +130,10 @@ def main(argv):
     ap.add_argument("-o", "--output", required=True)
     ap.add_argument("--set", action="append", default=[], type=parse_set)
     ap.add_argument("--stop-time", type=float, default=120.0)
-    ap.add_argument("--step", type=float, default=0.01, help="(kept for the DefaultExperiment's users; unused)")
+    ap.add_argument("--no-system-input", action="store_true")
     a = ap.parse_args(argv)
     with zipfile.ZipFile(a.output, "w", zipfile.ZIP_DEFLATED) as z:
-        z.writestr("SystemStructure.ssd", ssd(a.set, a.stop_time, a.step))
+        z.writestr("SystemStructure.ssd", ssd(a.set, a.stop_time, not a.no_system_input))
         z.write(a.drum, "resources/RotatingDrum.fmu")
         z.write(a.motor, "resources/DCMotorPI.fmu")
     return 0
