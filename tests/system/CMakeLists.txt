@@ -31,3 +31,10 @@ if(EXISTS ${DRUMFMU_PYTHON})
   set_tests_properties(system_fmpy system_libcosim system_maestro system_container PROPERTIES SKIP_RETURN_CODE 77
                        TIMEOUT 900)
 endif()
+
+# The README's one command: it runs the example and writes the plot.
+if(EXISTS ${DRUMFMU_PYTHON})
+  add_test(NAME system_example
+           COMMAND sh -c "DRUMMOTOR_BUILD='${PROJECT_BINARY_DIR}' '${PROJECT_SOURCE_DIR}/tools/examples/DrumMotor/run_example.sh' '${CMAKE_CURRENT_BINARY_DIR}/example' && test -s '${CMAKE_CURRENT_BINARY_DIR}/example.png' && test $(wc -l < '${CMAKE_CURRENT_BINARY_DIR}/example.csv') -eq 12002")
+  set_tests_properties(system_example PROPERTIES TIMEOUT 600)
+endif()
