@@ -340,6 +340,9 @@ if(NOT DRUMFMU_SANITIZE)
   if(TARGET RotatingDrum_fmu)
     list(APPEND _san_targets RotatingDrum_fmu)
   endif()
+  if(TARGET DrumMotor_ssp) # drumsim_system*: drumsim system on DrumMotor.ssp (tests/system)
+    list(APPEND _san_targets DrumMotor_ssp)
+  endif()
   list(JOIN _san_targets " " _san_targets_str)
   add_test(NAME drumsim_sanitize
            COMMAND sh ${_src}/sanitize_suite.sh ${CMAKE_COMMAND} ${PROJECT_SOURCE_DIR} ${_san} ${CMAKE_C_COMPILER}
