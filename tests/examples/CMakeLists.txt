@@ -13,3 +13,15 @@ add_test(NAME fmu_motor_verify COMMAND drumsim verify ${DCMOTOR_FMU} --reference
 if(EXISTS ${DRUMFMU_PYTHON})
   add_test(NAME fmu_motor_fmpy COMMAND ${DRUMFMU_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_motor_fmu.py ${DCMOTOR_FMU})
 endif()
+
+# Its FMI API from C: refusals that change nothing, forged states, instances in threads.
+find_package(Threads REQUIRED)
+add_executable(test_motor_api test_motor_api.c)
+target_include_directories(test_motor_api PRIVATE ${_motor_src})
+target_link_libraries(test_motor_api PRIVATE fmu_testkit Threads::Threads)
+add_dependencies(test_motor_api DCMotorPI_fmu)
+if(DRUMFMU_SANITIZE)
+  target_compile_options(test_motor_api PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer)
+  target_link_options(test_motor_api PRIVATE -fsanitize=address,undefined)
+endif()
+add_test(NAME fmu_motor_api COMMAND test_motor_api ${_motor_so})

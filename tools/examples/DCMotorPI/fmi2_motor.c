@@ -16,12 +16,20 @@ void motor_log(motor_inst *in, fmi2Status s, const char *category, const char *f
 {
     if (!in || !in->logger) return;
     if (s == fmi2OK && !in->logging) return;
-    char buf[512];
+    char buf[512], msg[1024];
     va_list ap;
     va_start(ap, fmt);
     vsnprintf(buf, sizeof buf, fmt, ap);
     va_end(ap);
-    in->logger(in->env, in->name, s, category, "%s", buf);
+    /* The message is a format (FMI 2.0 section 2.1.5): '%' and '#' are doubled and no
+     * argument follows, so a host that formats it and one that prints it show the same text. */
+    size_t o = 0;
+    for (const char *p = buf; *p && o + 2 < sizeof msg; p++) {
+        if (*p == '%' || *p == '#') msg[o++] = *p;
+        msg[o++] = *p;
+    }
+    msg[o] = '\0';
+    in->logger(in->env, in->name, s, category, msg);
 }
 
 static const char *phase_name(motor_phase p)
