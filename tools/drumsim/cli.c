@@ -237,7 +237,9 @@ int main(int argc, char **argv)
         }
     }
     if (optind >= argc) {
-        fprintf(stderr, "drumsim: %s needs an FMU: drumsim %s FMU [options]\n", cmd, cmd);
+        int ssp = strcmp(cmd, "system") == 0;
+        fprintf(stderr, "drumsim: %s needs %s: drumsim %s %s [options]\n", cmd, ssp ? "an SSP file" : "an FMU", cmd,
+                ssp ? "FILE.ssp" : "FMU");
         goto out;
     }
     if (optind + 1 < argc) {
