@@ -38,6 +38,21 @@ def two_drums(ssd):
     return ssd
 
 
+def two_motors(ssd):
+    """A second motor whose speed sets the first one's set point and the other way round. No
+    output depends directly on an input in the steps (Omega is a state), but at the start each
+    motor's Omega is its Omega_ref (ModelStructure/InitialUnknowns): a loop at the start only."""
+    motor = re.search(r'<ssd:Component name="motor".*?</ssd:Component>', ssd, re.S).group(0)
+    ssd = ssd.replace(motor, motor + "\n" + motor.replace('name="motor"', 'name="motor2"'))
+    return ssd.replace('<ssd:Connection startConnector="Omega_ref" endElement="motor" endConnector="Omega_ref" />',
+                       '<ssd:Connection startElement="motor2" startConnector="Omega" endElement="motor" '
+                       'endConnector="Omega_ref" />\n<ssd:Connection startElement="motor" startConnector="Omega" '
+                       'endElement="motor2" endConnector="Omega_ref" />\n<ssd:Connection startConnector="Omega_ref" '
+                       'endElement="drum" endConnector="Omega" />').replace(
+                       '<ssd:Connection startConnector="Omega" endElement="drum" endConnector="Omega" startElement="motor" />',
+                       '')
+
+
 CASES = [
     # name, how to make it, a pattern the one-line message must match
     ("not_a_zip", lambda s, d: open(d, "wb").write(b"PK\x03\x04 this is not an archive"), r"not a readable zip archive"),
@@ -71,6 +86,9 @@ CASES = [
      r"line \d+: connection drum\.theta \[rad\] -> motor\.Omega_ref \[rad/s\]: mismatched units"),
     ("loop", lambda s, d: variant(s, d, edit=two_drums),
      r"algebraic loop of direct feedthrough: drum2?\.(theta_dot|Omega) -> .* -> drum2?\.(theta_dot|Omega) "),
+    ("loop_at_start", lambda s, d: variant(s, d, edit=two_motors),
+     r"algebraic loop of direct feedthrough at the start: motor2?\.(Omega|Omega_ref) -> .* \(each output depends "
+     r"directly on the input before it, by ModelStructure/InitialUnknowns\)"),
     ("driven_twice", lambda s, d: variant(s, d, edit=lambda x: x.replace(
         "</ssd:Connections>", '<ssd:Connection startElement="drum" startConnector="theta" endElement="motor" '
         'endConnector="T_load" /></ssd:Connections>')),
