@@ -12,6 +12,10 @@ add_test(NAME fmu_motor_verify COMMAND drumsim verify ${DCMOTOR_FMU} --reference
                                        --rtol 0 --atol 1e-8)
 if(EXISTS ${DRUMFMU_PYTHON})
   add_test(NAME fmu_motor_fmpy COMMAND ${DRUMFMU_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_motor_fmu.py ${DCMOTOR_FMU})
+  # VDMCheck2's formal FMI 2.0 rules, with RotatingDrum's script (it takes the FMU's path).
+  add_test(NAME peers_motor_vdmcheck COMMAND ${DRUMFMU_PYTHON} ${PROJECT_SOURCE_DIR}/tests/peers/test_vdmcheck.py
+                                             ${DCMOTOR_FMU} ${PROJECT_SOURCE_DIR}/.peers/vdmcheck2)
+  set_tests_properties(peers_motor_vdmcheck PROPERTIES TIMEOUT 600)
 endif()
 
 # Its FMI API from C: refusals that change nothing, forged states, instances in threads.
