@@ -77,7 +77,9 @@ static int add_comp_setting(const ds_system *s, ds_sys_plan *sp, size_t *cap, in
                             const char *value, const char *origin, char *err)
 {
     ds_setting set;
-    if (ds_resolve_setting(&s->comps[comp].f.md, name, value, origin, &set, err)) return -1;
+    char where[300];
+    snprintf(where, sizeof where, "%s, component '%s'", origin, ds_clip(s->comps[comp].sc->name, 60));
+    if (ds_resolve_setting(&s->comps[comp].f.md, name, value, where, &set, err)) return -1;
     long line;
     if (driven(s, comp, set.v, &line))
         return ds_fail(err, "%s: %s.%s is driven by the connection on SystemStructure.ssd line %ld: expected a "
