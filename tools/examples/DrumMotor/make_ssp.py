@@ -13,7 +13,7 @@ Connections (README, "Coupling to a motor"):
 Every connector carries its type and unit (the units are declared in the SSD's Units, with
 the SI exponents of the FMUs' modelDescription.xml), so a master can check each connection.
 Parameters given with --set INSTANCE.NAME=VALUE become the component's ParameterBindings, an
-inline ssv:ParameterSet. The file is written with the standard library's ElementTree; the test
+inline ssv:ParameterSet, each value typed as the FMU's variable is. The file is written with the standard library's ElementTree; the test
 tests/system/check_ssp_schema.py validates it against the SSP 1.0 schema that fmpy ships.
 
 --no-system-input leaves out the system's connector and its connection, for masters that read
@@ -67,7 +67,18 @@ def connectors(parent, items):
             t.set("unit", unit)
 
 
-def bindings(comp, values):
+def variable_types(fmu):
+    """Name -> type element (Real, Integer, Boolean, String, Enumeration) of the FMU's variables."""
+    with zipfile.ZipFile(fmu) as z:
+        root = ET.fromstring(z.read("modelDescription.xml"))
+    types = {}
+    for v in root.iter("ScalarVariable"):
+        for child in v:
+            types[v.get("name")] = child.tag
+    return types
+
+
+def bindings(comp, values, types):
     if not values:
         return
     pb = ET.SubElement(ET.SubElement(comp, q(SSD, "ParameterBindings")), q(SSD, "ParameterBinding"))
@@ -75,11 +86,15 @@ def bindings(comp, values):
                        name=comp.get("name") + "_parameters")
     params = ET.SubElement(ps, q(SSV, "Parameters"))
     for name, value in values:
+        if name not in types:
+            raise SystemExit(f"make_ssp.py: --set {comp.get('name')}.{name}: the FMU has no variable '{name}'")
+        kind = {"Enumeration": "Integer"}.get(types[name], types[name])
         p = ET.SubElement(params, q(SSV, "Parameter"), name=name)
-        ET.SubElement(p, q(SSV, "Real"), value=repr(float(value)))
+        text = repr(float(value)) if kind == "Real" else str(int(float(value))) if kind == "Integer" else value
+        ET.SubElement(p, q(SSV, kind), value=text)
 
 
-def ssd(sets, stop_time, system_input=True):
+def ssd(sets, stop_time, types, system_input=True):
     ET.register_namespace("ssd", SSD)
     ET.register_namespace("ssc", SSC)
     ET.register_namespace("ssv", SSV)
@@ -94,7 +109,7 @@ def ssd(sets, stop_time, system_input=True):
         comp = ET.SubElement(elements, q(SSD, "Component"), name=name, type="application/x-fmu-sharedlibrary",
                              source=source)
         connectors(comp, items)
-        bindings(comp, [(n, v) for inst, n, v in sets if inst == name])
+        bindings(comp, [(n, v) for inst, n, v in sets if inst == name], types[name])
     conns = ET.SubElement(system, q(SSD, "Connections"))
     for se, sc, ee, ec in CONNECTIONS:
         if se is None and not system_input:
@@ -132,8 +147,10 @@ def main(argv):
     ap.add_argument("--stop-time", type=float, default=120.0)
     ap.add_argument("--no-system-input", action="store_true")
     a = ap.parse_args(argv)
+    types = {"drum": variable_types(a.drum), "motor": variable_types(a.motor)}
+    text = ssd(a.set, a.stop_time, types, not a.no_system_input)
     with zipfile.ZipFile(a.output, "w", zipfile.ZIP_DEFLATED) as z:
-        z.writestr("SystemStructure.ssd", ssd(a.set, a.stop_time, not a.no_system_input))
+        z.writestr("SystemStructure.ssd", text)
         z.write(a.drum, "resources/RotatingDrum.fmu")
         z.write(a.motor, "resources/DCMotorPI.fmu")
     return 0
