@@ -29,3 +29,7 @@ if(DRUMFMU_SANITIZE)
   target_link_options(test_motor_api PRIVATE -fsanitize=address,undefined)
 endif()
 add_test(NAME fmu_motor_api COMMAND test_motor_api ${_motor_so})
+
+# drumsim's FMI 2.0 rules and fmpy's XSD: no error and no warning.
+add_test(NAME fmu_motor_validate COMMAND drumsim validate ${DCMOTOR_FMU})
+set_tests_properties(fmu_motor_validate PROPERTIES PASS_REGULAR_EXPRESSION ": 0 errors, 0 warnings")
