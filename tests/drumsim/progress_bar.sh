@@ -1,10 +1,9 @@
 #!/bin/sh
-# progress_bar.sh SCRIPT DRUMSIM FMU DIR [COMMAND [TIMES]]: a run of more than a second draws a bar
-# when stderr is a terminal (script(1) provides one) and writes nothing to stderr when it is a
-# file. COMMAND is run (default) or system (FMU then an .ssp); TIMES the run's time options.
-script=$1 drumsim=$2 fmu=$3 dir=$4 sub=${5:-run} times=${6:---stop-time 60 --step 0.1}
+# progress_bar.sh SCRIPT DRUMSIM FMU DIR: a run of more than a second draws a bar when stderr is a
+# terminal (script(1) provides one) and writes nothing to stderr when it is a file.
+script=$1 drumsim=$2 fmu=$3 dir=$4
 mkdir -p "$dir"
-cmd="'$drumsim' $sub '$fmu' $times --output-file '$dir/out.csv'"
+cmd="'$drumsim' run '$fmu' --stop-time 60 --step 0.1 --output-file '$dir/out.csv'"
 start=$(date +%s)
 "$script" -qec "$cmd" "$dir/typescript" >/dev/null 2>&1 || { echo "FAIL: the run under script failed"; exit 1; }
 took=$(($(date +%s) - start))

@@ -40,10 +40,11 @@ if(EXISTS ${DRUMFMU_PYTHON})
   set_tests_properties(system_example PROPERTIES TIMEOUT 600)
 endif()
 
-# The progress bar of drumsim system: on a terminal once a run lasts over a second (600 s of
-# the system, some 3 s here), never into a file.
+# The progress bar of drumsim system: on a terminal once a run lasts over a second, never into
+# a file.
 if(DRUMSIM_SCRIPT)
   add_test(NAME drumsim_system_progress_bar
-           COMMAND sh ${PROJECT_SOURCE_DIR}/tests/drumsim/progress_bar.sh ${DRUMSIM_SCRIPT} $<TARGET_FILE:drumsim>
-                   ${DRUMMOTOR_SSP} ${CMAKE_CURRENT_BINARY_DIR}/progress system "--stop-time 600 --step 0.01")
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/progress_bar.sh ${DRUMSIM_SCRIPT} $<TARGET_FILE:drumsim>
+                   ${DRUMMOTOR_SSP} ${CMAKE_CURRENT_BINARY_DIR}/progress)
+  set_tests_properties(drumsim_system_progress_bar PROPERTIES TIMEOUT 300)
 endif()
