@@ -1,4 +1,4 @@
 # Host tools.
+add_subdirectory(examples) # the companion FMUs and DrumMotor.ssp (need only fmu/)
 add_subdirectory(drumsim)
 add_subdirectory(bench)
-add_subdirectory(examples)
