@@ -14,7 +14,7 @@
 #define DRUMSIM_SYSTEM_MASTER_H
 
 #include "csv.h"
-#include "fmu_instance.h"
+#include "master.h" /* the instance wrappers (ds_inst) */
 #include "system_plan.h"
 
 typedef enum { DS_JACOBI, DS_GAUSS_SEIDEL } ds_order;
