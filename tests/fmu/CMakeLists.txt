@@ -1,7 +1,7 @@
 # FMU tests. All but test_fmu_xml_model go through the FMI API of the built RotatingDrum.fmu:
 # it is unzipped here and its .so loaded with dlopen, as a host would.
 set(_unpacked ${CMAKE_CURRENT_BINARY_DIR}/unpacked)
-set(_so ${_unpacked}/binaries/linux64/RotatingDrum.so)
+set(_so ${_unpacked}/binaries/${DRUMFMU_PLATFORM}/RotatingDrum.so)
 find_program(DRUMFMU_UNZIP unzip)
 if(DRUMFMU_UNZIP)
   set(_extract ${DRUMFMU_UNZIP} -q -o ${DRUMFMU_FMU} -d ${_unpacked})

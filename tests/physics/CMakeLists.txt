@@ -1,6 +1,6 @@
 # Physics tests: the facts of docs/model.md section 5, checked through the FMI API of the built
 # RotatingDrum.fmu (unpacked by tests/fmu's fmu_unpacked target, loaded with fmu_testkit).
-set(_so ${CMAKE_BINARY_DIR}/tests/fmu/unpacked/binaries/linux64/RotatingDrum.so)
+set(_so ${CMAKE_BINARY_DIR}/tests/fmu/unpacked/binaries/${DRUMFMU_PLATFORM}/RotatingDrum.so)
 
 add_library(phys_testkit STATIC phys.c)
 target_link_libraries(phys_testkit PUBLIC fmu_testkit)

@@ -1,7 +1,7 @@
 # Stiff and extreme cases (issue 4), through the FMI API of the built .fmu. One driver, one
 # ctest per case; the loader and the unpacked .fmu are tests/fmu's (fmu_testkit, fmu_unpacked).
 # All cases with their CPU times: test_stability <so> --all (docs/stability.md).
-set(_so ${CMAKE_BINARY_DIR}/tests/fmu/unpacked/binaries/linux64/RotatingDrum.so)
+set(_so ${CMAKE_BINARY_DIR}/tests/fmu/unpacked/binaries/${DRUMFMU_PLATFORM}/RotatingDrum.so)
 
 add_executable(test_stability test_stability.c)
 target_link_libraries(test_stability PRIVATE fmu_testkit)

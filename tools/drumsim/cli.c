@@ -30,6 +30,7 @@ static const char usage[] =
     "  run FMU [options]                     co-simulate and write CSV (standard output by default)\n"
     "  verify FMU --reference REF.csv        run REF.scene, compare with REF.csv, exercise reset/instances/state\n"
     "  steady [options]                      the steady TSS model's theta(Q) as CSV, no FMU (drumsim steady --help)\n"
+    "  system FILE.ssp [options]             co-simulate an SSP system of FMUs and write CSV (every connector)\n"
     "\n"
     "run and verify options:\n"
     "  --scene FILE            experiment from a scene file (see tools/scenes/)\n"
@@ -48,12 +49,14 @@ static const char usage[] =
     "  --log                   instantiate with loggingOn and print every message the FMU logs\n"
     "  --preload LIB           dlopen LIB globally before the FMU (e.g. the libpython a pythonfmu FMU needs)\n"
     "  --no-progress           never draw the progress bar\n"
-    "verify: --tol X (sets both), --rtol X (default 1e-6), --atol X (default 1e-9)\n";
+    "verify: --tol X (sets both), --rtol X (default 1e-6), --atol X (default 1e-9)\n"
+    "system: the run options but --refine; --set INSTANCE.NAME=VALUE for a component, NAME=VALUE for a system\n"
+    "        input; --algorithm gauss-seidel (default) or jacobi; --stats (wall time, each FMU's share)\n";
 
 enum {
     O_SCENE = 256, O_START, O_STOP, O_STEP, O_OI, O_SET, O_INPUT, O_OUTPUT, O_OUTFILE, O_TOL, O_NOSTOP,
     O_LOGCALLS, O_LOG, O_PRELOAD, O_NOPROGRESS, O_REF, O_TOLBOTH, O_RTOL, O_ATOL, O_XSD, O_NOXSD, O_HELP,
-    O_DISPLAY, O_REFINE, O_REFINE_ON
+    O_DISPLAY, O_REFINE, O_REFINE_ON, O_ALGORITHM, O_STATS
 };
 
 static const struct option long_opts[] = {
@@ -82,6 +85,8 @@ static const struct option long_opts[] = {
     {"display", no_argument, 0, O_DISPLAY},
     {"refine", required_argument, 0, O_REFINE},
     {"refine-on", required_argument, 0, O_REFINE_ON},
+    {"algorithm", required_argument, 0, O_ALGORITHM},
+    {"stats", no_argument, 0, O_STATS},
     {0, 0, 0, 0},
 };
 
@@ -129,8 +134,10 @@ int main(int argc, char **argv)
     }
     const char *cmd = argv[1];
     if (strcmp(cmd, "steady") == 0) return ds_cmd_steady(argc - 1, argv + 1);
-    if (strcmp(cmd, "validate") && strcmp(cmd, "info") && strcmp(cmd, "run") && strcmp(cmd, "verify")) {
-        fprintf(stderr, "drumsim: unknown command '%s': expected validate, info, run, verify or steady (drumsim help)\n", cmd);
+    if (strcmp(cmd, "validate") && strcmp(cmd, "info") && strcmp(cmd, "run") && strcmp(cmd, "verify") &&
+        strcmp(cmd, "system")) {
+        fprintf(stderr, "drumsim: unknown command '%s': expected validate, info, run, verify, system or steady "
+                "(drumsim help)\n", cmd);
         return 2;
     }
     ds_options o;
@@ -198,6 +205,15 @@ int main(int argc, char **argv)
             free(o.overrides.refine_on);
             o.overrides.refine_on = ds_strdup(optarg);
             break;
+        case O_ALGORITHM:
+            if (strcmp(optarg, "jacobi") == 0) o.jacobi = 1;
+            else if (strcmp(optarg, "gauss-seidel") == 0) o.jacobi = 0;
+            else {
+                fprintf(stderr, "drumsim: --algorithm %s: expected gauss-seidel or jacobi\n", optarg);
+                goto out;
+            }
+            break;
+        case O_STATS: o.stats = 1; break;
         case O_LOGCALLS: o.log_calls = 1; break;
         case O_LOG: o.logging_on = 1; break;
         case O_PRELOAD:
@@ -223,7 +239,9 @@ int main(int argc, char **argv)
         }
     }
     if (optind >= argc) {
-        fprintf(stderr, "drumsim: %s needs an FMU: drumsim %s FMU [options]\n", cmd, cmd);
+        int ssp = strcmp(cmd, "system") == 0;
+        fprintf(stderr, "drumsim: %s needs %s: drumsim %s %s [options]\n", cmd, ssp ? "an SSP file" : "an FMU", cmd,
+                ssp ? "FILE.ssp" : "FMU");
         goto out;
     }
     if (optind + 1 < argc) {
@@ -244,6 +262,7 @@ int main(int argc, char **argv)
     if (strcmp(cmd, "validate") == 0) status = ds_cmd_validate(&o, stdout);
     else if (strcmp(cmd, "info") == 0) status = ds_cmd_info(&o, stdout);
     else if (strcmp(cmd, "run") == 0) status = ds_cmd_run(&o);
+    else if (strcmp(cmd, "system") == 0) status = ds_cmd_system(&o);
     else status = ds_cmd_verify(&o, stdout);
 out:
     ds_scene_free(&o.overrides);
