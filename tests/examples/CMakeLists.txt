@@ -3,7 +3,8 @@
 # Named fmu_motor_* so that the sanitizer pass over fmu_ runs them against the instrumented build.
 set(_motor_so ${PROJECT_BINARY_DIR}/tools/examples/DCMotorPI/stage/binaries/${DRUMFMU_PLATFORM}/DCMotorPI.so)
 set(_motor_src ${PROJECT_SOURCE_DIR}/tools/examples/DCMotorPI)
-add_test(NAME fmu_motor_exports COMMAND sh ${PROJECT_SOURCE_DIR}/tests/fmu/check_exports.sh ${_motor_so})
+add_test(NAME fmu_motor_exports COMMAND sh ${PROJECT_SOURCE_DIR}/tests/fmu/check_exports.sh ${_motor_so}
+                                        ${PROJECT_SOURCE_DIR}/include/fmi2_functions.h ${CMAKE_C_COMPILER})
 add_test(NAME fmu_motor_deps COMMAND sh ${PROJECT_SOURCE_DIR}/tests/fmu/check_deps.sh ${_motor_so})
 # The reference is RK4 at 1e-5 s with the switches located; `reference.py --estimate` gives
 # |ref(1e-5) - ref(2e-5)| = 3.6e-9 A, 2.6e-9 V, 2.6e-11 rad/s, about 15 times the error of
