@@ -94,6 +94,11 @@ drum_status drum_param_check_one(drum_param_id id, double value, char *msg, size
  * scale). DRUM_WARNING for legal but doubtful values (W > R). */
 drum_status drum_params_check(const double p[DRUM_P_COUNT], char *msg, size_t len);
 
+/* CVODE's absolute tolerance on the face velocities U for a parameter set [m/s]:
+ * min(rtol 0.1 sqrt(g R), 0.1 u_reg) (docs/model.md section 4, CVODE). Tests derive
+ * their bounds from it. */
+double drum_atol_u(const double p[DRUM_P_COUNT]);
+
 /* Creates a model at the initial state (pile at rest, flat, theta = theta_0) at time t0.
  * Returns NULL, after logging why, when the parameters are invalid or memory runs out. */
 drum *drum_create(const double p[DRUM_P_COUNT], double t0, drum_logger log, void *log_ctx);

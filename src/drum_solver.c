@@ -92,13 +92,12 @@ drum_status drum_solver_create(drum *m)
      * the free-fall speed sqrt(g R), but never coarser than a tenth of u_reg: a coarser one
      * cannot tell creep (|U| < u_reg) from flow, and the stop test would not be met (seen at
      * rtol 1e-4, u_reg 1e-5: no stop, two million steps). The relative part is taken of h,
-     * not of g = h - x theta (error_weights). tests/fmu/fmu_loader.c (test_atol_u)
-     * repeats atol_u for the tests' bounds: change it with it. */
+     * not of g = h - x theta (error_weights). drum_atol_u states atol_u; the tests derive
+     * their bounds from it. */
     const double rtol = m->p[DRUM_P_rtol];
     double *a = N_VGetArrayPointer(m->atol);
-    const double uscale = 0.1 * sqrt(m->c.g * m->c.R);
     for (int i = 0; i < m->c.N; i++) a[IDX_G(i)] = rtol * m->c.dx;
-    const double atol_u = fmin(rtol * uscale, 0.1 * m->c.eps);
+    const double atol_u = drum_atol_u(m->p);
     for (int j = 1; j < m->c.N; j++) a[IDX_U(j)] = atol_u;
 
     const int variant = m->study ? (int)m->study->variant : VAR_BAND_MIRROR;
@@ -161,6 +160,11 @@ void drum_solver_free(drum *m)
     if (m->sunctx) SUNContext_Free(&m->sunctx);
     m->cvode = NULL; m->LS = NULL; m->A = NULL; m->y = NULL; m->atol = NULL; m->sunctx = NULL;
     m->Pls = NULL; m->NLS = NULL; m->Psaved = NULL; m->jac_c = NULL;
+}
+
+double drum_atol_u(const double p[DRUM_P_COUNT])
+{
+    return fmin(p[DRUM_P_rtol] * (0.1 * sqrt(p[DRUM_P_g] * p[DRUM_P_R])), 0.1 * p[DRUM_P_u_reg]);
 }
 
 double drum_solver_lead(const drum *m)

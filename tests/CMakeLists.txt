@@ -14,6 +14,16 @@ if(DRUMFMU_LOCALEDEF)
     VERBATIM)
   add_custom_target(test_locale_de ALL DEPENDS ${DRUMFMU_TEST_LOCALES}/stamp)
 endif()
+# The one test kit (testkit.h): the assertions every test uses (testkit), and the FMU loader
+# with its helpers over the FMI API (fmu_testkit), which reads variables by name through the
+# table generated from modelDescription.xml.
+add_library(testkit STATIC testkit.c)
+target_include_directories(testkit PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/include)
+add_library(fmu_testkit STATIC testkit_fmu.c ${DRUMFMU_VR_TABLE})
+add_dependencies(fmu_testkit fmu_vr_table)
+target_include_directories(fmu_testkit PUBLIC ${PROJECT_SOURCE_DIR}/fmu)
+target_link_libraries(fmu_testkit PUBLIC testkit drum_model ${CMAKE_DL_LIBS} m)
+
 foreach(_suite model fmu drumsim physics stability peers bench)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${_suite}/CMakeLists.txt)
     add_subdirectory(${_suite})

@@ -9,7 +9,7 @@ find_program(DRUMSIM_PYTHON3 NAMES python3 python)
 
 # ---- unit tests of the parsers
 add_executable(test_drumsim_parsers test_parsers.c)
-target_link_libraries(test_drumsim_parsers PRIVATE drumsim_core)
+target_link_libraries(test_drumsim_parsers PRIVATE drumsim_core testkit)
 # The test counts the strcmp calls of the code under test, to bound its work without timing it.
 target_link_options(test_drumsim_parsers PRIVATE -Wl,--wrap=strcmp)
 if(DRUMFMU_SANITIZE)
@@ -19,7 +19,9 @@ endif()
 
 set(_locales ${DRUMFMU_TEST_LOCALES}) # made in tests/CMakeLists.txt
 add_test(NAME drumsim_unit_parsers COMMAND test_drumsim_parsers)
-set_tests_properties(drumsim_unit_parsers PROPERTIES ENVIRONMENT "LOCPATH=${_locales}")
+# The decimal-comma case on its own: skipped (77) where no de_DE.UTF-8 locale can be made.
+add_test(NAME drumsim_unit_parsers_locale COMMAND test_drumsim_parsers --locale)
+set_tests_properties(drumsim_unit_parsers_locale PROPERTIES ENVIRONMENT "LOCPATH=${_locales}" SKIP_RETURN_CODE 77)
 
 # ---- the Tiny fixture FMU and its broken variants, packed with cmake's own zip writer
 function(drumsim_fixture_so target)

@@ -19,15 +19,7 @@
 #include <string.h>
 #include <unistd.h>
 
-static int failures;
-
-#define CHECK(cond)                                                                                                    \
-    do {                                                                                                               \
-        if (!(cond)) {                                                                                                 \
-            fprintf(stderr, "%s:%d: check failed: %s\n", __FILE__, __LINE__, #cond);                                   \
-            failures++;                                                                                                \
-        }                                                                                                              \
-    } while (0)
+#include "testkit.h"
 
 static void test_numbers(void)
 {
@@ -56,10 +48,7 @@ static void test_locale(void)
     const char *got = setlocale(LC_ALL, "de_DE.UTF-8");
     char loc[64];
     snprintf(loc, sizeof loc, "%s", got ? got : "");
-    if (!got) {
-        printf("note: locale de_DE.UTF-8 not available (set LOCPATH), decimal-comma case skipped\n");
-        return;
-    }
+    if (!got) test_skip("test_parsers --locale", "locale de_DE.UTF-8 not available (set LOCPATH)");
     char buf[32];
     snprintf(buf, sizeof buf, "%.1f", 0.5);
     CHECK(strcmp(buf, "0,5") == 0); /* the locale is really in effect */
@@ -102,7 +91,7 @@ static void test_model_description_and_units(void)
     model_description md;
     char err[DS_ERRLEN];
     CHECK(md_parse(md_xml, sizeof md_xml - 1, &md, err) == 0);
-    if (failures) {
+    if (test_failures) {
         fprintf(stderr, "%s\n", err);
         return;
     }
@@ -466,7 +455,7 @@ static void test_scene(void)
     ds_scene sc;
     char err[DS_ERRLEN];
     CHECK(ds_scene_parse(text, sizeof text - 1, "t.scene", &sc, err) == 0);
-    if (failures) {
+    if (test_failures) {
         fprintf(stderr, "%s\n", err);
         return;
     }
@@ -601,8 +590,14 @@ static void test_entry_names(void)
     CHECK(fmu_archive_check_name("./a", err) == 0);
 }
 
-int main(void)
+/* Without arguments every parser test but the decimal-comma one; with --locale that one alone,
+ * which is skipped (exit 77) where no de_DE.UTF-8 locale can be had. */
+int main(int argc, char **argv)
 {
+    if (argc > 1 && strncmp(argv[1], "--locale", 9) == 0) {
+        test_locale();
+        return test_done("test_parsers --locale");
+    }
     test_numbers();
     test_model_description_and_units();
     test_md_refuses_dtd();
@@ -617,11 +612,5 @@ int main(void)
     test_csv();
     test_signals();
     test_entry_names();
-    test_locale();
-    if (failures) {
-        fprintf(stderr, "%d check(s) failed\n", failures);
-        return 1;
-    }
-    printf("all parser checks passed\n");
-    return 0;
+    return test_done("test_parsers");
 }

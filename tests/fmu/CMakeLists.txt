@@ -21,12 +21,7 @@ add_custom_target(fmu_unpacked ALL DEPENDS ${_unpacked}/stamp)
 
 set(_locales ${DRUMFMU_TEST_LOCALES}) # made in tests/CMakeLists.txt
 
-add_library(fmu_testkit STATIC fmu_loader.c ${DRUMFMU_VR_TABLE})
-add_dependencies(fmu_testkit fmu_vr_table)
-target_include_directories(fmu_testkit PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/fmu
-                                              ${PROJECT_SOURCE_DIR}/include)
-target_link_libraries(fmu_testkit PUBLIC ${CMAKE_DL_LIBS} m)
-
+# fmu_testkit (tests/testkit.h) loads the unpacked .so.
 set(_fmu_tests sequence bad_input instances resources state reset logging locale dostep_cost xml_model dostep_args reentry forged_state degenerate rollback max_steps)
 foreach(_t IN LISTS _fmu_tests)
   add_executable(test_fmu_${_t} test_fmu_${_t}.c)

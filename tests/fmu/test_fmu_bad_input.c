@@ -2,7 +2,8 @@
  * exactly at an open bound, NaN and Inf; Omega NaN and Inf; N negative and odd. Each is
  * refused with fmi2Error and a message naming the variable and its valid range, and the
  * value held before the call stays. */
-#include "fmu_loader.h"
+#include "testkit.h"
+#include "fmu_vars.h"
 
 #include <float.h>
 #include <math.h>

@@ -4,7 +4,8 @@
  * them with fmi2Error and a message naming the parameters, the instance stays in
  * initialization mode and takes a corrected value; no output is ever read as NaN or Inf with
  * fmi2OK, neither then nor at a radius just above the bound, stepped until the model gives up. */
-#include "fmu_loader.h"
+#include "testkit.h"
+#include "fmu_vars.h"
 
 #include <float.h>
 #include <math.h>

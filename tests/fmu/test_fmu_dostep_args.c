@@ -5,7 +5,7 @@
  * saw the bad call. A communication point off the FMU's time by more than the rounding of a
  * master's clock is refused too, however large the time: at t = 1.7e9 s, 1.5 ms off for a 1 ms
  * step, which a bound relative to t alone (1e-12 t = 1.7 ms) let through. */
-#include "fmu_loader.h"
+#include "testkit.h"
 
 #include <float.h>
 #include <math.h>

@@ -5,7 +5,8 @@
  * startTime, a time before the startTime or past the stopTime, an instantiated or
  * initialization-mode code with a model that has moved, a stepping code with parameters that
  * do not form a valid set. A genuine state at the stopTime still loads. */
-#include "fmu_loader.h"
+#include "testkit.h"
+#include "fmu_vars.h"
 
 #include <math.h>
 #include <stdint.h>

@@ -1,7 +1,7 @@
 /* Instances are independent: two side by side, stepped alternately, and two in threads
  * give bit for bit what each gives alone. The instance name is copied, and the logger gets
  * back each instance's own componentEnvironment and name. */
-#include "fmu_loader.h"
+#include "testkit.h"
 
 #include <math.h>
 #include <pthread.h>

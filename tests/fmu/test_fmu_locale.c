@@ -3,7 +3,8 @@
  * "C" locale, and its own locale is left as it was. Skipped (exit 77) where no comma locale
  * exists. Usage: test_fmu_locale RotatingDrum.so [dir]: dir holds locales generated at build
  * time with localedef, tried (as LOCPATH) when the system has none. */
-#include "fmu_loader.h"
+#include "testkit.h"
+#include "fmu_vars.h"
 
 #include <locale.h>
 #include <math.h>

@@ -1,7 +1,7 @@
 /* Log categories: optional messages appear only for the categories switched on (at
  * instantiation or by fmi2SetDebugLogging), warnings and errors always. And a step the
  * solver cannot finish: fmi2Discard, state stepFailed, the last successful time reported. */
-#include "fmu_loader.h"
+#include "testkit.h"
 
 #include <math.h>
 #include <string.h>

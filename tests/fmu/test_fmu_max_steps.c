@@ -10,7 +10,7 @@
  * solver = projection and with solver = cvode; CVODE crosses 1e6 s of the steady flow in
  * about 3000 steps (measured 2978, fmi2OK), so it gets max_steps = 1000. Counted, not timed: the wall time is printed
  * for information only. */
-#include "fmu_loader.h"
+#include "testkit.h"
 
 #include <math.h>
 #include <time.h>

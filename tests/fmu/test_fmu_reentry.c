@@ -6,7 +6,7 @@
  * fmi2FreeInstance from inside the logger is carried out when the outer call returns, and the
  * instance refuses everything until then. A logger that calls back on every message, the
  * refusals included, does not recurse without end. */
-#include "fmu_loader.h"
+#include "testkit.h"
 
 #include <math.h>
 #include <stdlib.h>

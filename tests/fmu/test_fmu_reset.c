@@ -1,6 +1,7 @@
 /* fmi2Reset brings back the start values of modelDescription.xml and the instantiated
  * state, from any state, and a run after it is the run of a fresh instance. */
-#include "fmu_loader.h"
+#include "testkit.h"
+#include "fmu_vars.h"
 
 #include <math.h>
 #include <string.h>

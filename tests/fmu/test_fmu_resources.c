@@ -2,7 +2,8 @@
  * with and without a trailing slash, percent-encoded, or NULL. The FMU reports the decoded
  * path it keeps in its logFmiCalls trace. Anything else is accepted with a warning (the
  * model needs no resources). */
-#include "fmu_loader.h"
+#include "testkit.h"
+#include "fmu_vars.h"
 
 #include <string.h>
 

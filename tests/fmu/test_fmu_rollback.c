@@ -14,7 +14,7 @@
  * tolerance, at every point two runs share. The state is saved at t = 4.5 s, where a projection
  * step of about 0.7 ms is under way. Compared: theta, flux, torque, theta_dot, theta_stop,
  * depth, mass, moment, flowing, avalanches and the steps counter. */
-#include "fmu_loader.h"
+#include "testkit.h"
 
 #include <math.h>
 #include <stdint.h>

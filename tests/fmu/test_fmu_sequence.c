@@ -1,7 +1,8 @@
 /* Calls out of sequence, unknown value references, unsupported functions and refused
  * instantiations: each returns fmi2Error (or NULL) and says why through the logger, and the
  * instance can still be freed, or even used on. */
-#include "fmu_loader.h"
+#include "testkit.h"
+#include "fmu_vars.h"
 
 #include <math.h>
 #include <string.h>

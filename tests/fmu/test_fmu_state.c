@@ -5,7 +5,8 @@
  * flowing (two identical restores prove nothing if the restore itself is wrong). Damaged,
  * short, foreign or other-version bytes are refused; a state the model cannot load puts
  * the instance in the error state, from which it is still freed or reset cleanly. */
-#include "fmu_loader.h"
+#include "testkit.h"
+#include "fmu_vars.h"
 
 #include <math.h>
 #include <stdint.h>

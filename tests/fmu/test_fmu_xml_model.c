@@ -1,7 +1,8 @@
 /* modelDescription.xml against the model API: every DRUM_P_* and DRUM_Y_* id appears in the
  * xml exactly once (the build already refuses otherwise; this says which), the types match,
  * and each parameter's xml min, max and start equal drum_param_table(). */
-#include "fmu_loader.h"
+#include "testkit.h"
+#include "fmu_vars.h"
 
 #include <math.h>
 #include <string.h>
@@ -11,12 +12,16 @@ static void ids_once(void)
     int p_seen[DRUM_P_COUNT] = {0}, y_seen[DRUM_Y_COUNT] = {0}, in_seen[FMU_IN_COUNT] = {0};
     for (int i = 0; i < fmu_var_count; i++) {
         const fmu_var *v = &fmu_vars[i];
+        /* an index out of range is a failure and counts for no entry */
+        int *seen = NULL, count = 0;
         switch (v->causality) {
-        case FMU_PARAMETER: CHECK(v->index >= 0 && v->index < DRUM_P_COUNT) ; p_seen[v->index]++; break;
-        case FMU_INPUT: CHECK(v->index >= 0 && v->index < FMU_IN_COUNT); in_seen[v->index]++; break;
+        case FMU_PARAMETER: seen = p_seen, count = DRUM_P_COUNT; break;
+        case FMU_INPUT: seen = in_seen, count = FMU_IN_COUNT; break;
         case FMU_OUTPUT:
-        case FMU_LOCAL: CHECK(v->index >= 0 && v->index < DRUM_Y_COUNT); y_seen[v->index]++; break;
+        case FMU_LOCAL: seen = y_seen, count = DRUM_Y_COUNT; break;
         }
+        if (seen && v->index >= 0 && v->index < count) seen[v->index]++;
+        else FAIL("%s: index %d outside [0, %d) for its causality %d", v->name, v->index, count, (int)v->causality);
     }
     const drum_param_info *t = drum_param_table();
     for (int i = 0; i < DRUM_P_COUNT; i++) CHECK_MSG(p_seen[i] == 1, "DRUM_P_%s appears %d times", t[i].name, p_seen[i]);

@@ -2,7 +2,7 @@
 foreach(_t root5 mirror_ls torque state_load steep orders proj_cfl switch proj_rest)
   add_executable(test_${_t} test_${_t}.c)
   target_include_directories(test_${_t} PRIVATE ${PROJECT_SOURCE_DIR}/src ${SUNDIALS_INCLUDE_DIR})
-  target_link_libraries(test_${_t} PRIVATE drum_model m)
+  target_link_libraries(test_${_t} PRIVATE drum_model testkit m)
   if(DRUMFMU_SANITIZE)
     target_compile_options(test_${_t} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer)
     target_link_options(test_${_t} PRIVATE -fsanitize=address,undefined)

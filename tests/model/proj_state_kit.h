@@ -1,5 +1,5 @@
 /* What the projection stepper's model tests share (test_proj_cfl.c, test_proj_rest.c): a
- * CHECK that counts failures, src/drum_state.c's byte layout at N = 200, an instance with
+ * CHECK_MSG of tests/testkit.h, src/drum_state.c's byte layout at N = 200, an instance with
  * solver = projection and a logger that counts, byte access to a saved state, and two real
  * states of the default scene: mid-avalanche (t = 4.66 s, inside a projection step) and at
  * rest after the first avalanche. Header-only, included by one translation unit per test. */
@@ -17,15 +17,7 @@
 enum { N = 200 };
 #define DEG (180.0 / M_PI)
 
-static int failures;
-#define CHECK(cond, ...)                                                                           \
-    do {                                                                                           \
-        if (!(cond)) {                                                                             \
-            printf("FAIL: " __VA_ARGS__);                                                          \
-            printf("\n");                                                                          \
-            failures++;                                                                            \
-        }                                                                                          \
-    } while (0)
+#include "testkit.h"
 
 /* src/drum_state.c's layout */
 #define OFF_REGIME 12u

@@ -39,8 +39,7 @@
 #include <stdlib.h>
 #include <sunlinsol/sunlinsol_band.h>
 
-static int failures;
-#define FAIL(...) do { printf("FAIL: " __VA_ARGS__); printf("\n"); failures++; } while (0)
+#include "testkit.h"
 
 static unsigned long long rng = 88172645463325252ULL;
 static double urand(void) /* in [-1, 1) */
@@ -210,6 +209,5 @@ int main(void)
         for (size_t k = 0; k < sizeof gammas / sizeof gammas[0]; k++) case_run(m, gammas[k]);
         drum_free(m);
     }
-    if (failures) printf("%d failure(s)\n", failures);
-    return failures != 0;
+    return test_done("test_mirror_ls");
 }

@@ -28,7 +28,7 @@
 
 #define DEG (180.0 / M_PI)
 
-static int failures;
+#include "testkit.h"
 
 /* theta_stop [deg] of the first avalanche, or NAN if it did not stop by 8 s. */
 static double first_stop(int N, int order, double cfl, long *steps)
@@ -71,7 +71,7 @@ static void space(int order, double pmin, double pmax)
         const int ok = p >= pmin && p <= pmax;
         printf("%s: order %d, N = %d/%d/%d: differences %.3e, %.3e deg, observed order %.3f (want [%g, %g])\n",
                ok ? "ok" : "FAIL", order, Ns[i], Ns[i + 1], Ns[i + 2], d[i], d[i + 1], p, pmin, pmax);
-        if (!ok) failures++;
+        if (!ok) test_failures++;
     }
 }
 
@@ -88,7 +88,7 @@ static void time_order(int order, double rmin, double rmax, double dmax)
     const int ok = r >= rmin && r <= rmax && d0 <= dmax;
     printf("%s: order %d in time: differences %.3e, %.3e deg, ratio %.2f (want [%g, %g], first <= %g deg)\n",
            ok ? "ok" : "FAIL", order, d0, d1, r, rmin, rmax, dmax);
-    if (!ok) failures++;
+    if (!ok) test_failures++;
 }
 
 int main(void)
@@ -97,6 +97,5 @@ int main(void)
     space(1, 0.7, 1.3);
     time_order(2, 3.0, INFINITY, 1e-3);
     time_order(1, 1.3, 3.0, INFINITY);
-    printf("%s\n", failures ? "FAILED" : "passed");
-    return failures != 0;
+    return test_done("test_orders");
 }

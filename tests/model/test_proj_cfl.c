@@ -38,7 +38,7 @@ static void cfl_caught(void)
     const long redone0 = (long)get_u64(b, OFF_PJ(2));
     log_seen l = {0};
     drum *m = instance(&l);
-    CHECK(drum_state_load(m, b, len) == DRUM_OK, "forged step-point state refused: %s", l.last);
+    CHECK_MSG(drum_state_load(m, b, len) == DRUM_OK, "forged step-point state refused: %s", l.last);
     const double t0 = drum_time(m);
     int ok = 1, finite = 1;
     double y[DRUM_Y_COUNT];
@@ -57,7 +57,7 @@ static void cfl_caught(void)
            "(real run %.9f, difference %.2e deg, bound 1e-3), %d warning(s)\n",
            ok ? "ok" : "FAIL", t0, redone, finite ? "finite" : "NOT FINITE", stop, real_stop, stop - real_stop,
            l.warnings);
-    if (!ok) failures++;
+    if (!ok) test_failures++;
     free(b);
     drum_free(m);
 }
@@ -71,7 +71,7 @@ static void cannot_step(void)
     log_seen l = {0};
     drum *m = instance(&l);
     const drum_status ld = drum_state_load(m, b, len);
-    CHECK(ld == DRUM_OK, "state with U = 1e150 refused at load: %s", l.last);
+    CHECK_MSG(ld == DRUM_OK, "state with U = 1e150 refused at load: %s", l.last);
     if (ld != DRUM_OK) {
         free(b);
         drum_free(m);
@@ -87,7 +87,7 @@ static void cannot_step(void)
     printf("%s: U = 1e150 m/s: drum_advance returned %d (want %d, discard), time %s, state %s, warning: %s\n",
            ok ? "ok" : "FAIL", (int)st, (int)DRUM_DISCARD, drum_time(m) == t0 ? "unchanged" : "MOVED",
            same ? "as loaded" : "CHANGED", l.warnings ? l.last : "none");
-    if (!ok) failures++;
+    if (!ok) test_failures++;
     free(now);
     free(b);
     drum_free(m);
@@ -100,6 +100,5 @@ int main(void)
     cannot_step();
     free(rest_state);
     free(flow_state);
-    printf("%s\n", failures ? "FAILED" : "passed");
-    return failures != 0;
+    return test_done("test_proj_cfl");
 }

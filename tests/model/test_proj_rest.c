@@ -37,7 +37,7 @@ static unsigned char *forged_rest(int moved, double omega)
     put_f64(b, OFF_DWELL, NAN);
     put_f64(b, OFF_PJ_C, NAN);
     put_u64(b, OFF_MOVED, (uint64_t)moved);
-    for (unsigned j = 1; j < N; j++) CHECK(get_f64(b, OFF_U(j)) == 0.0, "rest state with U_%u != 0", j);
+    for (unsigned j = 1; j < N; j++) CHECK_MSG(get_f64(b, OFF_U(j)) == 0.0, "rest state with U_%u != 0", j);
     return b;
 }
 
@@ -67,10 +67,10 @@ static void exact_rest(void)
     unsigned char *b = forged_rest(1, 0.02);
     log_seen l = {0};
     drum *m = instance(&l);
-    CHECK(drum_state_load(m, b, len) == DRUM_OK, "forged flowing rest state refused: %s", l.last);
+    CHECK_MSG(drum_state_load(m, b, len) == DRUM_OK, "forged flowing rest state refused: %s", l.last);
     const double t0 = get_f64(b, OFF_T), th0 = get_f64(b, OFF_THETA);
     const long steps0 = (long)get_u64(b, OFF_PJ(0));
-    CHECK(out(m, DRUM_Y_flowing) == 1.0, "forged state is not flowing");
+    CHECK_MSG(out(m, DRUM_Y_flowing) == 1.0, "forged state is not flowing");
     const drum_status st = drum_advance(m, t0 + 1.0);
     const double th = out(m, DRUM_Y_theta);
     unsigned char *now = save(m);
@@ -80,10 +80,10 @@ static void exact_rest(void)
     printf("%s: exact rest: after 1 s flowing = %g, %d stop event(s) (\"%s\"), %ld step(s), theta - theta0 - "
            "Omega 1 s = %.3g rad\n",
            ok ? "ok" : "FAIL", out(m, DRUM_Y_flowing), l.stops, l.last, steps - steps0, th - th0 - 0.02);
-    if (!ok) failures++;
+    if (!ok) test_failures++;
     char want[64];
     snprintf(want, sizeof want, "at t = %.9g s", t0);
-    CHECK(strstr(l.last, want) != NULL, "the stop was not at the loaded time %.17g s: %s", t0, l.last);
+    CHECK_MSG(strstr(l.last, want) != NULL, "the stop was not at the loaded time %.17g s: %s", t0, l.last);
     free(now);
     free(b);
     drum_free(m);
@@ -97,7 +97,7 @@ static void rest_in_name(void)
     for (int v = 0; v < 4; v++) {
         log_seen l = {0};
         drum *m = instance(&l);
-        CHECK(drum_state_load(m, b, len) == DRUM_OK, "forged state refused: %s", l.last);
+        CHECK_MSG(drum_state_load(m, b, len) == DRUM_OK, "forged state refused: %s", l.last);
         uint64_t seed = 12345;
         int ok = 1;
         double worst_theta = 0.0, worst_flux = 0.0;
@@ -120,7 +120,7 @@ static void rest_in_name(void)
                "theta0| = %g rad, max |flux| = %g, h and U unchanged\n",
                ok ? "ok" : "FAIL", v == 0 ? "1 ms" : v == 1 ? "0.1 s" : v == 2 ? "20 s" : "random", steps,
                worst_theta, worst_flux);
-        if (!ok) failures++;
+        if (!ok) test_failures++;
         free(now);
         drum_free(m);
     }
@@ -134,6 +134,5 @@ int main(void)
     rest_in_name();
     free(rest_state);
     free(flow_state);
-    printf("%s\n", failures ? "FAILED" : "passed");
-    return failures != 0;
+    return test_done("test_proj_rest");
 }

@@ -18,8 +18,7 @@
 
 enum { N = 16 };
 
-static int failures;
-#define FAIL(...) do { printf("FAIL: " __VA_ARGS__); printf("\n"); failures++; } while (0)
+#include "testkit.h"
 
 /* src/drum_state.c: 16-byte header, P parameters, t, Omega, theta_stop, four counters, theta,
  * h_0..h_{N-1}, U_1..U_{N-1} */
@@ -259,7 +258,7 @@ static void rest_on_release_time(void)
     }
     printf("%s: 400 states at rest on the release time, %d past theta_start (by up to %.3g rad, %.3g of the "
            "allowance), %d refused\n", refused ? "FAIL" : "ok", past, worst, worst_units, refused);
-    if (refused) failures++;
+    if (refused) test_failures++;
 }
 
 /* Counters the next release or CVODE step would overflow (signed, so undefined behaviour), and
@@ -335,6 +334,5 @@ int main(void)
     expect("avalanches = 2^53", S_STOPPED, avalanches_2p53, 1, "");
     rest_on_release_time();
     discard_keeps_state();
-    if (failures) printf("%d failure(s)\n", failures);
-    return failures != 0;
+    return test_done("test_state_load");
 }

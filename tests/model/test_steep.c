@@ -12,8 +12,7 @@
 #include <stdio.h>
 #include <string.h>
 
-static int failures;
-#define FAIL(...) do { printf("FAIL: " __VA_ARGS__); printf("\n"); failures++; } while (0)
+#include "testkit.h"
 
 static int said_90;
 static void logger(void *ctx, drum_log_kind kind, const char *message)
@@ -58,6 +57,5 @@ int main(void)
     steep(8, 1000.0);
     steep(8, -1000.0);
     steep(200, 1000.0);
-    if (failures) printf("%d failure(s)\n", failures);
-    return failures != 0;
+    return test_done("test_steep");
 }

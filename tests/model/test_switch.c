@@ -38,14 +38,7 @@
 #define DEG (180.0 / M_PI)
 enum { N = 200 };
 
-static int failures;
-#define REPORT(ok, ...)                                                                           \
-    do {                                                                                          \
-        printf("%s: ", (ok) ? "ok" : "FAIL");                                                     \
-        printf(__VA_ARGS__);                                                                      \
-        printf("\n");                                                                             \
-        if (!(ok)) failures++;                                                                    \
-    } while (0)
+#include "testkit.h"
 
 typedef struct {
     char seq[16]; /* event kinds in order: C cvode, P projection, S stop, R release */
@@ -211,6 +204,5 @@ int main(void)
     integrators_agree();
     auto_is_projection();
     round_trip();
-    printf("%s\n", failures ? "FAILED" : "passed");
-    return failures != 0;
+    return test_done("test_switch");
 }

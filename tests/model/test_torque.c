@@ -61,8 +61,7 @@
 #include <math.h>
 #include <stdio.h>
 
-static int failures;
-#define FAIL(...) do { printf("FAIL: " __VA_ARGS__); printf("\n"); failures++; } while (0)
+#include "testkit.h"
 
 static const double A = 0.01; /* amplitude of the P2 surface [m] */
 static const double U_RND = 0x1p-53;
@@ -139,6 +138,5 @@ int main(void)
     if (!(fabs(ratio / ratio_pred - 1.0) <= 1e-4))
         FAIL("the torque error falls by %.6f from N = %d to %d, not like dx^2 (%.6f)", ratio, grids[0], grids[1],
              ratio_pred);
-    if (failures) printf("%d failure(s)\n", failures);
-    return failures != 0;
+    return test_done("test_torque");
 }

@@ -4,7 +4,7 @@
 #ifndef DRUMFMU_TEST_PHYS_H
 #define DRUMFMU_TEST_PHYS_H
 
-#include "fmu_loader.h"
+#include "testkit.h"
 
 /* Outputs and the diagnostics (locals) of modelDescription.xml. */
 typedef struct {

@@ -17,7 +17,8 @@
  * plus what each case is about (below). CPU time is measured and printed, never asserted.
  * Only the cvode_fail case expects a failed step, and asserts how it fails. */
 #define _GNU_SOURCE
-#include "fmu_loader.h"
+#include "testkit.h"
+#include "fmu_vars.h"
 
 #include <float.h>
 #include <math.h>

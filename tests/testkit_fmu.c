@@ -1,11 +1,13 @@
-#include "fmu_loader.h"
+/* testkit_fmu.c: the FMU loader of tests/testkit.h. */
+#include "testkit.h"
+
+#include "drum.h"
+#include "fmu_vars.h"
 
 #include <dlfcn.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-
-_Atomic int test_failures;
 
 int fmu_api_load(fmu_api *api, const char *so_path)
 {
@@ -133,8 +135,11 @@ double test_get(fmu_api *api, fmi2Component c, const char *name)
 
 double test_atol_u(fmu_api *api, fmi2Component c)
 {
-    const double rtol = test_get(api, c, "rtol"), g = test_get(api, c, "g"), R = test_get(api, c, "R");
-    return fmin(0.1 * sqrt(g * R) * rtol, 0.1 * test_get(api, c, "u_reg"));
+    /* the instance's parameters, read back through the FMU, into the model's formula */
+    double p[DRUM_P_COUNT];
+    const drum_param_info *info = drum_param_table();
+    for (int k = 0; k < DRUM_P_COUNT; k++) p[k] = test_get(api, c, info[k].name);
+    return drum_atol_u(p);
 }
 
 fmi2Status test_set(fmu_api *api, fmi2Component c, const char *name, double value)
@@ -148,11 +153,4 @@ fmi2Status test_set(fmu_api *api, fmi2Component c, const char *name, double valu
     case FMU_BOOLEAN: return api->SetBoolean(c, &v->vr, 1, &b);
     }
     return fmi2Error;
-}
-
-int test_done(const char *name)
-{
-    if (test_failures) fprintf(stderr, "%s: %d check(s) failed\n", name, (int)test_failures);
-    else printf("%s: all checks passed\n", name);
-    return test_failures ? 1 : 0;
 }
