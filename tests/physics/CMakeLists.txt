@@ -14,6 +14,10 @@ foreach(_t IN LISTS _phys_tests)
   add_test(NAME physics_${_t} COMMAND test_phys_${_t} ${_so})
 endforeach()
 
+# The communication-step independence under CVODE too (solver = cvode), whose fixed first step makes it bit-exact.
+add_test(NAME physics_comm_step_cvode COMMAND test_phys_comm_step ${_so} 3)
+set_tests_properties(physics_comm_step_cvode PROPERTIES TIMEOUT 120 LABELS physics)
+
 # The avalanche against tools/bench/explicit's independent solution of the same model.
 add_executable(test_phys_explicit test_phys_explicit.c)
 target_link_libraries(test_phys_explicit PRIVATE phys_testkit)

@@ -21,7 +21,16 @@
  * check is of that settled state; 1e-9 is 700 times the measured drift, yet a flux output
  * scaled by 1 + 1e-5 fails it by four orders, and the wrong models above (a leaking wall,
  * a wrong frame term, a discrete M2 that is not theta's) by more. The same bound holds
- * theta_dot / Omega = 1 - F / (Omega M2). */
+ * theta_dot / Omega = 1 - F / (Omega M2).
+ *
+ * The depth output, D(U) = dcoef |U|^(2/5) of the centre's U with dcoef = (35 / (4 K))^(2/5),
+ * K = delta I0 sqrt(g cos theta) / (d dmu) (eq. 82), against the depth that carries the
+ * steady flux: CVODE's flux is U D_reg(U) with D_reg = dcoef (U^2 + u_reg^2)^(1/5)
+ * (docs/model.md section 4), so U solves U D_reg(U) = Omega R^2 / 2 (Newton here) and the
+ * depth is dcoef |U|^(2/5), computed from the parameters and the angle alone. D ~ Q^(2/7),
+ * so on the settled state only round-off is left (the flux drifts 1.4e-12 in the last long
+ * step): measured 4e-12 relative, bound 1e-10. A depth output wrong by a factor, taken of
+ * another face, or regularised (that alone is (u_reg / U)^2 / 5 = 5e-7 here) fails it. */
 #include "phys.h"
 
 #include <math.h>
@@ -70,6 +79,22 @@ int main(int argc, char **argv)
               max_dev_q, q_ref, worst_q, tol_q);
     CHECK_MSG(worst_td <= 1.0, "theta_dot over the last 10 s reaches %.3g Omega, %.2f times the tolerance (%.2g)",
               max_dev_td, worst_td, tol_td);
+    /* the steady depth of eq. 82 at the angle reached */
+    const double dmu = tan(phys_param(&s, "theta2")) - tan(phys_param(&s, "theta1"));
+    const double delta = phys_param(&s, "mu_w") / phys_param(&s, "W"), u_reg = phys_param(&s, "u_reg");
+    const double K = delta * phys_param(&s, "I0") * sqrt(phys_param(&s, "g") * cos(y.theta)) / (phys_param(&s, "d") * dmu);
+    const double dcoef = pow(35.0 / (4.0 * K), 0.4);
+    double U = q_ref / (dcoef * pow(q_ref / dcoef, 2.0 / 7.0)); /* the unregularised root, a start */
+    for (int k = 0; k < 50; k++) {
+        const double f = U * dcoef * pow(U * U + u_reg * u_reg, 0.2) - q_ref;
+        const double df = dcoef * pow(U * U + u_reg * u_reg, 0.2) * (1.0 + 0.4 * U * U / (U * U + u_reg * u_reg));
+        U -= f / df;
+    }
+    const double D_ss = dcoef * pow(U, 0.4), dD = fabs(y.depth - D_ss) / D_ss;
+    printf("depth at the centre %.12g m, eq. 82 at the steady flux %.12g m (U = %.9g m/s): relative %.3g, bound 1e-10\n",
+           y.depth, D_ss, U, dD);
+    CHECK_MSG(dD <= 1e-10, "the depth at the centre %.12g m is not the steady flux's %.12g m (relative %.3g)", y.depth,
+              D_ss, dD);
     printf("Omega = %.2f rad/s: released at t = %.2f s, flowing since, %ld CVODE steps; at t = %.0f s flux = %.9g m2/s "
            "(Omega R^2/2 = %.9g, relative %.3g), theta_dot = %.3g rad/s, theta = %.4f deg, depth(0) = %.3f mm; "
            "max over the last 10 s: |flux/ref - 1| = %.3g (tolerance %.2g), |theta_dot|/Omega = %.3g (tolerance "

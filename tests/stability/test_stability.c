@@ -300,12 +300,13 @@ static void sim_close(sim *s)
     s->cb = NULL;
 }
 
-/* theta of two runs at a common time: within 10 times CVODE's tolerance on theta.
- * CVODE weighs the error of each unknown g_i = h_i - x_i theta by rtol |g_i| + atol_g with
- * atol_g = 0.1 R rtol (src/drum_solver.c), and theta = -(dx/M2) sum x_i g_i. An error of
- * atol_g in every g_i moves theta by at most (dx/M2) sum |x_i| atol_g = (R^2/M2) atol_g,
- * M2 = sum x_i^2 dx ~ 2R^3/3: about 0.15 rtol rad. That is the absolute floor; the
- * relative part rtol |theta| is the same map applied to rtol |x_i theta|. Both times 10. */
+/* theta of two error-controlled runs at a common time: within 10 times CVODE's tolerance on
+ * theta. CVODE weighs the error of each unknown g_i = h_i - x_i theta by rtol |g_i| + atol_g
+ * with atol_g = rtol dx (src/drum_solver.c), and theta = -(dx/M2) sum x_i g_i. An error of
+ * atol_g in every g_i moves theta by at most (dx/M2) sum |x_i| atol_g = (S1/M2) atol_g,
+ * S1 = sum |x_i| dx ~ R^2, M2 = sum x_i^2 dx ~ 2R^3/3: about 3 rtol / N rad. That is the
+ * absolute floor; the relative part rtol |theta| is the same map applied to rtol |x_i theta|.
+ * Both times 10. */
 static double theta_tol(double R, int N, double rtol, double theta)
 {
     const double dx = 2.0 * R / N;
@@ -315,7 +316,7 @@ static double theta_tol(double R, int N, double rtol, double theta)
         M2 += x * x * dx;
         S1 += fabs(x) * dx;
     }
-    const double floor_abs = (S1 / M2) * 0.1 * R * rtol;
+    const double floor_abs = (S1 / M2) * dx * rtol;
     return 10.0 * (rtol * fabs(theta) + floor_abs);
 }
 
@@ -546,11 +547,18 @@ static void check_steady(const sim *s)
 {
     const double theta1 = test_get(&api, s->c, "theta1"), theta2 = test_get(&api, s->c, "theta2");
     const double q_ss = 0.5 * s->omega * s->R * s->R;
-    const double U0 = s->y[Y_depth] > 0.0 ? s->y[Y_flux] / s->y[Y_depth] : 0.0;
+    /* U at the centre from the parameters, not from the outputs under test: the steady flux
+     * q_ss is carried by the depth D = (35 q_ss / (4 K))^(2/7) of eq. 82, U0 = q_ss / D, and
+     * K ~ sqrt(cos theta) is smallest at theta2, which makes U0 smallest and the bound widest */
+    const double th = s->y[Y_theta];
+    const double dmu = tan(theta2) - tan(theta1);
+    const double delta = test_get(&api, s->c, "mu_w") / test_get(&api, s->c, "W");
+    const double K2 = delta * test_get(&api, s->c, "I0") * sqrt(test_get(&api, s->c, "g") * cos(theta2)) /
+                      (test_get(&api, s->c, "d") * dmu);
+    const double U0 = q_ss / pow(35.0 * q_ss / (4.0 * K2), 2.0 / 7.0);
     const double atol_u = test_atol_u(&api, s->c);
     const double rel = 1.4 * 10.0 * (s->rtol + (U0 != 0.0 ? atol_u / fabs(U0) : 0.0));
-    const double tol = rel * fabs(s->y[Y_flux]), tol_dot = rel * fabs(s->omega);
-    const double th = s->y[Y_theta];
+    const double tol = rel * q_ss, tol_dot = rel * fabs(s->omega);
     printf("NOTE %s: steady flow: flux %.9g m2/s, Omega R^2/2 = %.9g m2/s, |diff| %.3g m2/s (bound %.3g); "
            "|theta_dot| %.3g rad/s (bound %.3g); theta %.6f deg in (%.6f, %.6f) deg\n",
            s->label, s->y[Y_flux], q_ss, fabs(s->y[Y_flux] - q_ss), tol, fabs(s->y[Y_theta_dot]), tol_dot, th / DEG,
@@ -561,6 +569,18 @@ static void check_steady(const sim *s)
               s->label, s->y[Y_flux], q_ss, tol);
     CHECK_MSG(th > theta1 && th < theta2, "[%s] steady theta %.6f deg outside (theta1, theta2) = (%.6f, %.6f) deg",
               s->label, th / DEG, theta1 / DEG, theta2 / DEG);
+    /* The depth output is D(U) of the centre's U, unregularised; the depth that carries q_ss
+     * at the angle reached is (35 q_ss / (4 K))^(2/7). D ~ U^(2/5) and U = Q / D(U) ~ Q^(5/7)
+     * turn the flux bound into 2/7 of it on D; CVODE's regularised D differs by
+     * (u_reg / U0)^2 / 5 relative, which moves the centre's U by 5/7 of that. */
+    const double Kth = K2 * sqrt(cos(th) / cos(theta2));
+    const double D_ss = pow(35.0 * q_ss / (4.0 * Kth), 2.0 / 7.0);
+    const double u_reg = test_get(&api, s->c, "u_reg");
+    const double tol_D = ((2.0 / 7.0) * rel + (u_reg / U0) * (u_reg / U0) / 5.0) * D_ss;
+    printf("NOTE %s: steady depth %.9g m, eq. 82 at the steady flux %.9g m, |diff| %.3g m (bound %.3g)\n", s->label,
+           s->y[Y_depth], D_ss, fabs(s->y[Y_depth] - D_ss), tol_D);
+    CHECK_MSG(fabs(s->y[Y_depth] - D_ss) <= tol_D, "[%s] steady depth %.9g m, eq. 82 gives %.9g m, bound %.3g",
+              s->label, s->y[Y_depth], D_ss, tol_D);
 }
 
 /* What a parameter case's physics makes of the first release. */
@@ -684,14 +704,18 @@ typedef struct {
     double t, theta, theta_dot, flowing;
 } sample;
 
-/* Asserted: |theta - theta_ref| <= theta_tol at every common time. Printed besides, to
+/* Asserted: |theta - theta_ref| <= theta_tol at every common time, and within round-off, 4 ulps
+ * of theta: the common times are the same doubles in both runs (each computes them as
+ * k 0.01), and the step sequence of either integrator does not depend on the communication
+ * grid (tests/physics/test_phys_comm_step.c says why), so the design promises bit-identical
+ * runs (measured: 0 in every case). Printed besides, to
  * tell a state error from a phase error: the worst difference where both runs are at rest
  * (there it is the error of theta_stop carried along), and for a difference while flowing
  * the time shift |diff| / |theta_dot| it amounts to, and Omega times that shift, the
  * difference of the preceding theta_stop that would explain it. */
 static int compare(const char *label, const sample *a, int na, const sample *ref, int nref, double rtol)
 {
-    int j = 0, compared = 0, bad = 0, at_rest = 0;
+    int j = 0, compared = 0, bad = 0, at_rest = 0, off_roundoff = 0;
     double worst = 0, worst_ratio = 0, worst_t = 0, worst_rest = 0, worst_shift = 0;
     for (int i = 0; i < na; i++) {
         while (j < nref && ref[j].t < a[i].t - 1e-9) j++;
@@ -704,6 +728,11 @@ static int compare(const char *label, const sample *a, int na, const sample *ref
             if (d > worst_rest) worst_rest = d;
         } else if (fabs(ref[j].theta_dot) > 0 && d / fabs(ref[j].theta_dot) > worst_shift) {
             worst_shift = d / fabs(ref[j].theta_dot);
+        }
+        if (!(d <= 4.0 * DBL_EPSILON * fabs(ref[j].theta))) {
+            if (off_roundoff++ < 5)
+                fprintf(stderr, "[%s] t = %.6f s: theta %.17g vs %.17g (0.01 s run): |diff| = %.3g rad, above 4 ulps\n",
+                        label, a[i].t, a[i].theta, ref[j].theta, d);
         }
         if (!(d <= tol)) {
             if (bad++ < 5)
@@ -721,6 +750,8 @@ static int compare(const char *label, const sample *a, int na, const sample *ref
            worst_shift, worst_shift * OMEGA0);
     CHECK_MSG(compared > 0, "[%s] no common times", label);
     CHECK_MSG(bad == 0, "[%s] %d of %d common times outside the bound", label, bad, compared);
+    CHECK_MSG(off_roundoff == 0, "[%s] %d of %d common times differ by more than round-off: the run depends on the "
+              "communication grid", label, off_roundoff, compared);
     return bad;
 }
 
