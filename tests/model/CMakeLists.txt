@@ -1,5 +1,5 @@
 # Unit tests of src/ on their own (the acceptance tests go through the .fmu, elsewhere).
-foreach(_t root5 mirror_ls torque state_load steep orders proj_cfl switch proj_rest counters)
+foreach(_t root5 mirror_ls torque state_load steep orders proj_cfl switch proj_rest counters static_stop)
   add_executable(test_${_t} test_${_t}.c)
   target_include_directories(test_${_t} PRIVATE ${PROJECT_SOURCE_DIR}/src ${SUNDIALS_INCLUDE_DIR})
   target_link_libraries(test_${_t} PRIVATE drum_model testkit m)
