@@ -6,7 +6,7 @@ add_library(phys_testkit STATIC phys.c)
 target_link_libraries(phys_testkit PUBLIC fmu_testkit)
 target_include_directories(phys_testkit PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
-set(_phys_tests rest invariants steady lowflux mean_flux mirror regularisation comm_step controller ramp)
+set(_phys_tests rest invariants steady lowflux mean_flux mirror regularisation comm_step controller ramp release)
 foreach(_t IN LISTS _phys_tests)
   add_executable(test_phys_${_t} test_phys_${_t}.c)
   target_link_libraries(test_phys_${_t} PRIVATE phys_testkit)
@@ -41,5 +41,5 @@ endif()
 
 # Each test keeps well under 20 s of CPU on one core; the limit is for a loaded machine.
 set_tests_properties(physics_rest physics_invariants physics_steady physics_lowflux physics_mean_flux physics_mirror
-                     physics_regularisation physics_comm_step physics_controller physics_ramp PROPERTIES TIMEOUT 120
+                     physics_regularisation physics_comm_step physics_controller physics_ramp physics_release PROPERTIES TIMEOUT 120
                      LABELS physics)

@@ -508,8 +508,21 @@ static void check_avalanching(const sim *s)
               ts / DEG, theta1 / DEG);
     CHECK_MSG(st.worst_deg <= theta1 / DEG + 5e-7 + slack / DEG, "[%s] a logged |theta_stop| = %.6f deg > theta1 = %.6f deg",
               s->label, st.worst_deg, theta1 / DEG);
-    CHECK_MSG(theta_start > theta1, "[%s] theta_start %.6f deg <= theta1 %.6f deg", s->label, theta_start / DEG,
-              theta1 / DEG);
+    /* no release below theta_start: a pile is released at max(theta_start, atan(mu1 + its smallest
+     * slope)) (the log prints the angle to 1e-6 deg) */
+    int releases = 0;
+    double lowest = INFINITY;
+    for (const char *p = s->log.all; (p = strstr(p, "release ")); p++) {
+        long k;
+        double t, th;
+        int end = 0;
+        if (sscanf(p, "release %ld at t = %lf s, theta = %lf deg%n", &k, &t, &th, &end) != 3 || end == 0) continue;
+        releases++;
+        lowest = fmin(lowest, fabs(th));
+    }
+    CHECK_MSG(releases == av && lowest >= theta_start / DEG - 5e-7,
+              "[%s] %d release(s) logged for %.0f; the lowest at |theta| = %.6f deg, theta_start %.6f deg", s->label,
+              releases, av, lowest, theta_start / DEG);
 }
 
 /* A run whose only avalanche never ends (docs/model.md section 1, the overdamped drums): after
