@@ -14,6 +14,10 @@ foreach(_t IN LISTS _phys_tests)
   add_test(NAME physics_${_t} COMMAND test_phys_${_t} ${_so})
 endforeach()
 
+# The time-mean flux under CVODE, whose periodic window is exact to its tolerance.
+add_test(NAME physics_mean_flux_cvode COMMAND test_phys_mean_flux ${_so} 3)
+set_tests_properties(physics_mean_flux_cvode PROPERTIES TIMEOUT 120 LABELS physics)
+
 # The communication-step independence under CVODE too (solver = cvode), whose fixed first step makes it bit-exact.
 add_test(NAME physics_comm_step_cvode COMMAND test_phys_comm_step ${_so} 3)
 set_tests_properties(physics_comm_step_cvode PROPERTIES TIMEOUT 120 LABELS physics)
