@@ -13,7 +13,7 @@
  * point, which contracts fast (dC/dtheta is small), iterated to 1e-15 rad.
  *
  * Runs: Omega = 0.3 rad/s (above the avalanching range at every grid), from rest at the
- * defaults, 40 s, at N = 200 and 400. Measured in the fourth session: theta - theta_TSS =
+ * defaults, 40 s, at N = 200 and 400. Measured: theta - theta_TSS =
  * +0.00925, +0.00456, +0.00226, +0.00113 deg at N = 100, 200, 400, 800: first order, about
  * 0.91 deg / N, from the first-order slope and upwind terms at the walls. Checks:
  *  1. the error halves from N = 200 to 400: ratio in [1.7, 2.3] (measured 2.02). A first-order
@@ -23,7 +23,10 @@
  *     of the N = 200 error, so an error that does not vanish with the grid (a 25 percent
  *     error in U(D) moves the steady angle by 0.27 deg) fails it;
  *  3. both runs are steady: theta moves by less than 1e-6 deg over the last 10 s (CVODE has
- *     settled onto the steady state by then: at about 17 s at N = 200, 11 s at N = 400). */
+ *     settled onto the steady state by then: at about 17 s at N = 200, 11 s at N = 400);
+ *  4. the depth at the centre is the low-flux depth, the layer that carries Omega R^2 / 2 under
+ *     eq. 82 at theta_TSS, within twice what the angle's grid error makes of it (measured
+ *     +5.8e-6 and +2.8e-6 relative at N = 200 and 400, bounds 1.2e-5 and 6.0e-6). */
 #include "phys.h"
 
 #include <math.h>
@@ -48,12 +51,25 @@ static double tss_angle(phys_inst *s, double omega)
     return theta;
 }
 
+/* The low-flux depth at the centre [m]: the layer that carries Q(0) = Omega R^2 / 2 (eq. 62)
+ * under eq. 82's depth-velocity law, U = (4/35) K D^(5/2), at the TSS angle:
+ * D = (35 Q / (4 K))^(2/7), K = delta I0 sqrt(g cos theta_TSS) / (d dmu). */
+static double tss_depth(phys_inst *s, double omega, double theta_tss)
+{
+    const double R = param(s, "R"), W = param(s, "W"), d = param(s, "d"), I0 = param(s, "I0"), g = param(s, "g");
+    const double mu1 = tan(param(s, "theta1")), mu2 = tan(param(s, "theta2")), mu_w = param(s, "mu_w");
+    const double K = (mu_w / W) * I0 * sqrt(g * cos(theta_tss)) / (d * (mu2 - mu1));
+    return pow(35.0 * omega * R * R / 2.0 / (4.0 * K), 2.0 / 7.0);
+}
+
 /* Steady angle [rad] of the FMU at grid n, and its drift over the last 10 s. */
-static int steady_angle(fmu_api *api, int n, double omega, double *theta, double *drift, double *tss, long *steps)
+static int steady_angle(fmu_api *api, int n, double omega, double *theta, double *drift, double *tss, long *steps,
+                        double *depth, double *depth_tss)
 {
     phys_inst s;
     if (phys_open(&s, api, "lowflux", "Omega", omega, "N", (double)n, NULL)) return 1;
     *tss = tss_angle(&s, omega);
+    *depth_tss = tss_depth(&s, omega, *tss);
     const double H = 0.01, T_END = 40.0;
     phys_out y;
     double lo = INFINITY, hi = -INFINITY;
@@ -69,6 +85,7 @@ static int steady_angle(fmu_api *api, int n, double omega, double *theta, double
     CHECK_MSG(y.flowing && y.avalanches == 1, "N = %d: continuous flow expected (flowing %d, avalanches %ld)", n,
               y.flowing, y.avalanches);
     *theta = y.theta;
+    *depth = y.depth;
     *drift = hi - lo;
     *steps = y.steps;
     const int failed = s.failed;
@@ -82,10 +99,10 @@ int main(int argc, char **argv)
     if (phys_load(&api, argc, argv)) return 2;
     const double w0 = phys_wall();
     const double OMEGA = 0.3;
-    double th200, th400, dr200, dr400, tss, tss2;
+    double th200, th400, dr200, dr400, tss, tss2, D200, D400, Dtss, Dtss2;
     long st200, st400;
-    if (steady_angle(&api, 200, OMEGA, &th200, &dr200, &tss, &st200) ||
-        steady_angle(&api, 400, OMEGA, &th400, &dr400, &tss2, &st400)) {
+    if (steady_angle(&api, 200, OMEGA, &th200, &dr200, &tss, &st200, &D200, &Dtss) ||
+        steady_angle(&api, 400, OMEGA, &th400, &dr400, &tss2, &st400, &D400, &Dtss2)) {
         CHECK_MSG(0, "a run failed");
         return test_done("test_phys_lowflux");
     }
@@ -99,7 +116,17 @@ int main(int argc, char **argv)
            th400 * DEG, e400, dr400 * DEG, st400);
     printf("  error ratio %.3f (first order: 2), extrapolated 2 theta_400 - theta_200 - theta_TSS = %+.2e deg\n",
            e200 / e400, extrapolated);
-    CHECK(tss == tss2);
+    /* The depth at the centre against the low-flux depth at theta_TSS. D ~ cos(theta)^(-1/7)
+     * through K, so the angle's first-order grid error e (check 1: about 0.91 deg / N) moves
+     * D by (1/7) tan(theta) e; CVODE's flux error (1e-9, test_phys_steady) and the
+     * regularisation of D ((2/7) (u_reg / U)^2 / 5 = 1e-7 here) are far below. Bound: twice
+     * the grid term at 0.91 deg / N, 1.1e-5 relative at N = 200. */
+    const double rD200 = (D200 - Dtss) / Dtss, rD400 = (D400 - Dtss) / Dtss;
+    const double bD200 = 2.0 * tan(tss) / 7.0 * (0.91 / 200.0) / DEG, bD400 = bD200 / 2.0;
+    printf("  depth at the centre: low-flux %.9g mm; N = 200: %.9g mm (relative %+.3e, bound %.2e); N = 400: %.9g "
+           "mm (%+.3e, bound %.2e)\n", Dtss * 1e3, D200 * 1e3, rD200, bD200, D400 * 1e3, rD400, bD400);
+    CHECK_MSG(fabs(rD200) <= bD200 && fabs(rD400) <= bD400,
+              "the steady depth at the centre is not the low-flux depth: %+.3e, %+.3e relative", rD200, rD400);
     CHECK_MSG(dr200 * DEG < 1e-6 && dr400 * DEG < 1e-6, "not steady: drifts %.2e and %.2e deg", dr200 * DEG,
               dr400 * DEG);
     CHECK_MSG(e200 / e400 >= 1.7 && e200 / e400 <= 2.3, "the error does not converge at first order: ratio %.3f",
