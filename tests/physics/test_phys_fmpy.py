@@ -3,7 +3,9 @@
 back, run by fmpy.simulate_fmu (output_interval = 0.01 s, the communication step of fmpy's
 co-simulation loop) and by fmpy_scene (a C harness on fmu_testkit that replays fmpy's time
 grid and input interpolation). They run the same FMU binary on the same grid with the same
-inputs, so theta must agree to 1e-9 rad; in fact bit for bit, unless the inputs differ.
+inputs, so theta, theta_dot, flux, flowing and avalanches must agree bit for bit. What this shows is that the FMU's answer depends on nothing but
+its inputs and calls (not on the host, the load path, or the reading of outputs between
+steps); the physics is checked on fmpy's result below and in the other physics tests.
 
 Why inputs could differ, and how it is ruled out: fmpy interpolates a continuous input
 linearly between table rows, computing w0 v0 + (1 - w0) v1 in floating point, which for a
@@ -18,8 +20,9 @@ Given identical inputs, times and call sequence, any theta difference would mean
 depends on something else (host, load path, reading outputs between steps).
 
 Also checked, on fmpy's result: the regimes were crossed (two releases in the first 20 s,
-continuous flow after the switch to 0.3 rad/s, flux within 1e-3 of Omega R^2 / 2 at 40 s,
-i.e. 20 s into the continuous regime).
+continuous flow after the switch to 0.3 rad/s, flux within 3e-11 of Omega R^2 / 2 at 40 s,
+i.e. 20 s into the continuous regime, where CVODE has landed on the discrete steady state and
+only round-off is left (measured -2.4e-12; test_phys_steady derives the steady identity).
 
 Usage: test_phys_fmpy.py RotatingDrum.fmu path/to/fmpy_scene path/to/RotatingDrum.so
 """
@@ -68,13 +71,16 @@ def main(fmu, harness, so):
     i = int(np.argmax(d))
     identical = bool(np.all(res["theta"][:n] == c["theta"][:n]))
     print(f"{n} points: max |theta_fmpy - theta_C| = {d[i]:.3g} rad at t = {c['time'][i]:.2f} s "
-          f"({'bit-identical' if identical else 'not bit-identical'}); tolerance 1e-9 rad")
-    if d[i] > 1e-9:
+          f"({'bit-identical' if identical else 'not bit-identical'}); bit for bit required")
+    if not identical:
         failures.append(f"theta differs by {d[i]:.3g} rad at t = {c['time'][i]:.2f} s")
+    # the other outputs: the same binary, inputs and call sequence give the same bits
     for name in ("theta_dot", "flux", "flowing", "avalanches"):
         if not np.array_equal(res[name][:n], c[name][:n]):
             dd = np.max(np.abs(res[name][:n] - c[name][:n]))
-            print(f"  {name} not bit-identical (max difference {dd:.3g})")
+            failures.append(f"{name} not bit-identical between the hosts (max difference {dd:.3g})")
+        else:
+            print(f"  {name}: bit-identical at every point")
 
     # the regimes were crossed
     t, aval, flowing, flux = res["time"], res["avalanches"], res["flowing"], res["flux"]
@@ -90,7 +96,7 @@ def main(fmu, harness, so):
         failures.append(f"{a20} releases in the first 20 s, expected 2 (at 4.36 and 15.9 s)")
     if not flowing[cont].all():
         failures.append("the flow stopped at Omega = 0.3 rad/s")
-    if abs(q_rel) > 1e-3:
+    if abs(q_rel) > 3e-11:
         failures.append(f"flux at 40 s is {q_rel:+.2e} relative off Omega R^2 / 2")
     print(f"wall time: C host {w1 - w0:.2f} s, fmpy {w2 - w1:.2f} s")
     for f in failures:
