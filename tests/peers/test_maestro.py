@@ -217,7 +217,6 @@ def scene(fmu, jar, title, parameters, snapshots, unzipped, solo=False):
 def main(fmu, jar):
     if not pathlib.Path(jar).is_file():
         raise SystemExit(f"{jar} is missing: tools/setup.sh --peers fetches it")
-    rtol = float(next(v.start for v in read_model_description(fmu).modelVariables if v.name == "rtol"))
     unzipped = tempfile.mkdtemp(prefix="drum_maestro_fmu_")
     try:
         extract(fmu, unzipdir=unzipped)
@@ -226,22 +225,23 @@ def main(fmu, jar):
         ahead = {"b.theta_0": 0.56}
         _, times, cols = scene(fmu, jar, "plain (the replay takes no snapshots)", ahead, False, unzipped, solo=True)
         plain_stop, plain_t = first_stop(times, cols)
-        # 15 CVODE steps per communication step are too few during b's avalanche: fmi2DoStep
+        # 15 integrator steps per communication step are too few during b's avalanche: fmi2DoStep
         # returns fmi2Discard at the last time it reached, and Maestro rolls both drums back.
         limited = {**ahead, "b.max_steps": 15}
         discards, times, cols = scene(fmu, jar, "rollback (b.max_steps = 15)", limited, True, unzipped)
         assert discards >= 1, "b.max_steps = 15 should make Maestro roll back"
         rolled_stop, rolled_t = first_stop(times, cols)
         assert plain_stop != 0.56 and rolled_stop != 0.56, "b's theta_stop is still its start angle"
-        # A rough bound, not a derived one: a restore restarts CVODE from the snapshot at order
-        # 1, each restart may move the solution by about the local tolerance rtol |theta|, and
-        # these moves add up at worst. A restore that lost part of the flowing state would move
-        # theta_stop by far more.
-        bound = discards * rtol * abs(plain_stop)
+        # The projection stepper integrates b's avalanche (solver auto), and its step sequence is
+        # a function of the state alone (docs/model.md section 4): a run restored from a
+        # snapshot, or resumed from a discard at the point it reached, continues the run that
+        # was never interrupted to the bit. So the rolled-back run's theta_stop is the plain
+        # one's exactly (measured: 0 apart). A restore that lost part of the flowing state, or
+        # rounded it, would move it.
         print(f"b's first theta_stop: {math.degrees(plain_stop):.9f} deg plain (t = {plain_t:.2f} s), "
               f"{math.degrees(rolled_stop):.9f} deg with the rollbacks (t = {rolled_t:.4f} s): "
-              f"{abs(rolled_stop - plain_stop):.2e} rad apart, bound {bound:.2e}")
-        assert abs(rolled_stop - plain_stop) <= bound, "the rolled-back run ends its avalanche elsewhere"
+              f"{abs(rolled_stop - plain_stop):.2e} rad apart, bit for bit required")
+        assert rolled_stop == plain_stop, "the rolled-back run ends its avalanche elsewhere"
         # b 0.23 deg ahead releases 0.2 s before a and still flows when a's avalanche swings
         # its drive: the rollbacks restore b while its input changes from step to step.
         swinging = {"b.theta_0": 0.5276, "b.max_steps": 15}
