@@ -14,6 +14,15 @@ if(DRUMFMU_LOCALEDEF)
     VERBATIM)
   add_custom_target(test_locale_de ALL DEPENDS ${DRUMFMU_TEST_LOCALES}/stamp)
 endif()
+# Every test is registered on every machine, so that ctest counts the whole suite: one whose
+# tool is missing here (the venv, python3, clang, valgrind, script) is registered by
+# drumfmu_skipped_test instead, which prints why and exits 77, reported as skipped.
+# tests/run_all.sh fails under CI (CI=true) when any test was skipped.
+function(drumfmu_skipped_test name reason)
+  add_test(NAME ${name} COMMAND sh -c "echo 'skipped: ${reason}'; exit 77")
+  set_tests_properties(${name} PROPERTIES SKIP_RETURN_CODE 77)
+endfunction()
+
 # The one test kit (testkit.h): the assertions every test uses (testkit), and the FMU loader
 # with its helpers over the FMI API (fmu_testkit), which reads variables by name through the
 # table generated from modelDescription.xml.

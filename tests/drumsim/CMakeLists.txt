@@ -129,6 +129,8 @@ if(DRUMSIM_PYTHON3)
            COMMAND ${DRUMSIM_PYTHON3} ${_src}/hostile_archives.py ${_drumsim} ${_fix}/make_zip_fixtures.py
                    ${CMAKE_CURRENT_BINARY_DIR}/work_hostile)
   set_tests_properties(drumsim_hostile_archives PROPERTIES TIMEOUT 180)
+else()
+  drumfmu_skipped_test(drumsim_hostile_archives "no python3 on this machine")
 endif()
 drumsim_broken(symlink "'resources/link' is a symbolic link"
   run ${_fix}/symlink.fmu)
@@ -196,6 +198,10 @@ if(DRUMSIM_PYTHON3)
                      --work ${CMAKE_CURRENT_BINARY_DIR}/work_${_case} --locale-dir ${_locales})
   endforeach()
   set_tests_properties(drumsim_tiny_locale PROPERTIES SKIP_RETURN_CODE 77)
+else()
+  foreach(_case grid output_interval partial_step scene verify locale)
+    drumfmu_skipped_test(drumsim_tiny_${_case} "no python3 on this machine")
+  endforeach()
 endif()
 
 # ---- RotatingDrum.fmu: validation, info, every shipped scene (first seconds only)
@@ -211,6 +217,8 @@ if(TARGET RotatingDrum_fmu AND DEFINED DRUMFMU_FMU)
   if(DRUMSIM_SCRIPT)
     add_test(NAME drumsim_progress_bar
              COMMAND sh ${_src}/progress_bar.sh ${DRUMSIM_SCRIPT} ${_drumsim} ${_drum} ${CMAKE_CURRENT_BINARY_DIR}/progress)
+  else()
+    drumfmu_skipped_test(drumsim_progress_bar "no script(1) on this machine (util-linux) to give drumsim a terminal")
   endif()
   # --display: values in display units, and the unit in every column header.
   add_test(NAME drumsim_run_display_headers
@@ -237,6 +245,8 @@ if(TARGET RotatingDrum_fmu AND DEFINED DRUMFMU_FMU)
     add_test(NAME drumsim_hysteresis_scene
              COMMAND ${DRUMSIM_PYTHON3} ${_src}/check_hysteresis.py --drumsim ${_drumsim} --fmu ${_drum}
                      --scene ${PROJECT_SOURCE_DIR}/tools/scenes/hysteresis.scene --work ${CMAKE_CURRENT_BINARY_DIR}/work_hysteresis)
+  else()
+    drumfmu_skipped_test(drumsim_hysteresis_scene "no python3 on this machine")
   endif()
   add_test(NAME drumsim_broken_drum_range COMMAND ${_expect} fail "W = 20000 mm is out of range: expected 0 mm <= W <= 10000 mm"
            ${_drumsim} run ${_drum} --set W=20000mm)
@@ -285,7 +295,10 @@ if(_have_venv)
            COMMAND sh -c "'${_drumsim}' run '${_tiny}' --output-file tiny_plot.csv && '${DRUMFMU_PYTHON}' '${PROJECT_SOURCE_DIR}/tools/plot_drum.py' tiny_plot.csv tiny_plot.png 2>&1 | grep -q \"has no column 'theta'\" && test -s tiny_plot.png"
            WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 else()
-  message(STATUS "drumsim: no venv with fmpy and pythonfmu at ${DRUMFMU_PYTHON}: the fmpy agreement and plot tests are not registered")
+  foreach(_t drumsim_pythonfmu_vs_fmpy drumsim_pythonfmu_autoload drumsim_rotatingdrum_vs_fmpy drumsim_default_scene_peaks
+             drumsim_plot_rotatingdrum drumsim_validate_xsd drumsim_plot_missing_columns)
+    drumfmu_skipped_test(${_t} "no venv with fmpy, pythonfmu, numpy and matplotlib at ${DRUMFMU_PYTHON} (run tools/setup.sh)")
+  endforeach()
 endif()
 
 # ---- libFuzzer: the parsers and the model's state loader, a short bounded run each, seeded from
@@ -307,7 +320,9 @@ else()
     set_tests_properties(drumsim_fuzz_build PROPERTIES FIXTURES_SETUP drumsim_fuzzers TIMEOUT 600 LABELS fuzz)
     set(_fuzz_fixture drumsim_fuzzers)
   else()
-    message(STATUS "drumsim: no clang: the libFuzzer runs are not registered")
+    foreach(_t drumsim_fuzz_build ${_fuzz_tests})
+      drumfmu_skipped_test(${_t} "no clang on this machine for the libFuzzer builds (tools/setup.sh installs it)")
+    endforeach()
   endif()
 endif()
 if(DEFINED _fuzz_bin)

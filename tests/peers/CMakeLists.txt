@@ -10,4 +10,8 @@ if(EXISTS ${DRUMFMU_PYTHON})
   add_test(NAME peers_vdmcheck COMMAND ${DRUMFMU_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_vdmcheck.py ${DRUMFMU_FMU}
            ${PROJECT_SOURCE_DIR}/.peers/vdmcheck2)
   set_tests_properties(peers_libcosim peers_maestro peers_vdmcheck PROPERTIES TIMEOUT 600)
+else()
+  foreach(_t peers_libcosim peers_maestro peers_vdmcheck)
+    drumfmu_skipped_test(${_t} "no venv at ${DRUMFMU_PYTHON} (run tools/setup.sh --peers)")
+  endforeach()
 endif()

@@ -40,7 +40,7 @@ if(DRUMFMU_PYTHON AND EXISTS ${DRUMFMU_PYTHON})
                    $<TARGET_FILE:fmpy_scene> ${_so})
   set_tests_properties(physics_fmpy PROPERTIES TIMEOUT 300)
 else()
-  message(STATUS "physics_fmpy not registered: ${DRUMFMU_PYTHON} not found")
+  drumfmu_skipped_test(physics_fmpy "no venv at ${DRUMFMU_PYTHON} (run tools/setup.sh)")
 endif()
 
 # Each test keeps well under 20 s of CPU on one core; the limit is for a loaded machine.
