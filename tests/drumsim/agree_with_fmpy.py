@@ -112,7 +112,23 @@ def compare(names, got, ref, what):
     return worst
 
 
-def case(args, fmu, name, input_name, points, start_values, stop, h, outputs, preload):
+def mid_regime(ref, stop, want, margin):
+    """drumsim verify saves the FMU state half-way (t = stop / 2) and restores it: the reference must
+    be in the regime wanted there (want: the flowing value), with no release or stop within margin
+    seconds, so that the kind of restore checked does not hang on where an event falls."""
+    t, fl = ref["time"], ref["flowing"]
+    mid = stop / 2
+    k = int(np.argmin(np.abs(t - mid)))
+    changes = [float(t[i]) for i in range(1, len(t)) if fl[i] != fl[i - 1]]
+    nearest = min((abs(c - mid) for c in changes), default=float("inf"))
+    print(f"restore point t = {mid} s: flowing {fl[k]:.0f} (wanted {want}), the nearest release or stop "
+          f"{nearest:.3f} s away (at least {margin} s wanted)")
+    if fl[k] != want or nearest < margin:
+        sys.exit(f"FAIL: the scene's restore point t = {mid} s is not {'inside a flow' if want else 'at rest'} "
+                 f"with {margin} s to spare")
+
+
+def case(args, fmu, name, input_name, points, start_values, stop, h, outputs, preload, mid=None):
     work = args.work
     inp = os.path.join(work, f"{name}_input.csv")
     write_inputs(inp, input_name, points)
@@ -122,6 +138,8 @@ def case(args, fmu, name, input_name, points, start_values, stop, h, outputs, pr
                        start_values=start_values, output=outputs)
     if abs(ref["time"][-1] - stop) > 1e-9 or abs(ref["time"][1] - h) > 1e-15:
         sys.exit(f"FAIL: fmpy's grid is not 0, {h}, ..., {stop}: {ref['time'][:3]} ... {ref['time'][-1]}")
+    if mid is not None:
+        mid_regime(ref, stop, *mid)
     ref_csv = os.path.join(work, f"{name}.csv")
     with open(ref_csv, "w") as f:
         f.write(",".join(ref.dtype.names) + "\n")
@@ -168,9 +186,19 @@ def main():
             sys.exit(f"FAIL: no RotatingDrum.fmu at {args.fmu!r}")
         # Fast enough to release early, a ramp, then a jump (on the grid, so that fmpy inserts
         # no extra communication point at the event).
-        points = [(0.0, 0.05), (5.0, 0.05), (10.0, 0.08), (12.0, 0.08), (12.0, 0.02), (20.0, 0.02)]
+        points = [(0.0, 0.05), (5.0, 0.05), (10.0, 0.08), (12.0, 0.08), (12.0, 0.02), (27.9, 0.02)]
         outputs = ["theta", "flux", "torque", "theta_dot", "flowing", "avalanches", "depth"]
-        case(args, args.fmu, "drum_ref", "Omega", points, {"theta_start": 0.6}, 20.0, 0.05, outputs, None)
+        # drumsim verify requires the run restored half-way to continue the uninterrupted one to the
+        # bit. Inside an avalanche the projection stepper promises that (its steps are a function of
+        # the state alone); at rest the model re-bases its rest motion on the saved (t, theta),
+        # which may move theta by an ulp (tests/fmu/test_fmu_state.c checks that kind with a bound).
+        # So the restore point is put inside an avalanche on purpose, well away from its ends: to
+        # 27.9 s the restore is at 13.95 s, in the fourth avalanche (13.7 to 14.2 s), after the
+        # ramp and the jump; to 3.6 s it is at 1.8 s, in the first (1.55 to 2.1 s).
+        case(args, args.fmu, "drum_ref", "Omega", points, {"theta_start": 0.6}, 27.9, 0.05, outputs, None,
+             mid=(1.0, 0.2))
+        case(args, args.fmu, "drum_ref_first", "Omega", points, {"theta_start": 0.6}, 3.6, 0.05, outputs, None,
+             mid=(1.0, 0.2))
     return 0
 
 
