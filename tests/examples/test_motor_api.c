@@ -3,7 +3,7 @@
  * threads, which must not meet (each must give the bits of a run alone).
  * Usage: test_motor_api DCMotorPI.so */
 #include "fmi2_motor.h"
-#include "fmu_loader.h"
+#include "testkit.h"
 
 #include <math.h>
 #include <stddef.h>

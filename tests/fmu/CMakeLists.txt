@@ -21,12 +21,7 @@ add_custom_target(fmu_unpacked ALL DEPENDS ${_unpacked}/stamp)
 
 set(_locales ${DRUMFMU_TEST_LOCALES}) # made in tests/CMakeLists.txt
 
-add_library(fmu_testkit STATIC fmu_loader.c ${DRUMFMU_VR_TABLE})
-add_dependencies(fmu_testkit fmu_vr_table)
-target_include_directories(fmu_testkit PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/fmu
-                                              ${PROJECT_SOURCE_DIR}/include)
-target_link_libraries(fmu_testkit PUBLIC ${CMAKE_DL_LIBS} m)
-
+# fmu_testkit (tests/testkit.h) loads the unpacked .so.
 set(_fmu_tests sequence bad_input instances resources state reset logging locale dostep_cost xml_model dostep_args reentry forged_state degenerate rollback max_steps feedthrough start)
 foreach(_t IN LISTS _fmu_tests)
   add_executable(test_fmu_${_t} test_fmu_${_t}.c)
@@ -74,6 +69,9 @@ if(DRUMFMU_VALGRIND AND NOT DRUMFMU_SANITIZE)
                                              --errors-for-leak-kinds=definite,indirect
                                              $<TARGET_FILE:test_fmu_reentry> ${_so})
   set_tests_properties(fmu_valgrind_reentry PROPERTIES LABELS slow TIMEOUT 600)
+elseif(NOT DRUMFMU_SANITIZE)
+  drumfmu_skipped_test(fmu_valgrind "no valgrind on this machine (tools/setup.sh installs it)")
+  drumfmu_skipped_test(fmu_valgrind_reentry "no valgrind on this machine (tools/setup.sh installs it)")
 endif()
 
 add_test(NAME fmu_exports COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_exports.sh ${_so}
@@ -90,5 +88,6 @@ if(EXISTS ${DRUMFMU_PYTHON})
            COMMAND ${DRUMFMU_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_default_tolerance.py ${DRUMFMU_FMU})
   set_tests_properties(fmu_default_tolerance PROPERTIES SKIP_RETURN_CODE 77)
 else()
-  message(STATUS "fmpy test not registered: ${DRUMFMU_PYTHON} not found (run tools/setup.sh)")
+  drumfmu_skipped_test(fmu_fmpy "no venv at ${DRUMFMU_PYTHON} (run tools/setup.sh)")
+  drumfmu_skipped_test(fmu_default_tolerance "no venv at ${DRUMFMU_PYTHON} (run tools/setup.sh)")
 endif()

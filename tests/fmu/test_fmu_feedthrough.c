@@ -12,7 +12,7 @@
  * drum_set_omega), the same for any new value; and continuous flow under CVODE. a and b both
  * differ from the Omega of the run, so both readings see the same settling, whose own size (the
  * outputs after a change against before it, the interpolation error of the step) is printed. */
-#include "fmu_loader.h"
+#include "testkit.h"
 
 #include <float.h>
 #include <math.h>

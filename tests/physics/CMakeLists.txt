@@ -6,7 +6,7 @@ add_library(phys_testkit STATIC phys.c)
 target_link_libraries(phys_testkit PUBLIC fmu_testkit)
 target_include_directories(phys_testkit PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
-set(_phys_tests rest invariants steady lowflux mean_flux mirror regularisation comm_step controller ramp quasi_steady)
+set(_phys_tests rest invariants steady lowflux mean_flux mirror regularisation comm_step controller ramp quasi_steady release)
 foreach(_t IN LISTS _phys_tests)
   add_executable(test_phys_${_t} test_phys_${_t}.c)
   target_link_libraries(test_phys_${_t} PRIVATE phys_testkit)
@@ -19,6 +19,14 @@ set_tests_properties(physics_steady_quasi_steady PROPERTIES ENVIRONMENT DRUMFMU_
 # their reference is the steady TSS model of src/drum_tss.c
 target_link_libraries(test_phys_lowflux PRIVATE drum_model)
 target_link_libraries(test_phys_quasi_steady PRIVATE drum_model)
+
+# The time-mean flux under CVODE, whose periodic window is exact to its tolerance.
+add_test(NAME physics_mean_flux_cvode COMMAND test_phys_mean_flux ${_so} 3)
+set_tests_properties(physics_mean_flux_cvode PROPERTIES TIMEOUT 120 LABELS physics)
+
+# The communication-step independence under CVODE too (solver = cvode), whose fixed first step makes it bit-exact.
+add_test(NAME physics_comm_step_cvode COMMAND test_phys_comm_step ${_so} 3)
+set_tests_properties(physics_comm_step_cvode PROPERTIES TIMEOUT 120 LABELS physics)
 
 # The avalanche against tools/bench/explicit's independent solution of the same model.
 add_executable(test_phys_explicit test_phys_explicit.c)
@@ -38,11 +46,11 @@ if(DRUMFMU_PYTHON AND EXISTS ${DRUMFMU_PYTHON})
                    $<TARGET_FILE:fmpy_scene> ${_so})
   set_tests_properties(physics_fmpy PROPERTIES TIMEOUT 300)
 else()
-  message(STATUS "physics_fmpy not registered: ${DRUMFMU_PYTHON} not found")
+  drumfmu_skipped_test(physics_fmpy "no venv at ${DRUMFMU_PYTHON} (run tools/setup.sh)")
 endif()
 
 # Each test keeps well under 20 s of CPU on one core; the limit is for a loaded machine.
 set_tests_properties(physics_rest physics_invariants physics_steady physics_lowflux physics_mean_flux physics_mirror
                      physics_regularisation physics_comm_step physics_controller physics_ramp physics_quasi_steady
-                     PROPERTIES TIMEOUT 120
+                     physics_release PROPERTIES TIMEOUT 120
                      LABELS physics)
