@@ -7,6 +7,7 @@
  * Tolerances: flux at x = 0 of the discrete steady state is Omega R^2 / 2 to the rounding of an
  * N-term sum (1e-14 relative, as in the model test); over 2 s of steps the outputs stay within
  * rtol |y| (CVODE holds a fixed point of its right-hand side to its tolerance, default 1e-6). */
+#include "fmu_vars.h"
 #include "testkit.h"
 
 #include <math.h>

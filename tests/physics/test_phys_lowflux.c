@@ -54,8 +54,9 @@ static double tss_angle(phys_inst *s, double omega)
  * D = (35 Q / (4 K))^(2/7), K = delta I0 sqrt(g cos theta_TSS) / (d dmu). */
 static double tss_depth(phys_inst *s, double omega, double theta_tss)
 {
-    const double R = param(s, "R"), W = param(s, "W"), d = param(s, "d"), I0 = param(s, "I0"), g = param(s, "g");
-    const double mu1 = tan(param(s, "theta1")), mu2 = tan(param(s, "theta2")), mu_w = param(s, "mu_w");
+    const double R = phys_param(s, "R"), W = phys_param(s, "W"), d = phys_param(s, "d");
+    const double I0 = phys_param(s, "I0"), g = phys_param(s, "g");
+    const double mu1 = tan(phys_param(s, "theta1")), mu2 = tan(phys_param(s, "theta2")), mu_w = phys_param(s, "mu_w");
     const double K = (mu_w / W) * I0 * sqrt(g * cos(theta_tss)) / (d * (mu2 - mu1));
     return pow(35.0 * omega * R * R / 2.0 / (4.0 * K), 2.0 / 7.0);
 }
