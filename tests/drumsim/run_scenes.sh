@@ -15,7 +15,7 @@ mkdir -p "$out"
 expect() {
   case "$1" in
     default | fig2_omega_* | startup_ramp) echo avalanching ;;
-    hysteresis) echo continuous ;;
+    hysteresis | sine_continuous) echo continuous ;;
     transition_steps) echo both ;;
     stop_reverse) echo reversing ;;
     *) echo unknown ;;

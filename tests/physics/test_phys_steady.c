@@ -81,7 +81,10 @@ int main(int argc, char **argv)
               max_dev_td, worst_td, tol_td);
     /* the steady depth of eq. 82 at the angle reached */
     const double dmu = tan(phys_param(&s, "theta2")) - tan(phys_param(&s, "theta1"));
-    const double delta = phys_param(&s, "mu_w") / phys_param(&s, "W"), u_reg = phys_param(&s, "u_reg");
+    /* CVODE carries the flux with D regularised over u_reg; the quasi_steady level (model = 2)
+     * has no regularisation, its depth is eq. 82's of the flux itself */
+    const int qs = phys_param(&s, "model") == 2.0;
+    const double delta = phys_param(&s, "mu_w") / phys_param(&s, "W"), u_reg = qs ? 0.0 : phys_param(&s, "u_reg");
     const double K = delta * phys_param(&s, "I0") * sqrt(phys_param(&s, "g") * cos(y.theta)) / (phys_param(&s, "d") * dmu);
     const double dcoef = pow(35.0 / (4.0 * K), 0.4);
     double U = q_ref / (dcoef * pow(q_ref / dcoef, 2.0 / 7.0)); /* the unregularised root, a start */
