@@ -54,7 +54,7 @@ def parser():
     p.add_argument("--min-cut", type=float, default=20.0, metavar="S", help="... and at least this long (default 20 s)")
     p.add_argument("--window-turn", type=float, default=2.0, metavar="RAD",
                    help="statistics window after the transient, in drum turn (default 2 rad)")
-    p.add_argument("--min-window", type=float, default=40.0, metavar="S", help="... and at least this long (default 40 s)")
+    p.add_argument("--min-window", type=float, default=100.0, metavar="S", help="... and at least this long (default 100 s)")
     p.add_argument("--stop-time", type=float, metavar="S", help="a fixed run length instead of the turn rule")
     p.add_argument("--transient", type=float, metavar="S", help="with --stop-time: the transient skipped, s")
     p.add_argument("--timeout", type=float, default=600.0, metavar="S", help="limit of one point, s (drumsim engine)")

@@ -53,15 +53,27 @@ def _dask_client(address, workers, timeout):
                                dashboard_address=None, silence_logs=logging.ERROR)
         return Client(cluster), cluster
     try:
-        return Client(address, timeout=timeout), None
+        client = Client(address, timeout=timeout)
     except (OSError, TimeoutError, ValueError) as e:
         first = str(e).strip().splitlines()[0] if str(e).strip() else type(e).__name__
         raise BackendError("cannot reach the Dask scheduler %s within %g s: %s" % (address, timeout, first))
+    try:
+        # A scheduler without workers would hold the points forever.
+        client.wait_for_workers(1, timeout=timeout)
+    except (TimeoutError, OSError):
+        client.close()
+        raise BackendError("the Dask scheduler %s has no workers (waited %g s)" % (address, timeout))
+    return client, None
 
 
-def run_dask(cfg, points, address, workers, progress, timeout=10.0):
+def run_dask(cfg, points, address, workers, progress, timeout=10.0, timing=None):
+    """timing, when given, receives "start": the seconds to start or reach the cluster."""
+    import time
     from distributed import as_completed
+    started = time.perf_counter()
     client, cluster = _dask_client(address, workers, timeout)
+    if timing is not None:
+        timing["start"] = time.perf_counter() - started
     try:
         # The workers import the point's code from these files, so that a cluster needs only
         # numpy and fmpy (and drumsim for that engine), not this repository.

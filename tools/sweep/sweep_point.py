@@ -86,8 +86,9 @@ def run_drumsim(cfg, point, t_end):
     except OSError as e:
         raise PointError("cannot run drumsim %s: %s" % (cfg["drumsim"], e.strerror))
     if res.returncode != 0:
+        # drumsim's last line names the failed call, the time and the FMU's last message.
         lines = [ln for ln in res.stderr.splitlines() if ln.strip()]
-        why = " / ".join(lines[-2:]) if lines else "no message"
+        why = lines[-1].removeprefix("drumsim: ") if lines else "no message"
         raise PointError("drumsim exit %d: %s" % (res.returncode, why))
     data = np.loadtxt(io.StringIO(res.stdout), delimiter=",", skiprows=1, ndmin=2)
     return {name: data[:, i] for i, name in enumerate(["time"] + OUTPUTS)}
@@ -108,11 +109,34 @@ def _fmpy_model(cfg):
     return _fmpy_cache[key]
 
 
+def _fmpy_callbacks(messages):
+    """fmpy's callbacks with a logger that keeps the FMU's messages of fmi2Discard and worse
+    (for the row's reason) instead of printing them."""
+    from fmpy import fmi2
+
+    def logger(env, instance, status, category, message):
+        if status >= fmi2.fmi2Discard:
+            messages.append(message.decode("utf-8", "replace") if message else "")
+
+    cb = fmi2.fmi2CallbackFunctions()
+    cb.logger = fmi2.fmi2CallbackLoggerTYPE(logger)
+    cb.allocateMemory = fmi2.defaultCallbacks.allocateMemory
+    cb.freeMemory = fmi2.defaultCallbacks.freeMemory
+    try:  # the proxy formats the FMU's printf-style message before it reaches Python
+        from fmpy.logging import addLoggerProxy
+        addLoggerProxy(fmi2.byref(cb))
+    except Exception:
+        pass
+    return cb
+
+
 def run_fmpy(cfg, point, t_end):
     from fmpy.fmi2 import FMU2Slave
     unzipdir, md, var = _fmpy_model(cfg)
     fmu = FMU2Slave(guid=md.guid, unzipDirectory=unzipdir,
                     modelIdentifier=md.coSimulation.modelIdentifier, instanceName="point")
+    messages = []
+    callbacks = _fmpy_callbacks(messages)
     h, hf = cfg["step"], cfg["fine"]
     k = int(round(h / hf))
     n_end = int(round(t_end / h))
@@ -133,7 +157,7 @@ def run_fmpy(cfg, point, t_end):
             raise PointError("fmi2DoStep(t=%r) returned status %d" % (a, status))
 
     try:
-        fmu.instantiate()
+        fmu.instantiate(callbacks=callbacks, loggingOn=False)
         for name, value in point.items():
             v = var[name]
             if v.type == "Real":
@@ -164,10 +188,9 @@ def run_fmpy(cfg, point, t_end):
                 step(a, b)
                 flowing = record(b)
         fmu.terminate()
-    except PointError:
-        raise
     except Exception as e:  # fmpy raises a plain Exception naming the failed fmi2 call
-        raise PointError("fmpy: %s" % e)
+        why = str(e).rstrip(".")
+        raise PointError("fmpy: %s%s" % (why, "; the FMU's last message: " + messages[-1] if messages else ""))
     finally:
         try:
             fmu.freeInstance()

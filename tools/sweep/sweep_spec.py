@@ -19,8 +19,10 @@ class Variable:
         self.start, self.min, self.max, self.unit = start, lo, hi, unit
 
     def range_text(self):
-        lo = "-inf" if self.min is None else repr(self.min)
-        hi = "inf" if self.max is None else repr(self.max)
+        def text(v):
+            return repr(int(v)) if self.type == "Integer" else repr(v)
+        lo = "-inf" if self.min is None else text(self.min)
+        hi = "inf" if self.max is None else text(self.max)
         return "[%s, %s]%s" % (lo, hi, " " + self.unit if self.unit else "")
 
 
