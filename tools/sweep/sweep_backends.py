@@ -36,9 +36,15 @@ def run_local(cfg, points, workers, progress):
     with concurrent.futures.ProcessPoolExecutor(max_workers=workers, mp_context=ctx,
                                                 initializer=_init_local, initargs=(cfg,)) as pool:
         futures = {pool.submit(_run_local, i, p): i for i, p in enumerate(points)}
-        for fut in concurrent.futures.as_completed(futures):
-            rows[futures[fut]] = fut.result()
-            progress(rows[futures[fut]])
+        try:
+            for fut in concurrent.futures.as_completed(futures):
+                rows[futures[fut]] = fut.result()
+                progress(rows[futures[fut]])
+        except concurrent.futures.process.BrokenProcessPool:
+            # Only an FMU crashing inside the worker does this (the fmpy engine); drumsim runs
+            # each point in a process of its own and reports a crash in the point's row.
+            raise BackendError("a worker process died (a crash of the FMU under --engine fmpy?): "
+                               "rerun with --engine drumsim to find the point")
     return rows
 
 
@@ -87,7 +93,11 @@ def run_dask(cfg, points, address, workers, progress, timeout=10.0, timing=None)
         rows = [None] * len(points)
         for fut in as_completed(futures):
             i = index[fut.key]
-            rows[i] = fut.result()
+            try:
+                rows[i] = fut.result()
+            except Exception as e:  # the worker died (KilledWorker) or lost the point
+                rows[i] = dict(points[i], index=i, status="failed", _wall=0.0,
+                               reason="Dask: %s: %s" % (type(e).__name__, str(e).splitlines()[0] if str(e) else ""))
             progress(rows[i])
         return rows
     finally:

@@ -14,14 +14,20 @@ import numpy as np
 NAN = float("nan")
 
 
-def release_times(t, theta, aval, omega, theta_start):
+def release_times(t, theta, flowing, aval, omega, theta_start):
     """The time of each release recorded in the series (the FMU's avalanche counter goes up)."""
     out = []
     jumps = np.nonzero(np.diff(aval) > 0)[0]
     for i in jumps:
-        # Before the release the pile rests, so theta is exactly linear in time up to theta_start.
+        # Before the release the pile rests, so theta is exactly linear in time up to theta_start;
+        # the margin absorbs the rounding of theta. A pile that stopped and released again
+        # within one step has no rest sample: the release is placed at the step's end.
+        dt = t[i + 1] - t[i]
         gap = (theta_start - abs(theta[i])) / abs(omega)
-        out.append(t[i] + gap if 0.0 <= gap <= t[i + 1] - t[i] else t[i + 1])
+        if flowing[i] == 0 and -1e-9 * dt <= gap <= dt * (1 + 1e-9):
+            out.append(t[i] + min(max(gap, 0.0), dt))
+        else:
+            out.append(t[i + 1])
     return out
 
 
@@ -59,7 +65,7 @@ def cycle_stats(series, omega, theta_start, t_cut):
     """
     t, theta, flowing = series["time"], series["theta"], series["flowing"]
     aval, torque, stop = series["avalanches"], series["torque"], series["theta_stop"]
-    rel = release_times(t, theta, aval, omega, theta_start)
+    rel = release_times(t, theta, flowing, aval, omega, theta_start)
     win = [r for r in rel if r >= t_cut]
     t_end = float(t[-1])
     rested_after_cut = bool(np.any((t >= t_cut) & (flowing == 0)))
