@@ -7,7 +7,7 @@ against theta for an avalanching rate and for one above the transition (right).
 
 BUILD_DIR holds RotatingDrum.fmu and tools/drumsim/drumsim. Writes OUT_DIR/fig10.png, the
 sweep's rows OUT_DIR/fig10_sweep.csv and the numbers docs/reproduction.md quotes,
-OUT_DIR/fig10_summary.txt. The sweep is tools/sweep/sweep.py's, with its defaults (default
+OUT_DIR/fig10.txt. The sweep is tools/sweep/sweep.py's, with its defaults (default
 parameters, the transient and window of tools/sweep/README.md). --rates 6 makes a quick
 version for tests.
 """
@@ -110,7 +110,7 @@ def summary(out, rows, R, phases, wall, workers):
         th, thd = s["theta"] * DEG, s["theta_dot"] * DEG
         lines.append("phase Omega %g rad/s: theta %.3f to %.3f deg, theta_dot %.3f to %.3f deg/s, %d releases in %g s"
                      % (omega, th.min(), th.max(), thd.min(), thd.max(), int(s["avalanches"][-1]), PHASE_SECONDS))
-    path = os.path.join(out, "fig10_summary.txt")
+    path = os.path.join(out, "fig10.txt")
     with open(path, "w") as f:
         f.write("\n".join(lines) + "\n")
     return lines
