@@ -33,7 +33,7 @@ add_dependencies(fmu_testkit fmu_vr_table)
 target_include_directories(fmu_testkit PUBLIC ${PROJECT_SOURCE_DIR}/fmu)
 target_link_libraries(fmu_testkit PUBLIC testkit drum_model ${CMAKE_DL_LIBS} m)
 
-foreach(_suite model fmu drumsim physics stability peers bench reproduction examples system)
+foreach(_suite model fmu drumsim physics stability peers bench reproduction examples system sweep)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${_suite}/CMakeLists.txt)
     add_subdirectory(${_suite})
   endif()
