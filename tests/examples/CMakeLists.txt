@@ -17,6 +17,9 @@ if(EXISTS ${DRUMFMU_PYTHON})
   add_test(NAME peers_motor_vdmcheck COMMAND ${DRUMFMU_PYTHON} ${PROJECT_SOURCE_DIR}/tests/peers/test_vdmcheck.py
                                              ${DCMOTOR_FMU} ${PROJECT_SOURCE_DIR}/.peers/vdmcheck2)
   set_tests_properties(peers_motor_vdmcheck PROPERTIES TIMEOUT 600)
+else()
+  drumfmu_skipped_test(fmu_motor_fmpy "no venv at ${DRUMFMU_PYTHON} (run tools/setup.sh)")
+  drumfmu_skipped_test(peers_motor_vdmcheck "no venv at ${DRUMFMU_PYTHON} (run tools/setup.sh)")
 endif()
 
 # Its FMI API from C: refusals that change nothing, forged states, instances in threads.
