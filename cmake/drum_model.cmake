@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-2-Clause
 # What building the model takes: SUNDIALS, the sources of src/ and the options they need.
 # Included by the main tree and by the libFuzzer project of tests/drumsim/fuzz, which compiles
 # the same sources again with its own instrumentation (and may be configured on its own, with

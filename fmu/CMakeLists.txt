@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-2-Clause
 # The FMI 2.0 co-simulation glue and the RotatingDrum.fmu archive.
 find_package(LibXml2 REQUIRED)
 

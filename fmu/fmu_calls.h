@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* In which states each fmi2 function may be called: the co-simulation table of FMI 2.0
  * (section 4.2.4). A call outside its set returns fmi2Error with a logged message and
  * leaves the state as it was.

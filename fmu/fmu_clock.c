@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* A master's communication point is its own clock: t0 + n h, a running sum of the steps, or
  * integer nanoseconds (libcosim). Each differs from the FMU's time, the previous point plus
  * the previous step, by a rounding of a few ulps of t, not by a fraction of t. Accepted: 8

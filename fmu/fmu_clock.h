@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* How exactly the FMU holds a master to its clock (fmu_clock.c says why). */
 #ifndef DRUMFMU_FMU_CLOCK_H
 #define DRUMFMU_FMU_CLOCK_H

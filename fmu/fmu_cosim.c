@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* Co-simulation stepping and the status queries; entry points only. fmi2DoStep is on the host's hot path:
  * with logging off it formats nothing and allocates nothing. */
 #include "fmi2.h"

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* FMU states: fmi2GetFMUstate, fmi2SetFMUstate, fmi2FreeFMUstate and their serialized form.
  * Entry points only: fmu_snapshot.c and fmu_serialize.c do the work. */
 #include "fmi2.h"

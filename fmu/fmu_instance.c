@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* Instance life: creation, the entry/exit check every fmi2 function goes through, reset and
  * the deferred free. */
 #include "fmu_instance.h"

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* One FMU instance: everything it owns, and the state machine every fmi2 function
  * passes through. Instances share nothing, so any number may live in one process and
  * separate instances may be driven from separate threads. */

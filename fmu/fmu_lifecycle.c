@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* The instance's life, from fmi2Instantiate through initialization to fmi2Terminate,
  * fmi2Reset and fmi2FreeInstance, and the calls that concern the instance as a whole
  * (logging, platform). Entry points only: the work is done by the services they call. */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* Message formatting and delivery, and the drum logger adapter. */
 #include "fmu_log.h"
 

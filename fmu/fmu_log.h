@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* Logging through the host's fmi2CallbackLogger, filtered by the categories of
  * modelDescription.xml. Nothing is formatted for a message nobody will see. */
 #ifndef DRUMFMU_FMU_LOG_H

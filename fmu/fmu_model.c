@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* The instance's hold on the drum model: created lazily from the parameters the host set,
  * re-created when they change during initialization mode, handed the inputs. */
 #include "fmu_model.h"

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* The instance's hold on the drum model: built from the parameters the host set, rebuilt when
  * they change during initialization mode, handed the inputs. */
 #ifndef DRUMFMU_FMU_MODEL_H

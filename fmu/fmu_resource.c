@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* fmuResourceLocation: hosts write file:/p, file:///p or file://localhost/p, with or without
  * a trailing slash, percent-encoded (RFC 8089, RFC 3986). We keep the decoded local path. */
 #include "fmu_resource.h"

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* fmuResourceLocation, the file: URI of the unpacked resources folder. */
 #ifndef DRUMFMU_FMU_RESOURCE_H
 #define DRUMFMU_FMU_RESOURCE_H

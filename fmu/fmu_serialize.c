@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* Serialized FMU state, format version 1. All integers little-endian, reals as IEEE 754
  * binary64 bit patterns (include/byte_codec.h):
  *

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* The byte format of fmi2SerializeFMUstate (fmu_serialize.c describes it). */
 #ifndef DRUMFMU_FMU_SERIALIZE_H
 #define DRUMFMU_FMU_SERIALIZE_H

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* FMU states in memory: made from the instance, kept on its list, put back into it. */
 #include "fmu_snapshot.h"
 

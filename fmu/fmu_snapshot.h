@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* An fmi2FMUstate: a self-contained copy of everything that makes up the instance's
  * simulation state, so it stays valid whatever the instance does afterwards. */
 #ifndef DRUMFMU_FMU_SNAPSHOT_H

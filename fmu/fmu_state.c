@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* The names of the FMI states, for messages. */
 #include "fmu_state.h"
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* The co-simulation states of the FMI 2.0 state machine (FMI 2.0, section 4.2.4), as bits so
  * that each function can name the set in which it may be called (fmu_calls.h). stepInProgress
  * and stepCanceled never occur: fmi2DoStep is synchronous, and no call leads to fatal. */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* Functions the FMU exports because every FMI 2.0 binary must, but does not provide:
  * all of Model Exchange, directional derivatives, input and output derivatives, and
  * cancelling a step (steps are synchronous). Each returns fmi2Error and says why. */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* fmi2Get/Set for Real, Integer, Boolean and String, driven by the generated table.
  *
  * A Set call is all or nothing: every value is checked first, and if any is refused none

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* The FMU's variables as the glue sees them. The table itself is generated from
  * modelDescription.xml by fmu_vrgen (fmu_vr_table.c in the build tree), so a value reference
  * is never written by hand and a name the model API lacks fails to compile. */

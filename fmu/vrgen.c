@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* fmu_vrgen: modelDescription.xml -> fmu_vr_table.c, the glue's variable table.
  * Runs at build time. Each variable's model index is written as the symbol DRUM_P_<name>,
  * DRUM_Y_<name> or FMU_IN_<name>, so the C compiler, not this program, decides whether the

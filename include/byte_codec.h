@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* Little-endian, fixed-width fields written and read one byte at a time, so that the model's
  * serialized state (src/drum_state.c) and the FMU's (fmu/fmu_serialize.c) mean the same on
  * every host whatever its endianness, padding or locale. Bounds-checked both ways: a writer

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* drum.h: the rotating-drum model's C API (docs/model.md section 2). It knows nothing of FMI:
  * the FMU glue in fmu/, the host tools and the tests all drive the model through this header.
  * SI units everywhere (angles in rad). Each instance owns all of its memory: no global state. */

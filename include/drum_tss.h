@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* drum_tss.h: the steady "thin, shallow, slippy" (TSS) model of the report's sections 4.1 and
  * 4.2 (eqs. 56 to 72; docs/model.md, "The steady TSS model"). No FMI and no state beyond the
  * caller's drum_tss value: the same code serves the FMU's quasi_steady level, drumsim steady and

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* FMI 2.0 declarations for drumfmu, written from the FMI 2.0.x standard (section 2.1).
  * One header holds the platform types, the callback structures, the function-pointer
  * types and the prototypes, because our FMU and our host need all of them together.

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* The 44 functions of the FMI 2.0 C API, listed once, by name without the fmi2 prefix:
  * FMI2_COMMON_FUNCTIONS for both interface types, FMI2_ME_FUNCTIONS for Model Exchange,
  * FMI2_CS_FUNCTIONS for Co-Simulation (FMI 2.0, sections 2.1, 3.2 and 4.2). X(name) is applied

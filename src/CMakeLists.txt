@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-2-Clause
 # The model and its solver: a static, position-independent library with no FMI in it. Its
 # sources and options are listed in cmake/drum_model.cmake, which the fuzz build shares.
 add_library(drum_model STATIC ${DRUM_MODEL_SOURCES})

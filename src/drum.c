@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* Life cycle of a drum instance and its regimes (docs/model.md, "Regimes and integrators"):
  * at rest the pile turns with the drum and no solver runs; at theta_start the flow is
  * released and the projection stepper (drum_proj.c) or CVODE (drum_solver.c) integrates it

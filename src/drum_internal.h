@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* Internal layout of a drum instance, shared by the files of src/ only. */
 #ifndef DRUMFMU_DRUM_INTERNAL_H
 #define DRUMFMU_DRUM_INTERNAL_H

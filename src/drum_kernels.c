@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* Optimised kernels for the serial vector and the band matrix that CVODE calls on every
  * step. Debian's static SUNDIALS libraries are compiled without optimisation (their inner
  * loops keep every index on the stack); with theirs CVODE runs take 3.4 times the CPU time

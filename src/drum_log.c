@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* The instance's logger, shared by every file of src/: messages are formatted here and
  * handed to the callback the instance was made with, never printed. */
 #include "drum_internal.h"

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* The default linear solver: a band LU run from both ends towards the centre, so that
  * Omega -> -Omega mirrors the discrete solution to round-off (docs/model.md section 5, fact 5).
  *

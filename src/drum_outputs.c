@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* Outputs and diagnostics of docs/model.md section 2, computed from the state on demand. */
 #include "drum_internal.h"
 

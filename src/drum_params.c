@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* Parameter table and the validation of parameters and input (docs/model.md section 1). Ranges here must match
  * modelDescription/modelDescription.xml; tests/fmu checks the two agree. */
 #include "drum.h"

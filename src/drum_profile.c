@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* The pile-frame profile of docs/model.md section 3 (the surface h_i on the cells, the layer
  * depth D(U_j) of eq. 82 on the faces), for hosts that draw it; the FMU reports scalars only. */
 #include "drum_internal.h"

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* The projection stepper: explicit transport with exact Coulomb friction, for the flowing
  * regime while faces arrest (docs/model.md, "The projection stepper").
  *

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* The quasi_steady fidelity level (model = 2; docs/model.md, "The quasi_steady level"): no
  * PDE. At rest the pile turns with the drum until theta_start, as in the inertial model; once
  * released, theta relaxes towards the steady TSS angle of the current drum rate,

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* Method-of-lines right-hand side of docs/model.md section 2 (the report's eqs. 82, 84, 85 in
  * the frame that turns with the pile), its banded Jacobian and the stop root function.
  *

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* r^(1/5) for the layer depth D = D_coef0 (cos theta)^(-1/5) (U^2 + u_reg^2)^(1/5) (eq. 82,
  * regularised as in drum_rhs.c), which every right-hand side evaluates on all N-1 faces:
  * libm's pow was 17 percent of the run time (perf, 120 s default scene).

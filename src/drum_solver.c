@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* CVODE set-up and stepping for the flowing regime (BDF, Newton, banded direct solver).
  * Every SUNDIALS return code is checked and turned into a logged DRUM_ERROR/DRUM_DISCARD;
  * SUNDIALS' own messages are routed to the instance's logger, never to stderr. */

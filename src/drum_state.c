@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* Serialized model state, an explicit byte format (little-endian, fixed width, written
  * byte by byte with include/byte_codec.h, so it does not depend on the host's struct layout):
  *

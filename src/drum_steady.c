@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* Steady continuous flow of the discrete model, for start = steady (docs/model.md, "Starting in
  * steady flow"): the state that the time integration of the flowing regime converges to at a
  * constant Omega, built from the discrete equations themselves rather than by integrating.

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* The steady "thin, shallow, slippy" model (docs/model.md, "The steady TSS model"; the report's
  * sections 4.1 and 4.2, eqs. 56 to 72): the flux law q(s), its inverse, the slope s(x) that
  * carries the steady flux Omega (R^2 - x^2) / 2 (eq. 62), the angle as a root in theta, and the

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-2-Clause
 # Each folder below holds one suite; ctest runs them all.
 
 # A decimal-comma locale for the locale tests of tests/fmu and tests/drumsim, made here

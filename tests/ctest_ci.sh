@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-2-Clause
 # ctest_ci.sh CTEST_ARGS...: runs ctest with the arguments given and passes its exit status on.
 # Under CI (CI=true, as .ci/run's environment sets it) a test that was skipped fails the run
 # too: every test is registered on every machine (tests/CMakeLists.txt) and skips only when

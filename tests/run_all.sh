@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-2-Clause
 # Every test: install what is missing, build, run the whole ctest suite, then the host's
 # suite again under AddressSanitizer and UndefinedBehaviorSanitizer. Usage: tests/run_all.sh
 set -euo pipefail

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* testkit.c: the assertions of tests/testkit.h. */
 #include "testkit.h"
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* testkit.h: what every test shares.
  *
  * The assertions (library testkit, tests/testkit.c): CHECK and CHECK_MSG count and print a

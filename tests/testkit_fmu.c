@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* testkit_fmu.c: the FMU loader of tests/testkit.h. */
 #include "testkit.h"
 

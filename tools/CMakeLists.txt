@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-2-Clause
 # Host tools.
 add_subdirectory(examples) # the companion FMUs and DrumMotor.ssp (need only fmu/)
 add_subdirectory(drumsim)

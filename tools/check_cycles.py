@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: BSD-2-Clause
 """No call cycles between the files of one layer.
 
 Reads the object files of a library or program with nm: file A calls file B when A

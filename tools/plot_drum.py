@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: BSD-2-Clause
 """Plots a drumsim result: plot_drum.py OUT.csv PNG
 
 Four panels, as in the report's Fig. 10: the pile angle theta(t) in degrees, the flux Q(t) across

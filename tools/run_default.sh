@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-2-Clause
 # The main job: install what is missing, build RotatingDrum.fmu and drumsim, run the default
 # scene through the FMU, plot it and print a summary. Usage: tools/run_default.sh [SCENE]
 set -euo pipefail

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-2-Clause
 # Installs what a fresh Debian machine lacks for building and testing drumfmu:
 # Debian packages with apt-get, Python packages (pinned) into .venv with pip.
 # Idempotent: a second run only checks. Usage: tools/setup.sh [--peers]

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-2-Clause
 # The Java peers of the tests, from Maven Central into .peers/, every jar checked against
 # the digests of tools/peers.sha256: INTO-CPS Maestro 2, a co-simulation engine
 # (tests/peers/test_maestro.py), and VDMCheck2, the formal static checker of

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* drum_study.h: the model with a CVODE variant of the work-precision study (docs/accuracy.md).
  * Variants: 0 the product's set-up (BDF, banded LU from both ends, mirror exact), 1 the same
  * with theta's rank-one coupling in the Newton matrix (Sherman-Morrison), 2 BDF with GMRES

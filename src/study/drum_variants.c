@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* The CVODE variants other than the product's, for the work-precision study
  * (docs/accuracy.md): a library of their own (drum_study), which tools/bench links and the
  * FMU does not. The product's set-up, VAR_BAND_MIRROR, lives in src/drum_solver.c.

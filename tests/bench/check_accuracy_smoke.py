@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-2-Clause
 """The numbers of the accuracy benchmark's smoke run (tools/bench/accuracy/sweep.py --quick), read
 from its cache BUILD/accuracy/runs.json, against what the model promises (docs/model.md section 5)
 and what the sweep must show. Bounds are ten times the worst measured unless said otherwise.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-2-Clause
 # drumsim's tests: parsers (unit), the master against the Tiny fixture FMU, broken inputs, the
 # RotatingDrum scenes, agreement with fmpy on a pythonfmu-generated FMU and on RotatingDrum.fmu,
 # libFuzzer runs of the parsers and, optionally, the whole suite again under ASan and UBSan.

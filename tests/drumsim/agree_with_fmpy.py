@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: BSD-2-Clause
 """drumsim against fmpy's simulate_fmu on the same communication grid, to 1e-12.
 
 usage: agree_with_fmpy.py pythonfmu --drumsim EXE --work DIR

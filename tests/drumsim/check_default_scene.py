@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: BSD-2-Clause
 """The main job's picture shows the model truly: runs tools/scenes/default.scene through drumsim
 (refined while the pile flows) and checks that
 

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: BSD-2-Clause
 """tools/scenes/hysteresis.scene: slowed down from continuous flow at 0.3 rad/s to 0.02 rad/s the
 pile never stops (flowing at every recorded point after the first 20 s, no second avalanche),
 while from rest at 0.02 rad/s (the same FMU, Omega = 0.02 for 60 s) it avalanches and stops.

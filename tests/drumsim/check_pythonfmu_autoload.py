@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: BSD-2-Clause
 """drumsim run finds the Python runtime a pythonfmu FMU needs: no --preload, no PYTHONHOME or
 PYTHONPATH, only VIRTUAL_ENV (the venv that has pythonfmu). Checks that the run succeeds, that
 drumsim says which libpython it loaded, and that validate reports one missing InitialUnknowns

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: BSD-2-Clause
 """drumsim steady against facts of the steady TSS model (docs/model.md, "The steady TSS model").
 
   1. The low-flux least-squares angle against its closed form, computed here: s = (35 C / 2)^(2/7)

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: BSD-2-Clause
 """Checks drumsim's master against the Tiny fixture FMU, whose outputs this script predicts
 exactly (standard library only; Python floats are IEEE doubles and math.exp is libm's exp).
 

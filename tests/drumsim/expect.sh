@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: BSD-2-Clause
 # expect.sh MODE REGEX COMMAND...: runs COMMAND and checks how it ended.
 #   ok        exit 0, and REGEX found in its standard output or standard error
 #   fail      exit 1 or 2 (never a signal or a sanitizer report), and exactly one line on standard

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: BSD-2-Clause
 """hostile_archives.py DRUMSIM MAKE_ZIP_FIXTURES WORKDIR: the archive cases too big to commit,
 made here (standard library only), each run through `drumsim info`:
 - a sparse file of 2 GiB whose end record declares a central directory of all but 122 of its

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: BSD-2-Clause
 # progress_bar.sh SCRIPT DRUMSIM FMU DIR: a run of more than a second draws a bar when stderr is a
 # terminal (script(1) provides one) and writes nothing to stderr when it is a file.
 # The bar starts after one second of wall time, so the run under script (the default scene's

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: BSD-2-Clause
 # run_fuzz.sh FUZZER SCRATCH CORPUS: a short bounded libFuzzer run. New inputs go to SCRATCH (emptied
 # first) so that the committed CORPUS only seeds the run. Exit 77 (skipped) when FUZZER was not built
 # because no compiler here supports -fsanitize=fuzzer. libFuzzer's own exit code for a bug it reports

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: BSD-2-Clause
 # run_scenes.sh DRUMSIM FMU SCENE_DIR OUT_DIR: every shipped scene resolves against the FMU (names,
 # units, ranges, signals) and runs to its end (about 5 s of CPU for all), and each shows the
 # row count its [run] section asks for and the regime it is written to show:

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: BSD-2-Clause
 # sanitize_suite.sh CMAKE SOURCE BUILD CC BUILD_TYPE PYTHON "TARGETS" CTEST: configures BUILD with
 # -DDRUMFMU_SANITIZE=ON, builds only what the drumsim tests need, and runs them (all but the fuzz
 # runs, which carry their own sanitizers, and this test itself).

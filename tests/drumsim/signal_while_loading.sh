@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: BSD-2-Clause
 # signal_while_loading.sh DRUMSIM FMU WORK: SIGTERM while drumsim is not yet simulating must end it
 # (killed by the signal, status 143) and leave no temporary folder. drumsim is held at a known
 # point without timing anything: the FMU is unpacked, and the input file is a FIFO nobody writes.

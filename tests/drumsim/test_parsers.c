@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* test_parsers.c: unit tests of drumsim's parsers and helpers: numbers (also under a decimal-comma
  * locale), quantities and display units, scenes, CSV, input signals and archive entry names. */
 #define _GNU_SOURCE

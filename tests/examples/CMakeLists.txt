@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-2-Clause
 # The example FMUs beside RotatingDrum, held to its rules: fmpy's validator, the fmi2-only
 # symbol table, libc and libm only, and an independent reference (tools/examples/*/reference.py).
 # Named fmu_motor_* so that the sanitizer pass over fmu_ runs them against the instrumented build.

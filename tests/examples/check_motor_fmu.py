@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-2-Clause
 """DCMotorPI.fmu as a third-party host sees it, through fmpy:
 - fmpy's validator finds no problem;
 - every parameter and input starts at the start value of modelDescription.xml (the glue's

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* DCMotorPI.so through its FMI API, as a host loads it (dlopen): what it refuses and that a
  * refusal changes nothing, its saved states (a forged one is refused), and instances in
  * threads, which must not meet (each must give the bits of a run alone).

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-2-Clause
 # FMU tests. All but test_fmu_xml_model go through the FMI API of the built RotatingDrum.fmu:
 # it is unzipped here and its .so loaded with dlopen, as a host would.
 set(_unpacked ${CMAKE_CURRENT_BINARY_DIR}/unpacked)

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: BSD-2-Clause
 """DefaultExperiment's tolerance is the rtol the FMU uses by default: the attribute is there (a
 master reading the model description, the FMI Library for one, otherwise warns that it returns a
 default value of its own) and it equals rtol's start value, so that a master passing it to

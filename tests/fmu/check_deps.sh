@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: BSD-2-Clause
 # The FMU needs no shared library but libc and libm (SUNDIALS and the model are inside),
 # so it runs on a machine without them. Usage: check_deps.sh RotatingDrum.so
 # Each tool runs on its own and its status is checked before its output is filtered: sh has

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: BSD-2-Clause
 # check_deps.sh must fail, saying why, whenever it cannot see the library's dependencies: a
 # check that passes on a file it never read proves nothing (it used to: a missing file gave
 # an empty dependency list and exit 0). Usage: check_deps_refuses.sh check_deps.sh RotatingDrum.so

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: BSD-2-Clause
 # The FMU's dynamic symbol table holds the fmi2 functions and nothing else: exactly the 44 of
 # include/fmi2_functions.h, whose list the C preprocessor expands here.
 # Usage: check_exports.sh RotatingDrum.so path/to/fmi2_functions.h [cc]

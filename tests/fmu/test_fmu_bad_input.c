@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* Values outside their range: each parameter on both sides of its range (where finite),
  * exactly at an open bound, NaN and Inf; Omega NaN and Inf; N negative and odd. Each is
  * refused with fmi2Error and a message naming the variable and its valid range, and the

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* Parameters each inside its range whose arithmetic degenerates as a set: a radius so small
  * that the grid's second moment sum x_i^2 dx underflows (theta_dot = 0/0), a wall friction
  * mu_w / W that underflows to 0 (an infinite layer depth). fmi2ExitInitializationMode refuses

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* fmi2DoStep's arguments: a currentCommunicationPoint or a communicationStepSize that is not a
  * finite number (NaN, +inf, -inf), or a step that is not positive, is refused with fmi2Error and
  * a message naming the value, and changes nothing: the state, the time and the outputs are

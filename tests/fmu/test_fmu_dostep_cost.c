@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* One fmi2DoStep of a pile at rest (Omega = 0, nothing flows) must cost next to nothing:
  * the glue's share is a state check, a time check and two locale switches. The best of a
  * few batches is compared against a bound, so a busy machine does not fail it. */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* ModelStructure/Outputs declares that of the outputs only theta_dot depends on the input Omega
  * directly, with the constant factor 1 (theta_dot = Omega - F / M2, docs/model.md section 3);
  * theta, flux, torque, flowing, avalanches, theta_stop, depth and inertia follow from the state

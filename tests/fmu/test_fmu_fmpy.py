@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-2-Clause
 """The FMU as a third-party host sees it: fmpy's validator finds no problem, and fmpy
 simulates the default experiment (shortened) with Omega(t) from an input table.
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* Serialized FMU states whose FMU-level fields contradict each other, resealed so that the
  * checksum holds: fmi2DeSerializeFMUstate refuses each with fmi2Error and a message naming the
  * fields, makes no FMU state, and leaves the instance as it was. What is refused is what

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* Instances are independent: two side by side, stepped alternately, and two in threads
  * give bit for bit what each gives alone. The instance name is copied, and the logger gets
  * back each instance's own componentEnvironment and name. */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* A host running with a comma as decimal separator (LC_NUMERIC=de_DE.UTF-8 set before the
  * FMU is loaded) gets the same messages and the same serialized state bytes as one in the
  * "C" locale, and its own locale is left as it was. Skipped (exit 77) where no comma locale

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* Log categories: optional messages appear only for the categories switched on (at
  * instantiation or by fmi2SetDebugLogging), warnings and errors always. And a step the
  * solver cannot finish: fmi2Discard, state stepFailed, the last successful time reported. */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* max_steps bounds the integrator work of one fmi2DoStep, whichever integrator runs. A step of
  * 1e6 s while the pile flows (Omega = 0.3 rad/s from rest: continuous flow from 0.29 s) would
  * take about 1e9 projection steps; with max_steps = 20000 it must return fmi2Discard after at most 20000

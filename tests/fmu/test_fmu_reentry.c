@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* A logger that calls back into the instance whose call it is reporting on. While an fmi2
  * call is in progress on an instance, every call that would change it (step, terminate, reset,
  * setters, setting or making FMU states, set-up and initialization) is refused with fmi2Error

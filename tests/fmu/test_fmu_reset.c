@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* fmi2Reset brings back the start values of modelDescription.xml and the instantiated
  * state, from any state, and a run after it is the run of a fresh instance. */
 #include "testkit.h"

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* fmuResourceLocation in the forms hosts write: file:/p, file:///p, file://localhost/p,
  * with and without a trailing slash, percent-encoded, or NULL. The FMU reports the decoded
  * path it keeps in its logFmiCalls trace. Anything else is accepted with a warning (the

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* Rollback that continues exactly. The projection stepper is a one-step method whose state is
  * all of its history (src/drum_state.c), and it never shortens a step to land on a
  * communication point (the look-ahead step; outputs between steps interpolate). So a state

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* Calls out of sequence, unknown value references, unsupported functions and refused
  * instantiations: each returns fmi2Error (or NULL) and says why through the logger, and the
  * instance can still be freed, or even used on. */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* The parameter start through the FMI API (the model's side is tests/model/test_start_steady.c):
  * start = 2 (steady) begins in steady continuous flow at the Omega set before the first doStep,
  * at fmi2ExitInitializationMode already, so that the initial outputs a master reads are the

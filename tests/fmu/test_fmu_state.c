@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* FMU state: get, set, serialize and deserialize. Restoring the same state twice and
  * running on gives bit-identical outputs, in this instance or in a fresh one, from a copy
  * or from its bytes; and a restored run continues the uninterrupted one (two identical

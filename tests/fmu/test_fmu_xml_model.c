@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* modelDescription.xml against the model API: every DRUM_P_* and DRUM_Y_* id appears in the
  * xml exactly once (the build already refuses otherwise; this says which), the types match,
  * and each parameter's xml min, max and start equal drum_param_table(). */

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-2-Clause
 # Unit tests of src/ on their own (the acceptance tests go through the .fmu, elsewhere).
 foreach(_t root5 mirror_ls torque torque_sign inertia start_steady state_load steep orders proj_cfl switch proj_rest qs counters static_stop)
   add_executable(test_${_t} test_${_t}.c)

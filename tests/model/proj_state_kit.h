@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* What the projection stepper's model tests share (test_proj_cfl.c, test_proj_rest.c): a
  * CHECK_MSG of tests/testkit.h, src/drum_state.c's byte layout at N = 200, an instance with
  * solver = projection and a logger that counts, byte access to a saved state, and two real

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* The integrator counters (steps, rhs_evals, jac_evals) against CVODE's own.
  *
  * The model sums CVODE's counters over its restarts: CVodeReInit sets CVODE's counters back

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* The inertia output: the bed's moment of inertia about the drum axis, I = rho_b W integral of
  * r^2 over the bed's cross-section (docs/model.md section 2, Outputs), held to values derived
  * here without the model's formula.

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* The default linear solver (src/drum_mirror_ls.c) on its own, on matrices shaped like
  * CVODE's Newton matrices M = I - gamma J (half-bandwidth 2, interleaved g and U):
  *  - it solves: the residual of M x = b is at round-off,

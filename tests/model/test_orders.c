@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* Orders of convergence of the projection stepper on the first avalanche of the default
  * scene (Omega = 0.02 rad/s from the flat pile, released at 4.36 s, at rest before 5 s),
  * measured on theta_stop, the angle the pile stops at.

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* The projection stepper on forged states: exact rest.
  *
  * The states start as real ones of the default scene (N = 200, solver = projection, Omega =

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* The quasi_steady level (src/drum_qs.c; docs/model.md, "The quasi_steady level") through the
  * model's API:
  *  1. its steady angle is drum_tss_solve's low-flux least-squares angle, for five widths and

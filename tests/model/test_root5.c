@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* drum_root5 (src/drum_root5.h) against long-double powl: within 2 ulp of r^(1/5) over the
  * whole range the model feeds it (U^2 + u_reg^2 from 1e-18 to far beyond any flow), on
  * every exponent residue e mod 5 and at the ends of the mantissa interval [1, 2) where the

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* start = steady (src/drum_steady.c, docs/model.md "Starting in steady flow"): the pile starts
  * in the steady continuous flow of the discrete equations at the initial Omega, the state that
  * the time integration converges to.

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* drum_state_load against forged states. The states start as real ones, saved by the model at
  * rest and while flowing on N = 16; each case changes one field and says whether the loader must
  * take it or refuse it. A refused state must be refused with a logged error naming what is

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* The static part of the stop criterion decides: a pile whose faces are all slow, one of them
  * statically unstable, is not at rest (docs/model.md section 2: the pile is at rest again
  * when every face is at rest AND statically stable, |tan(theta) - s_j| <= mu1).

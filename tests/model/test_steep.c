@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* A drum rate far past the model's validity drives theta to 90 deg, where the model has no
  * meaning (src/drum_rhs.c). drum_advance must then give up with a discard, logged, and soon: the
  * recoverable failure it used to answer there made CVODE shrink its steps below an ulp of t and

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* The two integrators of the flowing regime against each other, and the switch between them.
  *
  * 1. projection and cvode on the first avalanche of the default scene (N = 200, Omega = 0.02

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* The torque output's h^2 term (docs/model.md section 2, Outputs), pinned on a surface of known
  * integral. In the pile frame
  *     T = rho_b g W [ (2/3) R^3 - integral(h^2 dx) / 2 ] sin(theta),

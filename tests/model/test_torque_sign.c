@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* The sign of the torque output (docs/model.md section 2, Outputs): positive opposes positive
  * Omega, and it follows the pile angle. Held here against the bed's potential energy, which the
  * test computes from the profile alone:

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* The steady TSS angle (docs/model.md, "The steady TSS model"; the report's eqs. 41, 63 to 70):
  * the means of s(x) that define it, the root in theta (C depends on cos theta), the low-flux
  * limit and the existence bound.

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* The profiles of a steady TSS solution (docs/model.md, "The steady TSS model"; the report's
  * eqs. 50, 53, 56, 62, 64, 71) at the defaults, Omega = 0.3 rad/s and 0.03 rad/s, both angle
  * definitions and both closures. Integrals are taken by tanh-sinh (tests/model/tss_quad_kit.h),

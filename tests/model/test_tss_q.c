@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* The TSS flux law q(s) (report eq. 57; docs/model.md, "The steady TSS model") and its inverse,
  * against references computed here in quad precision (113-bit __float128, libquadmath):
  *   - eq. 57 in quad precision. Its cancellation (terms of order sqrt(s) summing to

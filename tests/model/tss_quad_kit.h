@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* Double-exponential (tanh-sinh) quadrature for the TSS tests: a method independent of the
  * Gauss panels of src/drum_tss.c, and one that integrates the end-point singularities of the
  * steady profiles (s ~ (1 - x/R)^(2/7) at the walls, a square root at the edge of s-space)

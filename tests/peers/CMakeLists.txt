@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-2-Clause
 # Real FMI peers running RotatingDrum.fmu (fmpy is exercised in tests/fmu and tests/physics):
 # libcosim through libcosimpy; INTO-CPS Maestro 2 and VDMCheck2, Java tools that
 # `tools/setup.sh --peers` takes from Maven Central into .peers/ (tools/peers.sha256 pins them).

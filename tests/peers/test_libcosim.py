@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-2-Clause
 """RotatingDrum.fmu under libcosim (the Open Simulation Platform's co-simulation library,
 through libcosimpy), against fmpy on the same scene: Omega 0.02 rad/s for 30 s at a 0.01 s
 communication step, two avalanches. libcosim keeps time in integer nanoseconds, so its

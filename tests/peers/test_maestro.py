@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-2-Clause
 """RotatingDrum.fmu under INTO-CPS Maestro 2 (a Java co-simulation engine with its own native
 FMI loader), two instances in one process: drum a turns at the start value Omega = 0.02 rad/s
 and its theta_dot drives drum b's Omega. b's drive rate then swings from 0.02 rad/s to about

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-2-Clause
 """VDMCheck2 (INTO-CPS), a formal model of FMI 2.0's static rules for modelDescription.xml in
 VDM-SL, on RotatingDrum.fmu: it must find no error. It checks what the XSD cannot: the
 ModelStructure against the variables' causalities, the combinations of causality,

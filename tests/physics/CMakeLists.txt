@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-2-Clause
 # Physics tests: the facts of docs/model.md section 5, checked through the FMI API of the built
 # RotatingDrum.fmu (unpacked by tests/fmu's fmu_unpacked target, loaded with fmu_testkit).
 set(_so ${CMAKE_BINARY_DIR}/tests/fmu/unpacked/binaries/${DRUMFMU_PLATFORM}/RotatingDrum.so)

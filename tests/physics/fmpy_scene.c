@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* The host side of test_phys_fmpy.py: runs an Omega(t) scene through fmu_testkit exactly as
  * fmpy 0.3.32's simulate_fmu runs a co-simulation FMU, and writes time, the Omega applied
  * during the step that ends at that time, and the outputs, one row per communication point.

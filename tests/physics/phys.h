@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* What the physics tests share, on top of tests/fmu's fmu_testkit: an instance opened with
  * a list of parameter values, stepped by the host's clock, and all outputs read at once.
  * Everything goes through the FMI API of the built RotatingDrum.so. */

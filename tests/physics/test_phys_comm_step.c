@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* docs/model.md section 5, fact 7 (communication-step part): results do not depend on the
  * co-simulation communication step. Three runs at the defaults (N = 200, W = 0.11 m,
  * Omega = 0.02 rad/s, no Omega change) over 30 s (releases at 4.36, 15.9 and 27.5 s): steps

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* Omega in, as a motor controller drives it: the drum rate changes a little at every
  * communication step. docs/model.md's facts hold whatever the input; what this checks is how the
  * FMU treats the input's jumps (src/drum.c, drum_set_omega). With solver = cvode:

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* The avalanche regime against an independent solution: tools/bench/explicit/explicit_ref
  * solves the same semi-discrete model (docs/model.md section 2, same grid) by a method of another
  * kind, fixed-step explicit with exact per-face Coulomb stick-slip and the unregularised D(U),

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-2-Clause
 """fmpy and a C host give the same answer: the scene Omega = 0.02 -> 0.3 -> 0.02 rad/s
 (jumps at 20 s and 40 s, 60 s in all), which crosses from avalanching to continuous flow and
 back, run by fmpy.simulate_fmu (output_interval = 0.01 s, the communication step of fmpy's

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* docs/model.md section 5, fact 2: integral(h dx) = 0 and integral(x h dx) = 0 to round-off at all
  * times, here over 100 avalanches at Omega = 0.05 rad/s (W = 0.11 m), N = 100 cells.
  *

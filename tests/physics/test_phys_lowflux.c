@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* docs/model.md section 5, fact 6: in steady continuous flow the pile angle is section 3's low-flux
  * least-squares angle, up to the discretisation error. The reference is the steady TSS model
  * (src/drum_tss.c, the FMU's quasi_steady level and drumsim steady use it too) with the

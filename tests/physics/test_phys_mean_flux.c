@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* docs/model.md section 5, fact 4: in episodic avalanching the time mean of flux over whole cycles
  * is Omega R^2 / 2. Defaults (N = 200, W = 0.11 m), Omega = 0.02 rad/s, from rest; the flux
  * is sampled at a 0.001 s communication step throughout and integrated with the trapezoid

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* docs/model.md section 5, fact 5: Omega -> -Omega mirrors the whole solution (theta -> -theta,
  * x -> -x). Two instances at the defaults (N = 200, W = 0.11 m): Omega = +0.02 rad/s with
  * theta_0 = +30 deg, and Omega = -0.02 rad/s with theta_0 = -30 deg, stepped side by side at

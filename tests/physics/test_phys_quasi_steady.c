@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* The quasi_steady fidelity level (model = 2; docs/model.md, "The quasi_steady level") against
  * the inertial model (model = 1), through the FMI API, at the defaults (W = 0.11 m, N = 200).
  *

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* A slow ramp of Omega in steady continuous flow: the outputs must follow the input.
  *
  * Scene: Omega = 0.3 rad/s from rest for 30 s (continuous flow; with solver = auto CVODE is

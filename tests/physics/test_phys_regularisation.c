@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* The friction regularisation converges (docs/model.md section 2: "numerical parameters,
  * documented, shown to converge (theta_stop, period, duration) as they shrink"): at the
  * defaults (N = 200, W = 0.11 m, Omega = 0.02 rad/s) theta_stop of the second and third

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* The release happens at theta_start, whatever theta_start is (docs/model.md section 2: the
  * pile turns with the drum until |theta| reaches theta_start, then the flow is released).
  *

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* docs/model.md section 5, fact 1: at rest d(theta)/dt = Omega exactly, and no solver work is
  * needed to advance it. Checked from t = 0 (pile flat at theta_0) up to 4 s, before the first
  * release, and again over the whole rest period between the first avalanche's stop and the

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* docs/model.md section 5, fact 3: steady continuous flow carries flux = Omega R^2 / 2 across the
  * centre line. From rest at the defaults (N = 200, W = 0.11 m) with Omega = 0.3 rad/s, which
  * is above the avalanching range, for 60 s.

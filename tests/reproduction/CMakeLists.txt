@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-2-Clause
 # The report's figures (tools/reproduction/run.sh): every figure script writes its PNG, and the
 # numbers docs/reproduction.md quotes still hold.
 set(DRUMFMU_PYTHON ${PROJECT_SOURCE_DIR}/.venv/bin/python CACHE FILEPATH "Python with fmpy, for the fmpy test")

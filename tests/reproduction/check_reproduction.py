@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: BSD-2-Clause
 """Runs tools/reproduction/run.sh on a built tree and checks what it wrote.
 
     check_reproduction.py BUILD_DIR OUT_DIR

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-2-Clause
 # Stiff and extreme cases (issue 4), through the FMI API of the built .fmu. One driver, one
 # ctest per case; the loader and the unpacked .fmu are tests/fmu's (fmu_testkit, fmu_unpacked).
 # All cases with their CPU times: test_stability <so> --all (docs/stability.md).

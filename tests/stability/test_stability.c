@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* Stiff and extreme cases of issue 4, driven through the FMI API of the built .fmu.
  *
  *   test_stability <RotatingDrum.so> <case>      one case (what ctest runs)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-2-Clause
 # tools/sweep/sweep.py and tools/reproduction/fig10.py on RotatingDrum.fmu, through drumsim,
 # fmpy and Dask (DRUMFMU_PYTHON: tests/fmu). A missing Python peer skips the test (exit 77).
 if(DRUMFMU_PYTHON AND EXISTS ${DRUMFMU_PYTHON})

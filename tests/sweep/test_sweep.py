@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-2-Clause
 """Checks of tools/sweep/sweep.py and tools/reproduction/fig10.py on RotatingDrum.fmu.
 
     test_sweep.py CASE FMU DRUMSIM

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-2-Clause
 # The coupled system DrumMotor.ssp (tools/examples/DrumMotor): the file against the SSP
 # schema, drumsim's system master (drumsim_system*, which the drumsim_sanitize test runs again
 # under ASan and UBSan), and the same system in other masters.

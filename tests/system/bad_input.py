@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-2-Clause
 """drumsim system on broken systems: each is refused with exit 2 and one line on standard
 error that names the element at fault (and, where there is one, its line in
 SystemStructure.ssd). Each case edits the SSD of DrumMotor.ssp or the archive itself.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-2-Clause
 """DrumMotor.ssp against the SSP 1.0 schema that fmpy ships (fmpy/ssp/schema, read from the
 installed fmpy at test time): the archive holds SystemStructure.ssd and both FMUs under
 resources/, the SSD is valid, and fmpy's own reader takes it. A copy with one required

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-2-Clause
 """drumsim system on DrumMotor.ssp (RotatingDrum driven by DCMotorPI), 40 s at 0.01 s, the set
 point 0.02 rad/s then 0.3 rad/s from 30 s:
 - the communication points are t0 + k h exactly, as doubles (no running sum);

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-2-Clause
 """What the peer tests of DrumMotor.ssp share: a run of drumsim system, the CSV as columns, and
 the comparison with a peer's series.
 

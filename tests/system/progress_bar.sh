@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: BSD-2-Clause
 # progress_bar.sh SCRIPT DRUMSIM SSP DIR: drumsim system draws its bar when stderr is a terminal
 # (script(1) provides one) and the run lasts over a second, and writes nothing to stderr when it
 # is a file. The run under script is lengthened until the bar shows; 8 s without it fails.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-2-Clause
 """The pair as one FMU: fmpy's container FMU (fmpy.container_fmu) of DCMotorPI and
 RotatingDrum, with the connections of DrumMotor.ssp inside (motor Omega -> drum Omega, drum
 torque -> motor T_load) and the set point as its input, run with `drumsim run` for 30 s at

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-2-Clause
 """DrumMotor.ssp under fmpy's simulate_ssp against drumsim system --algorithm jacobi, 30 s at
 0.01 s: the set point 0 until 0.5 s, then 0.05 rad/s (avalanches every 4.9 s), the pile flat
 at theta_0 = 0. fmpy's master is Jacobi but (fmpy 0.3) sets no input before or during

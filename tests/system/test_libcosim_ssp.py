@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-2-Clause
 """DrumMotor's components under libcosim (libcosimpy reads the SSP itself) against drumsim
 system --algorithm jacobi on the same file, 30 s at 0.01 s, set point 0.02 rad/s (the motor's
 start value), the pile at its default 30 deg. libcosim reads only connections between

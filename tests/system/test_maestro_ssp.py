@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-2-Clause
 """DrumMotor's components under INTO-CPS Maestro 2, from its own JSON written from the SSP by
 tools/examples/DrumMotor/ssp_to_maestro.py, against drumsim system --algorithm jacobi on the
 same file (DrumMotor.ssp without its system input: Maestro has none), 30 s at 0.01 s, set point

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-2-Clause
 # Benchmarks: built with the project, run by hand (tools/bench/run_benchmarks.sh), never timed in tests.
 # drum_bench: the production model (or a CVODE study variant) on the benchmark's driver loop;
 # run_benchmarks.sh and accuracy/sweep.py run it.

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* drum_bench: runs the production model (src/, through drum.h, or
  * with variant=K one of CVODE's study variants of src/study/drum_study.h) at a drum rate and prints one key=value line: CPU time, real-time factor, solver
  * counters and the avalanche statistics, the same line as explicit_ref

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* narrow_decay: the narrow drum (W = 0.017 m) released at Omega = 0.02 rad/s and left at
  * Omega = 0 from t = 4.5 s; prints the largest face velocity against time, to test
  * docs/model.md's claim that the flow there never stops and decays like 1/t.

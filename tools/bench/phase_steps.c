@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* Where an avalanche's CVODE steps go, to bound what a cheaper stop phase could buy
  * (docs/benchmarks.md, "The ceiling of this method"). Runs the default scene (Omega = 0.02
  * rad/s) and splits each avalanche after the first into its main phase (from the release

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* What one CVODE restart costs in the smooth part of an avalanche, to price the exact
  * stick/slip alternative of docs/model.md section 2 (an active set of stuck faces switched by
  * events): every face's arrest would be such a restart. Releases the first avalanche at the

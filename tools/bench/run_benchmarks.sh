@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-2-Clause
 # The numbers of docs/benchmarks.md, measured side by side in one run: this machine's speed
 # varies two-fold within a day, so only ratios of runs made together are reported.
 #   1. the default scene (600 s, 0.01 s steps, N = 200): solver auto (the default), cvode,

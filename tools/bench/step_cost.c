@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* step_cost: the cost of single communication steps, for hardware-in-the-loop masters that
  * need a bound on each. Runs the default scene through drum.h in steps of h (1 ms), times
  * every drum_advance, and reports, for the steps taken while the pile flows and for those at

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-2-Clause
 # drumsim: a standalone host that runs and verifies FMI 2.0 Co-Simulation FMUs.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* cli.c: drumsim's command line. `drumsim help` lists the commands and options. */
 #include "commands.h"
 #include "fmu_archive.h"

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* cmd_info.c: `drumsim info FMU`, a readable summary of the model description, values shown in
  * display units where the FMU declares them. */
 #include "commands.h"

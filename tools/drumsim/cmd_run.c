@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* cmd_run.c: `drumsim run FMU`, one co-simulation written as CSV; also the scene assembly that
  * run and verify share. */
 #include "commands.h"

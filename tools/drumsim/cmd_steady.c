@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* cmd_steady.c: `drumsim steady`, tables of the steady TSS angle theta(Q) for a list of drum
  * widths (src/drum_tss.c; docs/model.md, "The steady TSS model"), and the report's Fig. 9
  * collapse, theta against Q / W^(5/2). It needs no FMU: it is the one command that links the

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* cmd_system.c: `drumsim system FILE.ssp`, an SSP system co-simulated by the fixed-step master
  * of system_master.h and written as CSV, one column per connector. */
 #include "commands.h"

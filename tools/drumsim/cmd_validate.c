@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* cmd_validate.c: `drumsim validate FMU`, the FMI 2.0 rules without a schema, then the XSD when one
  * is given (--xsd DIR) or found in the installed fmpy package. */
 #include "commands.h"

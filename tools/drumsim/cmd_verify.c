@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* cmd_verify.c: `drumsim verify FMU --reference REF.csv`. Runs the scene stored beside the
  * reference (REF.scene), compares every reference column within atol + rtol*|ref|, and exercises
  * the FMU the way real masters do: inputs before fmi2SetupExperiment, stopTimeDefined false,

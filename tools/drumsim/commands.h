@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* commands.h: the drumsim subcommands, each called by cli.c with its parsed options. */
 #ifndef DRUMSIM_COMMANDS_H
 #define DRUMSIM_COMMANDS_H

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* csv.c: see csv.h. */
 #include "csv.h"
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* csv.h: numeric tables with a header row, read from and written to CSV files.
  * Reading: comma-separated, fields optionally in double quotes ("" escapes a quote), blank lines and
  * lines starting with '#' skipped, CRLF and a UTF-8 byte order mark accepted, numbers parsed

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* diag.c: see diag.h. */
 #include "diag.h"
 

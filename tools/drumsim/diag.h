@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* diag.h: a list of findings (notes, warnings, errors) with the source line they concern. */
 #ifndef DRUMSIM_DIAG_H
 #define DRUMSIM_DIAG_H

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* fmu.c: see fmu.h. */
 #include "fmu.h"
 

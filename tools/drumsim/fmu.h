@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* fmu.h: an opened FMU: unpacked archive, model description, rule findings and (optionally) the
  * loaded binary. */
 #ifndef DRUMSIM_FMU_H

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* fmu_archive.c: see fmu_archive.h. */
 #define _GNU_SOURCE
 #include "fmu_archive.h"

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* fmu_archive.h: unpacks an .fmu (a zip archive) into a private temporary folder with libzip,
  * refusing entries that would land outside it (absolute paths, "..", links) and archives whose
  * declared sizes are absurd. A folder that already holds an unpacked FMU is used in place. */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* fmu_binary.c: see fmu_binary.h. */
 #include "fmu_binary.h"
 

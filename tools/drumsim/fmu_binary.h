@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* fmu_binary.h: loads binaries/<platform>/<modelIdentifier>.so (linux64 on 64-bit Linux) with dlopen (RTLD_LOCAL) and resolves
  * the fmi2 functions, naming every one that is missing. */
 #ifndef DRUMSIM_FMU_BINARY_H

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* input_signal.c: see input_signal.h. */
 #include "input_signal.h"
 

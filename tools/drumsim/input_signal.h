@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* input_signal.h: input signals. A scene writes them as text (constant, steps, ramp, table, sine) with
  * values in any unit of the input; resolved against the FMU they become ds_signal in its units.
  * Tables interpolate linearly (or hold, for discrete inputs); a repeated time is a jump, and at

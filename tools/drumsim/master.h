@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* master.h: the co-simulation master. The calls follow what real masters do: instantiate, set
  * parameters and inputs, fmi2SetupExperiment, enter and exit initialization, then at each
  * communication point t_n = t0 + n*h set the inputs at t_n and call fmi2DoStep(t_n, t_{n+1} - t_n)

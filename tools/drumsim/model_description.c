@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* model_description.c: reads modelDescription.xml into a model_description (see the header).
  * Parsing uses libxml2 without network access. A document with a DTD is refused before any
  * attribute is read: FMI 2.0 model descriptions have none, and xmlGetNoNsProp expands entity

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* model_description.h: the content of an FMI 2.0 modelDescription.xml, read with libxml2.
  * The reader checks syntax only (well-formed XML, known attribute values, numbers that parse,
  * required attributes present); the rules of the standard are checked by validate.h. */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* numparse.c: see numparse.h. */
 #define _GNU_SOURCE
 #include "numparse.h"

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* numparse.h: number parsing that ignores the process locale (a decimal point is always '.').
  * strtod_l with a "C" locale object does the conversion; the global locale is never touched. */
 #ifndef DRUMSIM_NUMPARSE_H

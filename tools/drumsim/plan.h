@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* plan.h: an experiment resolved against one FMU: times of the communication grid, values to set
  * (converted to the variables' units and checked against their ranges), input signals, and the
  * output columns. Built from a scene (which the command-line options have amended). */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* progress.h: a progress bar on stderr, drawn only when stderr is a terminal and the run has
  * lasted more than a second; otherwise nothing is written. */
 #ifndef DRUMSIM_PROGRESS_H

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* scene.c: the scene reader (see scene.h). Hand-written parser, fuzzed by tests/drumsim/fuzz. */
 #include "scene.h"
 

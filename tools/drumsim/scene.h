@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* scene.h: a scene is a small hand-written text file naming an experiment:
  *
  *   # comments run from '#' to the end of the line

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* slave.c: see slave.h. */
 #include "slave.h"
 

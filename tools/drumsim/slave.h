@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* slave.h: one instance of a loaded FMU (a co-simulation slave, in FMI 2.0's word). Every fmi2
  * call goes through these wrappers, which keep the FMU's last logged message and, when asked,
  * print each call and its status to stderr. */

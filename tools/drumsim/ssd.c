@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* ssd.c: reads SystemStructure.ssd (see ssd.h). As for modelDescription.xml (model_description.c),
  * libxml2 parses without network access and a document with a DTD is refused before any
  * attribute is read. Elements are matched by their local name within the SSP 1.0 namespaces. */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* ssd.h: the content of an SSP 1.0 SystemStructure.ssd, read with libxml2: one system of FMU
  * components, their connectors, the connections between them and the system's own connectors,
  * inline parameter values, units and the default experiment. The reader checks syntax and the

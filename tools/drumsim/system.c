@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* system.c: see system.h. The dependency graphs have one node per port; an edge runs along
  * each connection and, inside a component, from an input to each output that depends on it
  * directly: ModelStructure/Outputs for the steps, ModelStructure/InitialUnknowns for the start

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* system.h: an SSP system resolved against its FMUs. Opening unpacks the .ssp, reads
  * SystemStructure.ssd (ssd.h), opens and loads every component's FMU (fmu.h), and checks what
  * the SSD says against what the FMUs declare: each connector names a variable of the kind,

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* system_master.c: see system_master.h. */
 #include "system_master.h"
 

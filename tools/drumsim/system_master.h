@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* system_master.h: the fixed-step master of an SSP system. Communication points are
  * t_n = t0 + n h (never a running sum). The start follows FMI 2.0: parameters and start values,
  * fmi2SetupExperiment, fmi2EnterInitializationMode for every component, then the ports in

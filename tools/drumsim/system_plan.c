@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* system_plan.c: see system_plan.h. */
 #include "system_plan.h"
 

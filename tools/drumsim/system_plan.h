@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* system_plan.h: an experiment on an SSP system. The system is presented to plan.h as one
  * model: its inputs are the system's input connectors, its outputs every component connector
  * ("motor.Omega") and every system output, so the grid, the input signals (scene [input],

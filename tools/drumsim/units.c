@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* units.c: see units.h. */
 #include "units.h"
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* units.h: a variable's unit and display unit, and values written with a unit suffix.
  * FMI 2.0: display value = factor * value + offset, value in the variable's unit. */
 #ifndef DRUMSIM_UNITS_H

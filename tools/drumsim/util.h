@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* util.h: error strings, checked allocation and growable arrays shared by drumsim's modules. */
 #ifndef DRUMSIM_UTIL_H
 #define DRUMSIM_UTIL_H

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* validate.c: see validate.h. The combination tables follow the FMI 2.0 standard, section 2.2.7. */
 #include "validate.h"
 

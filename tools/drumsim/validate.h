@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* validate.h: the FMI 2.0 rules a model description must keep, checked without and with the XSD. */
 #ifndef DRUMSIM_VALIDATE_H
 #define DRUMSIM_VALIDATE_H

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* zip_cdir.c: see zip_cdir.h. */
 #include "zip_cdir.h"
 

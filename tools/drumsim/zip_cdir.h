@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* zip_cdir.h: drumsim's own reading of a zip archive's end records and central directory, for what
  * libzip's API does not say: where each entry's local header lies (so that every entry's data is
  * checked against the file and the central directory), and, when libzip refuses an

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* avalanche_profiles: snapshots of one avalanche of the inertial model, for the report's Fig. 8.
  *
  *   avalanche_profiles [NAME=VALUE]... [omega=W] [avalanche=K] [snapshots=S]

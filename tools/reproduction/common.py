@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-2-Clause
 """What the figure scripts of tools/reproduction share: the paths of the built tools, running a
 program with a clear error, and reading drumsim's CSV into columns."""
 import csv

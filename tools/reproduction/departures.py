@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: BSD-2-Clause
 """Where the model departs from the report, measured: the numbers docs/reproduction.md quotes.
 
     departures.py BUILD_DIR OUT_DIR

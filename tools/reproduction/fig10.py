@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: BSD-2-Clause
 """The report's Fig. 10 from RotatingDrum.fmu: theta_max, <theta> and theta_min against
 Q = Omega R^2 / 2 over a sweep of rates from rest (left), and the phase portrait theta_dot
 against theta for an avalanching rate and for one above the transition (right).

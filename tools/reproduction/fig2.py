@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: BSD-2-Clause
 """The report's Fig. 2: theta(t) at Omega = 0.019, 0.034, 0.049, 0.064 and 0.079 rad/s.
 
     fig2.py BUILD_DIR OUT_DIR

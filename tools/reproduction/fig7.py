@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: BSD-2-Clause
 """The report's Fig. 7: the steady TSS solution's free surface h(x) and yield surface Y(x), in
 the frame tilted at theta (the vertical exaggerated) and in the lab frame inside the drum.
 

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: BSD-2-Clause
 """The report's Fig. 8: snapshots of one avalanche of the inertial model, surface and depth.
 
     fig8.py BUILD_DIR OUT_DIR

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: BSD-2-Clause
 """The report's Fig. 9: the angle of the flowing layer <theta> against Q / W^(5/2) for the
 Vancouver drum (R = 144 mm) at W = 17, 31, 56, 110 and 205 mm.
 

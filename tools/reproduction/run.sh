@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-2-Clause
 # Reproduces the report's figures: builds what is missing, then runs every
 # tools/reproduction/fig*.py as `python figN.py BUILD_DIR OUT_DIR`, and departures.py, which
 # measures the numbers docs/reproduction.md gives for where the model departs from the report.

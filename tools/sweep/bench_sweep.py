@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: BSD-2-Clause
 """Wall times of sweeps, measured side by side in one run (docs/benchmarks.md, "Sweeps").
 
     tools/sweep/bench_sweep.py BUILD_DIR [--rounds N] [--rates N] [--out FILE]

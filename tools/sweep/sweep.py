@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: BSD-2-Clause
 """Parameter sweeps of RotatingDrum.fmu: one CSV row of cycle statistics per point.
 
     tools/sweep/sweep.py build/RotatingDrum.fmu --vary Omega=lin:0.01:0.35:200 --output sweep.csv

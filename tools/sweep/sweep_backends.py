@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-2-Clause
 """Where the points run: a local process pool, or a Dask cluster (a LocalCluster or a scheduler).
 
 Both hand each point to sweep_point.run_point in a process of its own and return the rows in

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-2-Clause
 """One point of a sweep: run RotatingDrum.fmu from rest at one set of values, return its row.
 
 This module is shipped to Dask workers by value (sweep_backends.py), so it imports only the standard

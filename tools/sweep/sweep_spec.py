@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-2-Clause
 """What a sweep runs: the FMU's variables, the points of the grid, and the checks of both.
 
 Everything here runs in the process that starts the sweep, before any point is simulated, so

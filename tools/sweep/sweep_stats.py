@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-2-Clause
 """Cycle statistics of one run of RotatingDrum: what a point of the sweep returns.
 
 A cycle runs from one release of the pile to the next. At rest the pile turns with the drum,

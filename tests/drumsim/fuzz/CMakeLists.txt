@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-2-Clause
 # libFuzzer targets for drumsim's parsers (scene, CSV, modelDescription.xml, SystemStructure.ssd, a zip's central directory) and for the
 # model's state loader (drum_state_load, fed the bytes a master gives fmi2DeSerializeFMUstate). Built either as part
 # of the main tree when its compiler supports -fsanitize=fuzzer (clang), or as a project of its own:

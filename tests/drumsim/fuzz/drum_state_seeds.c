@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* drum_state_seeds: writes or checks the seeds of fuzz_drum_state (corpus/drum_state), states
  * the model itself saved, at rest and while flowing, on the small grids the harness picks.
  *   drum_state_seeds write DIR   (re)writes them

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* fuzz_csv.c: libFuzzer target for the CSV reader, the time check and table signals. */
 #include "csv.h"
 #include "input_signal.h"

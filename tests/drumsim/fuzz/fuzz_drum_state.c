@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* fuzz_drum_state.c: libFuzzer target for drum_state_load, which reads the model part of the
  * bytes a master hands fmi2DeSerializeFMUstate. The FMU's checksum only catches damage, not a
  * forged or stale state, so every byte here is untrusted.

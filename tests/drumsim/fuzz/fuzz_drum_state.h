@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* fuzz_drum_state.h: the input of fuzz_drum_state, shared with drum_state_seeds, which writes the
  * committed seeds. One byte picks the grid of the instance the state is loaded into; the rest is
  * given to drum_state_load as it is. Mostly N = 8, whose states are 328 bytes and whose steps are

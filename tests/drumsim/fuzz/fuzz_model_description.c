@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* fuzz_model_description.c: libFuzzer target for the modelDescription.xml reader, the FMI 2.0
  * rule checks and the display-unit conversions. */
 #include "model_description.h"

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* fuzz_scene.c: libFuzzer target for the scene reader, its signals and quantities. */
 #include "input_signal.h"
 #include "scene.h"

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* fuzz_ssd.c: libFuzzer target for the SystemStructure.ssd reader (an SSP's system) and its
  * look-ups. */
 #include "ssd.h"

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* fuzz_zip_cdir.c: libFuzzer target for drumsim's own reading of a zip archive's end records and
  * central directory, and the checks of where each entry lies (the bytes are an archive's file). */
 #define _GNU_SOURCE

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: BSD-2-Clause
 """Error against run time of the cvode method (solver = 3): references, the sweep, Omega_c.
 
 Its page renders into BUILD/accuracy/accuracy.md (with the plots in BUILD/accuracy/accuracy/);

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: BSD-2-Clause
 """Accuracy and work-precision of the flowing-regime integrators (solver = auto, projection,
 cvode): grid-converged avalanche statistics, the errors at the defaults, the orders, the
 work-precision plots and Omega_c per grid. Runs build/tools/bench/drum_bench (the model through

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* bench_report.h: the driver loop and the key=value report shared by explicit_ref (this
  * folder) and drum_bench (tools/bench/drum_bench.c), so that both print the same line,
  * computed the same way, with the extras the accuracy sweep needs:

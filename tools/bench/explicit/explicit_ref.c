@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* explicit_ref: an independent solution of the same semi-discrete model as src/ (docs/model.md
  * section 2; same grid: h in N cells, U on the N-1 inner faces, Q = 0 at the walls, the
  * pile frame with M2 = sum x_i^2 dx), by a method of another kind: fixed-step, explicit,

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-2-Clause
 # DCMotorPI.fmu: the drive for RotatingDrum in the coupled example, packaged like it.
 set(_stage ${CMAKE_CURRENT_BINARY_DIR}/stage)
 add_library(DCMotorPI SHARED motor.c fmi2_motor.c fmi2_motor_state.c fmi2_motor_unsupported.c)

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* fmi2_motor.c: the FMI 2.0 Co-Simulation functions of DCMotorPI: life cycle, values, steps.
  * Messages go to the logger callback only. */
 #include "fmi2_motor.h"

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* fmi2_motor.h: one DCMotorPI instance and the checks every fmi2 function makes first. */
 #ifndef DCMOTOR_FMI2_MOTOR_H
 #define DCMOTOR_FMI2_MOTOR_H

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* fmi2_motor_state.c: saving, restoring and serializing a DCMotorPI instance. The state is
  * the motor (parameters, inputs, i, w, z, limiter mode) and the instant; a serialized state
  * is those bytes behind a tag and their size, and one that does not check out is refused. */

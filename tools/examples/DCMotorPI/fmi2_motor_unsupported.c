@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* fmi2_motor_unsupported.c: the functions every FMI 2.0 binary exports that DCMotorPI has
  * nothing for: Model Exchange, derivatives, cancelling a step, and the types it has no
  * variables of. Each refuses with a logged reason. */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* motor.c: see motor.h. In each limiter mode the state obeys x' = A x + c with A fixed by
  * the parameters and c by the held inputs; over a time t, x(t) = exp(A t) x(0) + Phi(t) c with
  * Phi(t) the integral of exp(A s) over [0, t]. Both come from one exponential of the 6x6 block

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* motor.h: a DC motor under PI speed control, solved exactly between limiter switches.
  *
  * Plant (armature resistance R, inductance L, torque constant Kt = back-emf constant, rotor J

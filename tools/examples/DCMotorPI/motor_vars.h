@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: BSD-2-Clause */
 /* motor_vars.h: DCMotorPI's variables as its glue sees them: value references, names and
  * start values. They must agree with modelDescription.xml, which the test
  * tests/examples/check_motor_fmu.py holds them to (names, value references, start values). */

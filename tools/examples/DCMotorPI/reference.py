@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-2-Clause
 """An independent solution of DCMotorPI's equations (readme.md) for its reference CSV: classic
 fourth-order Runge-Kutta with fixed steps, each limiter switch located by bisection on the
 step that crosses it (so no step straddles the kink of the vector field and the method keeps

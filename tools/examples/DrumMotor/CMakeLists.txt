@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-2-Clause
 # DrumMotor.ssp: RotatingDrum and DCMotorPI as one SSP 1.0 system (make_ssp.py, the standard
 # library only, so any Python 3 writes it).
 find_program(DRUMFMU_PYTHON3 NAMES python3 python)

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: BSD-2-Clause
 """The cost of the coupled example, side by side in one run (the machine is shared: only
 ratios measured together mean anything). Interleaved, REPS times each:
   - drumsim system build/DrumMotor.ssp on drum_motor.scene (120 s at 0.01 s, Gauss-Seidel),

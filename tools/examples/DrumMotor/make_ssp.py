@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: BSD-2-Clause
 """Writes DrumMotor.ssp, the SSP 1.0 archive of RotatingDrum driven by DCMotorPI:
 
     SystemStructure.ssd          the system: two components, their connectors, the connections

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: BSD-2-Clause
 """Plots a `drumsim system` run of DrumMotor.ssp: plot_drum_motor.py OUT.csv PNG
 
 Four panels over time: the drum's speed against the set point while it avalanches (the

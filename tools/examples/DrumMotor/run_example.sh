@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-2-Clause
 # The coupled example in one command: builds what is missing, runs DrumMotor.ssp through
 # drumsim system on drum_motor.scene (120 s at 0.01 s) and plots it.
 # Usage: tools/examples/DrumMotor/run_example.sh [OUT_PREFIX]   (default build/drum_motor)

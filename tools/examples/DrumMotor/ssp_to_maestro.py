@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: BSD-2-Clause
 """Writes the two JSON files INTO-CPS Maestro 2 runs (`java -jar maestro.jar import sg1 mm.json
 coe.json`) from an SSP 1.0 archive of FMU components: each component becomes an FMU key
 "{NAME}" with one instance NAME; each connection between components becomes a Maestro
