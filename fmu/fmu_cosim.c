@@ -18,8 +18,9 @@ fmi2Status fmi2DoStep(fmi2Component c, fmi2Real t, fmi2Real h, fmi2Boolean noSet
         const double now = drum_time(s->m); /* stepComplete implies a model */
         char a[FMU_NUM_LEN], b[FMU_NUM_LEN];
         if (fmu_log_wanted(s->log_mask, FMU_LOG_FMI_CALLS))
-            fmu_log(s, fmi2OK, FMU_LOG_FMI_CALLS, "fmi2DoStep(currentCommunicationPoint = %s, communicationStepSize = %s)",
-                    fmu_num(a, t), fmu_num(b, h));
+            fmu_log(s, fmi2OK, FMU_LOG_FMI_CALLS,
+                    "fmi2DoStep(currentCommunicationPoint = %s, communicationStepSize = %s)", fmu_num(a, t),
+                    fmu_num(b, h));
         if (!isfinite(t)) {
             fmu_log(s, fmi2Error, FMU_LOG_STATUS_ERROR,
                     "fmi2DoStep: currentCommunicationPoint = %s must be a finite number (the FMU's time is %s)",

@@ -52,8 +52,8 @@ fmu *fmu_begin(fmi2Component c, unsigned allowed, int nestable, const char *func
     enter(s, function);
     if (s->free_pending) {
         fmu_log(s, fmi2Error, FMU_LOG_STATUS_ERROR,
-                "%s: refused: fmi2FreeInstance was called during %s, which frees the instance as it returns",
-                function, s->outer_call);
+                "%s: refused: fmi2FreeInstance was called during %s, which frees the instance as it returns", function,
+                s->outer_call);
     } else if (nested && !nestable) {
         fmu_log(s, fmi2Error, FMU_LOG_STATUS_ERROR,
                 "%s: refused: called while %s is in progress on this instance (from the logger callback); "

@@ -39,9 +39,9 @@ typedef struct fmu {
     const char *outer_call; /* the outermost call's name, for messages */
     int free_pending;
 
-    double p[DRUM_P_COUNT];   /* parameter values as set by the host */
-    int rtol_set;             /* the host set rtol: fmi2SetupExperiment's tolerance then yields to it */
-    double in[FMU_IN_COUNT];  /* inputs */
+    double p[DRUM_P_COUNT];  /* parameter values as set by the host */
+    int rtol_set;            /* the host set rtol: fmi2SetupExperiment's tolerance then yields to it */
+    double in[FMU_IN_COUNT]; /* inputs */
     double t_start, t_stop;
     int stop_defined;
 

@@ -59,8 +59,8 @@ const char *fmi2GetTypesPlatform(void) { return fmi2TypesPlatform; }
 
 const char *fmi2GetVersion(void) { return fmi2Version; }
 
-fmi2Status fmi2SetupExperiment(fmi2Component c, fmi2Boolean toleranceDefined, fmi2Real tolerance,
-                               fmi2Real startTime, fmi2Boolean stopTimeDefined, fmi2Real stopTime)
+fmi2Status fmi2SetupExperiment(fmi2Component c, fmi2Boolean toleranceDefined, fmi2Real tolerance, fmi2Real startTime,
+                               fmi2Boolean stopTimeDefined, fmi2Real stopTime)
 {
     fmu *s = FMU_BEGIN(c, fmi2SetupExperiment);
     fmi2Status status = fmi2Error;
@@ -84,7 +84,8 @@ fmi2Status fmi2SetupExperiment(fmi2Component c, fmi2Boolean toleranceDefined, fm
             if (toleranceDefined && !(tolerance >= rt->min && tolerance <= rt->max)) {
                 fmu_log(s, fmi2Warning, FMU_LOG_STATUS_WARNING,
                         "fmi2SetupExperiment: tolerance = %s is outside rtol's range [%s, %s]; rtol stays %s",
-                        fmu_num(a, tolerance), fmu_num(b, rt->min), fmu_num(c2, rt->max), fmu_num(d2, s->p[DRUM_P_rtol]));
+                        fmu_num(a, tolerance), fmu_num(b, rt->min), fmu_num(c2, rt->max),
+                        fmu_num(d2, s->p[DRUM_P_rtol]));
                 status = fmi2Warning;
             } else if (toleranceDefined && s->rtol_set) {
                 fmu_log(s, fmi2OK, FMU_LOG_SOLVER,
@@ -92,7 +93,8 @@ fmi2Status fmi2SetupExperiment(fmi2Component c, fmi2Boolean toleranceDefined, fm
                         fmu_num(a, tolerance), fmu_num(b, s->p[DRUM_P_rtol]));
             } else if (toleranceDefined) {
                 s->p[DRUM_P_rtol] = tolerance;
-                fmu_log(s, fmi2OK, FMU_LOG_SOLVER, "fmi2SetupExperiment: tolerance %s sets rtol", fmu_num(a, tolerance));
+                fmu_log(s, fmi2OK, FMU_LOG_SOLVER, "fmi2SetupExperiment: tolerance %s sets rtol",
+                        fmu_num(a, tolerance));
             }
             fmu_model_drop(s); /* a model made for another start time is stale */
             s->t_start = startTime;

@@ -41,8 +41,8 @@ static void escape(char *out, size_t len, const char *in)
     out[o] = '\0';
 }
 
-static void deliver(fmi2CallbackLogger logger, fmi2ComponentEnvironment env, const char *name,
-                    fmi2Status status, fmu_log_category cat, const char *text)
+static void deliver(fmi2CallbackLogger logger, fmi2ComponentEnvironment env, const char *name, fmi2Status status,
+                    fmu_log_category cat, const char *text)
 {
     char msg[2 * FMU_MSG_MAX];
     escape(msg, sizeof msg, text);
@@ -65,8 +65,8 @@ void fmu_log(fmu *s, fmi2Status status, fmu_log_category cat, const char *fmt, .
     deliver(s->logger, s->env, s->name, status, cat, text);
 }
 
-void fmu_log_raw(fmi2CallbackLogger logger, fmi2ComponentEnvironment env, const char *instance_name,
-                 fmi2Status status, fmu_log_category cat, const char *fmt, ...)
+void fmu_log_raw(fmi2CallbackLogger logger, fmi2ComponentEnvironment env, const char *instance_name, fmi2Status status,
+                 fmu_log_category cat, const char *fmt, ...)
 {
     if (!logger) return;
     char text[FMU_MSG_MAX];
@@ -94,8 +94,7 @@ void fmu_drum_logger(void *ctx, drum_log_kind kind, const char *message)
         cat = FMU_LOG_STATUS_ERROR;
         break;
     }
-    if (s && message && wanted(s->log_mask, status, cat))
-        deliver(s->logger, s->env, s->name, status, cat, message);
+    if (s && message && wanted(s->log_mask, status, cat)) deliver(s->logger, s->env, s->name, status, cat, message);
 }
 
 int fmu_log_category_of(const char *name)

@@ -38,9 +38,8 @@ void fmu_log(struct fmu *s, fmi2Status status, fmu_log_category cat, const char 
     __attribute__((format(printf, 4, 5)));
 
 /* For the hosts' own rejection paths in fmi2Instantiate, before an instance exists. */
-void fmu_log_raw(fmi2CallbackLogger logger, fmi2ComponentEnvironment env, const char *instance_name,
-                 fmi2Status status, fmu_log_category cat, const char *fmt, ...)
-    __attribute__((format(printf, 6, 7)));
+void fmu_log_raw(fmi2CallbackLogger logger, fmi2ComponentEnvironment env, const char *instance_name, fmi2Status status,
+                 fmu_log_category cat, const char *fmt, ...) __attribute__((format(printf, 6, 7)));
 
 /* The shortest text that reads back as x ("0.0125", not "0.012500000000000001"). Call
  * between fmu_begin and fmu_finish, where the numeric locale is "C". */

@@ -34,8 +34,8 @@ static const struct {
     fmu_state state;
     uint32_t code;
 } state_codes[] = {
-    {FMU_INSTANTIATED, 1}, {FMU_INITIALIZATION_MODE, 2}, {FMU_STEP_COMPLETE, 3}, {FMU_STEP_FAILED, 4},
-    {FMU_TERMINATED, 5},   {FMU_ERROR, 6},
+    {FMU_INSTANTIATED, 1}, {FMU_INITIALIZATION_MODE, 2}, {FMU_STEP_COMPLETE, 3},
+    {FMU_STEP_FAILED, 4},  {FMU_TERMINATED, 5},          {FMU_ERROR, 6},
 };
 
 static uint32_t code_of(fmu_state st)
@@ -113,8 +113,8 @@ static int header_ok(fmu *s, const unsigned char *buf, size_t len)
     }
     uint64_t total = get_u64(&r);
     if (total != (uint64_t)len) {
-        fmu_log(s, fmi2Error, FMU_LOG_STATUS_ERROR, "%s: the state says it is %" PRIu64 " bytes long, but %zu were given",
-                fn, total, len);
+        fmu_log(s, fmi2Error, FMU_LOG_STATUS_ERROR,
+                "%s: the state says it is %" PRIu64 " bytes long, but %zu were given", fn, total, len);
         return 0;
     }
     byte_reader tail = {buf + len - CHECKSUM_LEN, CHECKSUM_LEN, 0, 0};
@@ -185,10 +185,11 @@ static int body_ok(fmu *s, byte_reader *r, fmu_snapshot *snap)
     size_t guid_len = strlen(fmu_guid);
     uint32_t n = get_u32(r);
     int same_guid = n == guid_len;
-    for (uint32_t i = 0; i < n && !r->short_read; i++) same_guid &= i < guid_len && get_u8(r) == (unsigned char)fmu_guid[i];
+    for (uint32_t i = 0; i < n && !r->short_read; i++)
+        same_guid &= i < guid_len && get_u8(r) == (unsigned char)fmu_guid[i];
     if (!same_guid || r->short_read) {
-        fmu_log(s, fmi2Error, FMU_LOG_STATUS_ERROR, "%s: the state was saved by another FMU or build (guid differs from %s)",
-                fn, fmu_guid);
+        fmu_log(s, fmi2Error, FMU_LOG_STATUS_ERROR,
+                "%s: the state was saved by another FMU or build (guid differs from %s)", fn, fmu_guid);
         return 0;
     }
     if (!state_of(get_u32(r), &snap->state)) {
@@ -226,7 +227,8 @@ static int body_ok(fmu *s, byte_reader *r, fmu_snapshot *snap)
     snap->stop_defined = (int)stop;
     uint64_t m = get_u64(r);
     if (r->short_read || m != (uint64_t)(r->len - r->pos)) {
-        fmu_log(s, fmi2Error, FMU_LOG_STATUS_ERROR, "%s: the model part's length does not match the state's length", fn);
+        fmu_log(s, fmi2Error, FMU_LOG_STATUS_ERROR, "%s: the model part's length does not match the state's length",
+                fn);
         return 0;
     }
     if (m > 0) {

@@ -26,8 +26,10 @@ fmu_snapshot *fmu_snapshot_new(fmu *owner)
 void fmu_snapshot_free(fmu_snapshot *snap)
 {
     if (!snap) return;
-    if (snap->prev) snap->prev->next = snap->next;
-    else snap->owner->snapshots = snap->next;
+    if (snap->prev)
+        snap->prev->next = snap->next;
+    else
+        snap->owner->snapshots = snap->next;
     if (snap->next) snap->next->prev = snap->prev;
     free(snap->model);
     snap->magic = 0;
@@ -99,8 +101,10 @@ static int restore_model(fmu *s, const fmu_snapshot *snap)
         drum *m = drum_create(snap->p, snap->t_start, fmu_drum_logger, s);
         fmu_model_drop(s);
         s->m = m;
-        if (m) memcpy(s->m_p, snap->p, sizeof snap->p);
-        else fmu_log(s, fmi2Error, FMU_LOG_STATUS_ERROR, "fmi2SetFMUstate: the model could not be created");
+        if (m)
+            memcpy(s->m_p, snap->p, sizeof snap->p);
+        else
+            fmu_log(s, fmi2Error, FMU_LOG_STATUS_ERROR, "fmi2SetFMUstate: the model could not be created");
         ok = m != NULL;
     }
     if (ok && snap->model && drum_state_load(s->m, snap->model, snap->model_len) != DRUM_OK) {
@@ -126,8 +130,9 @@ fmi2Status fmu_snapshot_restore(fmu *s, const fmu_snapshot *snap)
         status = fmu_model_apply_inputs(s);
         if (status <= fmi2Warning && s->m && drum_time(s->m) != snap->time) {
             char a[FMU_NUM_LEN], b[FMU_NUM_LEN];
-            fmu_log(s, fmi2Error, FMU_LOG_STATUS_ERROR, "fmi2SetFMUstate: the model restored time %s, the state holds %s",
-                    fmu_num(a, drum_time(s->m)), fmu_num(b, snap->time));
+            fmu_log(s, fmi2Error, FMU_LOG_STATUS_ERROR,
+                    "fmi2SetFMUstate: the model restored time %s, the state holds %s", fmu_num(a, drum_time(s->m)),
+                    fmu_num(b, snap->time));
             status = fmi2Error;
         }
         if (status > fmi2Warning) s->state = FMU_ERROR;

@@ -44,8 +44,8 @@ static const fmu_var *lookup(fmu *s, const char *fn, fmi2ValueReference vr, fmu_
     if (!v) {
         fmu_log(s, fmi2Error, FMU_LOG_STATUS_ERROR, "%s: no variable has value reference %u", fn, vr);
     } else if (v->type != type) {
-        fmu_log(s, fmi2Error, FMU_LOG_STATUS_ERROR, "%s: %s (value reference %u) is of type %s, not %s", fn, v->name, vr,
-                type_names[v->type], type_names[type]);
+        fmu_log(s, fmi2Error, FMU_LOG_STATUS_ERROR, "%s: %s (value reference %u) is of type %s, not %s", fn, v->name,
+                vr, type_names[v->type], type_names[type]);
         v = NULL;
     }
     return v;
@@ -107,8 +107,8 @@ static fmi2Status get_values(fmu *s, const char *fn, fmu_type type, const fmi2Va
             if (!isfinite(x)) {
                 char a[FMU_NUM_LEN], b[FMU_NUM_LEN];
                 fmu_log(s, fmi2Error, FMU_LOG_STATUS_ERROR,
-                        "%s: %s = %s at t = %s is not a finite number: the model's state has degenerated", fn,
-                        v->name, fmu_num(a, x), fmu_num(b, fmu_time(s)));
+                        "%s: %s = %s at t = %s is not a finite number: the model's state has degenerated", fn, v->name,
+                        fmu_num(a, x), fmu_num(b, fmu_time(s)));
                 status = fmi2Error;
             }
         } else {
@@ -144,7 +144,8 @@ static int settable(fmu *s, const char *fn, const fmu_var *v, double x)
                 "%s: %s is a fixed parameter, settable only before fmi2ExitInitializationMode (state is %s)", fn,
                 v->name, fmu_state_name(s->state));
     } else if (v->causality == FMU_PARAMETER && !param_value_ok((drum_param_id)v->index, x, msg, sizeof msg)) {
-        fmu_log(s, fmi2Error, FMU_LOG_STATUS_ERROR, "%s: %s; %s keeps %s", fn, msg, v->name, fmu_num(a, s->p[v->index]));
+        fmu_log(s, fmi2Error, FMU_LOG_STATUS_ERROR, "%s: %s; %s keeps %s", fn, msg, v->name,
+                fmu_num(a, s->p[v->index]));
     } else if (v->causality == FMU_INPUT && drum_omega_check(x, msg, sizeof msg) != DRUM_OK) {
         /* Omega is the only input (FMU_IN_COUNT == 1); the model owns its rule */
         fmu_log(s, fmi2Error, FMU_LOG_STATUS_ERROR, "%s: %s; %s keeps %s", fn, msg, v->name,

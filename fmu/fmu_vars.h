@@ -31,8 +31,8 @@ extern const char fmu_guid[];
 extern const char fmu_model_identifier[];
 extern const fmu_var fmu_vars[];
 extern const int fmu_var_count;
-extern const int fmu_vr_index[];       /* vr -> position in fmu_vars, -1 for a gap */
-extern const unsigned fmu_vr_limit;    /* one past the largest vr */
+extern const int fmu_vr_index[];    /* vr -> position in fmu_vars, -1 for a gap */
+extern const unsigned fmu_vr_limit; /* one past the largest vr */
 extern const int fmu_param_index[DRUM_P_COUNT];
 extern const int fmu_input_index[FMU_IN_COUNT];
 

@@ -38,10 +38,7 @@ static void fail(int line, const char *fmt, ...)
     failed = 1;
 }
 
-static char *attr(xmlNode *n, const char *name)
-{
-    return (char *)xmlGetProp(n, (const xmlChar *)name);
-}
+static char *attr(xmlNode *n, const char *name) { return (char *)xmlGetProp(n, (const xmlChar *)name); }
 
 static int is_elem(xmlNode *n, const char *name)
 {
@@ -60,8 +57,7 @@ static int is_c_identifier(const char *s)
 {
     if (!s || !*s || !((*s >= 'A' && *s <= 'Z') || (*s >= 'a' && *s <= 'z') || *s == '_')) return 0;
     for (; *s; s++)
-        if (!((*s >= 'A' && *s <= 'Z') || (*s >= 'a' && *s <= 'z') || (*s >= '0' && *s <= '9') || *s == '_'))
-            return 0;
+        if (!((*s >= 'A' && *s <= 'Z') || (*s >= 'a' && *s <= 'z') || (*s >= '0' && *s <= '9') || *s == '_')) return 0;
     return 1;
 }
 
@@ -106,7 +102,8 @@ static int read_vars(xmlNode *mv, var *vars)
         v->var_attr = attr(sv, "variability");
         v->causality = v->cau_attr ? v->cau_attr : "local";
         v->variability = v->var_attr ? v->var_attr : "continuous";
-        if (!is_c_identifier(v->name)) fail(v->line, "variable name \"%s\" is not a C identifier", v->name ? v->name : "");
+        if (!is_c_identifier(v->name))
+            fail(v->line, "variable name \"%s\" is not a C identifier", v->name ? v->name : "");
         char *end = NULL;
         errno = 0;
         v->vr = vr ? strtoul(vr, &end, 10) : 0;
@@ -115,7 +112,10 @@ static int read_vars(xmlNode *mv, var *vars)
         xmlFree(vr);
         xmlNode *t = NULL;
         for (xmlNode *c = sv->children; c; c = c->next)
-            if (c->type == XML_ELEMENT_NODE && !is_elem(c, "Annotations")) { t = c; break; }
+            if (c->type == XML_ELEMENT_NODE && !is_elem(c, "Annotations")) {
+                t = c;
+                break;
+            }
         if (!t) {
             fail(v->line, "variable %s has no type element", v->name);
             continue;
@@ -147,13 +147,18 @@ static void write_table(FILE *f, var *vars, int n, const char *guid, const char 
     for (int i = 0; i < n; i++) {
         var *v = &vars[i];
         const char *prefix = "";
-        if (strcmp(v->causality, "parameter") == 0) prefix = "DRUM_P_", n_par++;
-        else if (strcmp(v->causality, "input") == 0) prefix = "FMU_IN_", n_in++;
-        else prefix = "DRUM_Y_", n_res++;
+        if (strcmp(v->causality, "parameter") == 0)
+            prefix = "DRUM_P_", n_par++;
+        else if (strcmp(v->causality, "input") == 0)
+            prefix = "FMU_IN_", n_in++;
+        else
+            prefix = "DRUM_Y_", n_res++;
         char start[64] = "0", min[64] = "0", max[64] = "0";
         int is_bool = strcmp(v->type, "Boolean") == 0;
-        if (v->start && is_bool) snprintf(start, sizeof start, "%d", strcmp(v->start, "true") == 0 || strcmp(v->start, "1") == 0);
-        else if (v->start) number(v->start, v->line, "start", v->name, start);
+        if (v->start && is_bool)
+            snprintf(start, sizeof start, "%d", strcmp(v->start, "true") == 0 || strcmp(v->start, "1") == 0);
+        else if (v->start)
+            number(v->start, v->line, "start", v->name, start);
         if (v->min) number(v->min, v->line, "min", v->name, min);
         if (v->max) number(v->max, v->line, "max", v->name, max);
         if (strcmp(v->causality, "parameter") == 0 && (!v->start || !v->min || !v->max))
@@ -162,8 +167,8 @@ static void write_table(FILE *f, var *vars, int n, const char *guid, const char 
         fprintf(f, "    {%luu, \"%s\", %s, %s, %s, %s%s, %d, %d, %d, %s, %s, %s},\n", v->vr, v->name,
                 enum_of(v->type, types, type_enums, v->line, "type"),
                 enum_of(v->causality, caus, caus_enums, v->line, "causality"),
-                enum_of(v->variability, vars_, var_enums, v->line, "variability"), prefix, v->name,
-                v->start != NULL, v->min != NULL, v->max != NULL, start, min, max);
+                enum_of(v->variability, vars_, var_enums, v->line, "variability"), prefix, v->name, v->start != NULL,
+                v->min != NULL, v->max != NULL, start, min, max);
         if (v->vr + 1 > limit) limit = v->vr + 1;
         for (int j = 0; j < i; j++)
             if (vars[j].vr == v->vr) fail(v->line, "%s has the value reference of %s", v->name, vars[j].name);
@@ -188,9 +193,14 @@ static void write_table(FILE *f, var *vars, int n, const char *guid, const char 
         if (strcmp(vars[i].causality, "input") == 0) fprintf(f, "    [FMU_IN_%s] = %d,\n", vars[i].name, i);
     fprintf(f, "};\n\n");
 
-    fprintf(f, "_Static_assert(%d == DRUM_P_COUNT, \"modelDescription.xml must hold one parameter per DRUM_P_ id\");\n", n_par);
-    fprintf(f, "_Static_assert(%d == DRUM_Y_COUNT, \"modelDescription.xml must hold one output or local per DRUM_Y_ id\");\n", n_res);
-    fprintf(f, "_Static_assert(%d == FMU_IN_COUNT, \"modelDescription.xml must hold one input per FMU_IN_ id\");\n\n", n_in);
+    fprintf(f, "_Static_assert(%d == DRUM_P_COUNT, \"modelDescription.xml must hold one parameter per DRUM_P_ id\");\n",
+            n_par);
+    fprintf(
+        f,
+        "_Static_assert(%d == DRUM_Y_COUNT, \"modelDescription.xml must hold one output or local per DRUM_Y_ id\");\n",
+        n_res);
+    fprintf(f, "_Static_assert(%d == FMU_IN_COUNT, \"modelDescription.xml must hold one input per FMU_IN_ id\");\n\n",
+            n_in);
     fprintf(f, "/* With the counts above, a duplicate case label (a compile error) is the only way an id\n"
                " * could be missing, so each id appears exactly once. Never called. */\n");
     fprintf(f, "__attribute__((unused)) static void fmu_ids_appear_once(int p, int y, int in)\n{\n");
@@ -199,9 +209,9 @@ static void write_table(FILE *f, var *vars, int n, const char *guid, const char 
         fprintf(f, "    switch (%s) {\n", groups[g][0]);
         for (int i = 0; i < n; i++) {
             const char *c = vars[i].causality;
-            int in_group = g == 0 ? strcmp(c, "parameter") == 0
-                         : g == 2 ? strcmp(c, "input") == 0
-                                  : strcmp(c, "parameter") != 0 && strcmp(c, "input") != 0;
+            int in_group = g == 0   ? strcmp(c, "parameter") == 0
+                           : g == 2 ? strcmp(c, "input") == 0
+                                    : strcmp(c, "parameter") != 0 && strcmp(c, "input") != 0;
             if (in_group) fprintf(f, "    case %s%s:\n", groups[g][1], vars[i].name);
         }
         fprintf(f, "    default: break;\n    }\n");
@@ -245,7 +255,8 @@ int main(int argc, char **argv)
     char *ident = cs ? attr(cs, "modelIdentifier") : NULL;
     if (!version || strcmp(version, "2.0") != 0) fail(root->line, "fmiVersion must be 2.0");
     if (!guid || strpbrk(guid, "\"\\")) fail(root->line, "guid missing or holds a quote or backslash");
-    if (!ident || !is_c_identifier(ident)) fail(root->line, "CoSimulation modelIdentifier missing or not an identifier");
+    if (!ident || !is_c_identifier(ident))
+        fail(root->line, "CoSimulation modelIdentifier missing or not an identifier");
 
     static var vars[MAX_VARS];
     int n = failed ? 0 : read_vars(child(root, "ModelVariables"), vars);

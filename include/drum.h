@@ -42,30 +42,30 @@ typedef enum {
 
 /* Outputs and diagnostics, read with drum_outputs. */
 typedef enum {
-    DRUM_Y_theta,       /* pile angle [rad] */
-    DRUM_Y_flux,        /* Q at x = 0 [m2/s] */
-    DRUM_Y_torque,      /* load torque on the drive [N m] */
-    DRUM_Y_theta_dot,   /* d(theta)/dt [rad/s] */
-    DRUM_Y_flowing,     /* 1 while flowing, 0 at rest */
-    DRUM_Y_avalanches,  /* releases so far */
-    DRUM_Y_theta_stop,  /* theta at the end of the last avalanche [rad]; theta_0 before any */
-    DRUM_Y_depth,       /* layer depth D at x = 0 [m] */
-    DRUM_Y_mass,        /* integral(h dx) [m2], 0 to round-off */
-    DRUM_Y_moment,      /* integral(x h dx) [m3], 0 to round-off */
-    DRUM_Y_steps,       /* integrator steps taken so far (both integrators) */
-    DRUM_Y_rhs_evals,   /* right-hand-side (or projection flux) evaluations so far */
-    DRUM_Y_jac_evals,   /* Jacobian evaluations so far */
-    DRUM_Y_inertia,     /* the bed's moment of inertia about the drum axis [kg m2] */
+    DRUM_Y_theta,      /* pile angle [rad] */
+    DRUM_Y_flux,       /* Q at x = 0 [m2/s] */
+    DRUM_Y_torque,     /* load torque on the drive [N m] */
+    DRUM_Y_theta_dot,  /* d(theta)/dt [rad/s] */
+    DRUM_Y_flowing,    /* 1 while flowing, 0 at rest */
+    DRUM_Y_avalanches, /* releases so far */
+    DRUM_Y_theta_stop, /* theta at the end of the last avalanche [rad]; theta_0 before any */
+    DRUM_Y_depth,      /* layer depth D at x = 0 [m] */
+    DRUM_Y_mass,       /* integral(h dx) [m2], 0 to round-off */
+    DRUM_Y_moment,     /* integral(x h dx) [m3], 0 to round-off */
+    DRUM_Y_steps,      /* integrator steps taken so far (both integrators) */
+    DRUM_Y_rhs_evals,  /* right-hand-side (or projection flux) evaluations so far */
+    DRUM_Y_jac_evals,  /* Jacobian evaluations so far */
+    DRUM_Y_inertia,    /* the bed's moment of inertia about the drum axis [kg m2] */
     DRUM_Y_COUNT
 } drum_output_id;
 
 /* The integrator of the flowing regime (DRUM_P_solver; docs/model.md, "Regimes and
  * integrators"), the values of the FMU's parameter solver. */
 typedef enum {
-    DRUM_SOLVER_AUTO = 1,         /* the projection stepper while faces arrest, CVODE once every face
+    DRUM_SOLVER_AUTO = 1,       /* the projection stepper while faces arrest, CVODE once every face
                                      has slid for a while (continuous flow) */
-    DRUM_SOLVER_PROJECTION = 2,   /* the projection stepper only: exact Coulomb friction */
-    DRUM_SOLVER_CVODE = 3,        /* CVODE only: BDF with regularised friction (the cross-check) */
+    DRUM_SOLVER_PROJECTION = 2, /* the projection stepper only: exact Coulomb friction */
+    DRUM_SOLVER_CVODE = 3,      /* CVODE only: BDF with regularised friction (the cross-check) */
 } drum_solver;
 
 /* The fidelity level (DRUM_P_model; docs/model.md, "The quasi_steady level"), the values of the
@@ -94,9 +94,9 @@ typedef struct drum drum;
 /* Static facts about each parameter: name, valid open/closed range, default. */
 typedef struct {
     const char *name;
-    double min, max;     /* bounds of the valid range */
-    int min_open;        /* 1: value must be > min, 0: >= min */
-    int max_open;        /* 1: value must be < max, 0: <= max */
+    double min, max; /* bounds of the valid range */
+    int min_open;    /* 1: value must be > min, 0: >= min */
+    int max_open;    /* 1: value must be < max, 0: <= max */
     int is_integer;
     double start;
 } drum_param_info;

@@ -48,15 +48,15 @@ typedef enum {
 typedef struct {
     /* from the parameters */
     double R, mu1, dmu, delta, I0, d, g;
-    double omega;            /* drum rate [rad/s]; its sign mirrors the solution */
+    double omega; /* drum rate [rad/s]; its sign mirrors the solution */
     drum_tss_angle angle;
     drum_tss_closure closure;
     /* the solution, for |omega| (theta carries omega's sign) */
-    double theta;            /* pile angle [rad] */
-    double C;                /* eq. 63's C at that angle [1] */
-    double s0;               /* s at x = 0 [1] */
-    double mean_s;           /* <s> (mean slope) or <s>_w (least squares) [1] */
-    int iterations;          /* of the root finder in theta */
+    double theta;   /* pile angle [rad] */
+    double C;       /* eq. 63's C at that angle [1] */
+    double s0;      /* s at x = 0 [1] */
+    double mean_s;  /* <s> (mean slope) or <s>_w (least squares) [1] */
+    int iterations; /* of the root finder in theta */
 } drum_tss;
 
 /* C of eq. 63 at angle theta: Omega R^2 d / (4 I0 sqrt(g cos theta)) (delta / dmu)^(5/2). */
@@ -74,11 +74,11 @@ drum_status drum_tss_solve(drum_tss *t, const double p[DRUM_P_COUNT], double ome
 double drum_tss_mean_s(double C, drum_tss_angle angle, drum_tss_closure closure);
 
 /* The solution's profiles, x in [-R, R] (NaN outside), z in the frame tilted at theta. */
-double drum_tss_s(const drum_tss *t, double x);     /* (tan(theta) - mu1 - dh/dx) / dmu, eq. 70 */
-double drum_tss_h(const drum_tss *t, double x);     /* free surface from the line, eq. 71 [m] */
-double drum_tss_D(const drum_tss *t, double x);     /* layer depth h - Y = dmu s / delta [m] */
-double drum_tss_Y(const drum_tss *t, double x);     /* yield surface, eq. 50 [m] */
-double drum_tss_flux(const drum_tss *t, double x);  /* Q(x) of eq. 56 [m2/s]; Omega (R^2 - x^2)/2 */
+double drum_tss_s(const drum_tss *t, double x);    /* (tan(theta) - mu1 - dh/dx) / dmu, eq. 70 */
+double drum_tss_h(const drum_tss *t, double x);    /* free surface from the line, eq. 71 [m] */
+double drum_tss_D(const drum_tss *t, double x);    /* layer depth h - Y = dmu s / delta [m] */
+double drum_tss_Y(const drum_tss *t, double x);    /* yield surface, eq. 50 [m] */
+double drum_tss_flux(const drum_tss *t, double x); /* Q(x) of eq. 56 [m2/s]; Omega (R^2 - x^2)/2 */
 /* Velocity u(z) [m/s] at x: eq. 53 integrated from the yield surface (0 below Y, NaN above h). */
 double drum_tss_u(const drum_tss *t, double x, double z);
 

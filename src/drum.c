@@ -65,9 +65,10 @@ void drum_enter_rest(drum *m)
         /* once per avalanche, so that a host can follow the integrators' work (logSolver) */
         long steps, rhs, jac;
         drum_solver_counters(m, &steps, &rhs, &jac);
-        drum_logf(m, DRUM_LOG_SOLVER, "after avalanche %ld: projection stepper %ld steps, %ld flux evaluations "
-                  "(%ld steps redone); CVODE %ld steps, %ld right-hand sides, %ld Jacobians", m->avalanches,
-                  m->pj_steps, m->pj_evals, m->pj_redone, steps, rhs, jac);
+        drum_logf(m, DRUM_LOG_SOLVER,
+                  "after avalanche %ld: projection stepper %ld steps, %ld flux evaluations "
+                  "(%ld steps redone); CVODE %ld steps, %ld right-hand sides, %ld Jacobians",
+                  m->avalanches, m->pj_steps, m->pj_evals, m->pj_redone, steps, rhs, jac);
     }
 }
 
@@ -93,8 +94,10 @@ static drum_status start_steady(drum *m, double omega)
             m->theta = m->p[DRUM_P_theta_0];
             drum_enter_rest(m);
         }
-        drum_logf(m, DRUM_LOG_WARNING, "start = steady at Omega = 0 rad/s: no continuous flow is steady in a drum "
-                  "at rest; the pile starts at rest at theta_0 = %.6g deg", m->p[DRUM_P_theta_0] * 180.0 / M_PI);
+        drum_logf(m, DRUM_LOG_WARNING,
+                  "start = steady at Omega = 0 rad/s: no continuous flow is steady in a drum "
+                  "at rest; the pile starts at rest at theta_0 = %.6g deg",
+                  m->p[DRUM_P_theta_0] * 180.0 / M_PI);
         return DRUM_WARNING;
     }
     if ((int)m->p[DRUM_P_model] == DRUM_MODEL_QUASI_STEADY) {
@@ -118,9 +121,11 @@ static drum_status start_steady(drum *m, double omega)
               m->theta * 180.0 / M_PI, umin);
     /* auto hands a face slower than u_lo to the projection stepper, whose steady state differs */
     if (solver == DRUM_SOLVER_AUTO && umin < m->c.u_hi) {
-        drum_logf(m, DRUM_LOG_WARNING, "start = steady at Omega = %g rad/s: the slowest face of the steady flow "
+        drum_logf(m, DRUM_LOG_WARNING,
+                  "start = steady at Omega = %g rad/s: the slowest face of the steady flow "
                   "slides at %.3g m/s, below the %.3g m/s that keeps CVODE in charge with solver = auto; the run "
-                  "will leave this state for the projection stepper's", omega, umin, m->c.u_hi);
+                  "will leave this state for the projection stepper's",
+                  omega, umin, m->c.u_hi);
         return DRUM_WARNING;
     }
     return DRUM_OK;
@@ -179,8 +184,7 @@ static drum_status build(drum *m, const double p[DRUM_P_COUNT])
     m->pj_Uh = malloc(sizeof(double) * (size_t)(N + 1));
     m->pj_V = malloc(sizeof(double) * (size_t)(N + 1));
     m->pj_R = malloc(sizeof(double) * (size_t)(N + 1));
-    if (!m->x || !m->h || !m->U || !m->Dw || !m->Qw || !m->pj_h || !m->pj_U || !m->pj_phi || !m->pj_psi ||
-        !m->pj_Uh) {
+    if (!m->x || !m->h || !m->U || !m->Dw || !m->Qw || !m->pj_h || !m->pj_U || !m->pj_phi || !m->pj_psi || !m->pj_Uh) {
         drum_logf(m, DRUM_LOG_ERROR, "out of memory for N = %d cells", N);
         return DRUM_ERROR;
     }
@@ -242,8 +246,7 @@ static int check_validity(drum *m, double omega)
     const double K = c->delta * c->I0 * sqrt(c->g * ct) / (c->d * c->dmu);
     const double Q = 0.5 * fabs(omega) * c->R * c->R;
     const double D = pow(35.0 * Q / (4.0 * K), 2.0 / 7.0); /* Q = (4/35) K D^(7/2), eq. 82 */
-    const double C = fabs(omega) * c->R * c->R * c->d / (4.0 * c->I0 * sqrt(c->g * ct)) *
-                     pow(c->delta / c->dmu, 2.5);
+    const double C = fabs(omega) * c->R * c->R * c->d / (4.0 * c->I0 * sqrt(c->g * ct)) * pow(c->delta / c->dmu, 2.5);
     const double low_flux = c->delta * D / c->dmu;
     const int outside = C >= 2.0 / 15.0 || D > 0.5 * c->R || low_flux > 0.5;
     const int warn = outside && !m->warned_validity;
@@ -303,8 +306,7 @@ drum_status drum_set_omega(drum *m, double omega)
      * (0 <-> 0.1 rad/s) only the restart agrees with tighter tolerances. So: a restart for
      * changes above 5 percent of the larger rate (docs/benchmarks.md, "Input changes"). */
     const double jump = fabs(omega - m->omega);
-    if (jump > DRUM_OMEGA_JUMP * fmax(fabs(omega), fabs(m->omega)) && m->regime == REGIME_FLOWING)
-        m->need_reinit = 1;
+    if (jump > DRUM_OMEGA_JUMP * fmax(fabs(omega), fabs(m->omega)) && m->regime == REGIME_FLOWING) m->need_reinit = 1;
     /* CVODE steps past the communication point and interpolates back to it, so its solution
      * beyond t was made with the old rate and a new one would act only from its next step on.
      * In steady flow that step is seconds long: a slow ramp of Omega left every output frozen
@@ -324,8 +326,10 @@ static void to_cvode(drum *m)
 {
     m->integ = INTEG_CVODE;
     m->need_reinit = 1;
-    drum_logf(m, DRUM_LOG_EVENT, "continuous flow at t = %.9g s: every face has slid faster than %g m/s "
-              "for %g s, CVODE takes over", m->t, m->c.u_hi, m->c.dwell);
+    drum_logf(m, DRUM_LOG_EVENT,
+              "continuous flow at t = %.9g s: every face has slid faster than %g m/s "
+              "for %g s, CVODE takes over",
+              m->t, m->c.u_hi, m->c.dwell);
 }
 
 static void to_projection(drum *m)
@@ -379,13 +383,17 @@ drum_status drum_advance(drum *m, double t_end)
             const drum_status st = drum_proj_advance(m, t_end, &budget, &ev);
             if (st != DRUM_OK) {
                 if (budget <= 0)
-                    drum_logf(m, DRUM_LOG_WARNING, "max_steps = %.0f projection steps taken by t = %.17g s, short "
-                              "of t = %.17g s: the step is discarded there", m->p[DRUM_P_max_steps], m->t, t_end);
+                    drum_logf(m, DRUM_LOG_WARNING,
+                              "max_steps = %.0f projection steps taken by t = %.17g s, short "
+                              "of t = %.17g s: the step is discarded there",
+                              m->p[DRUM_P_max_steps], m->t, t_end);
                 m->out_valid = 0;
                 return st;
             }
-            if (ev == PROJ_STOPPED) drum_enter_rest(m);
-            else if (ev == PROJ_DWELLED) to_cvode(m);
+            if (ev == PROJ_STOPPED)
+                drum_enter_rest(m);
+            else if (ev == PROJ_DWELLED)
+                to_cvode(m);
         } else {
             double t_reached;
             drum_cv_event ev;
@@ -397,8 +405,10 @@ drum_status drum_advance(drum *m, double t_end)
                 return st;
             }
             m->t = m->ts = t_reached;
-            if (ev == CV_EV_STOPPED) drum_enter_rest(m);
-            else if (ev == CV_EV_SLOW) to_projection(m);
+            if (ev == CV_EV_STOPPED)
+                drum_enter_rest(m);
+            else if (ev == CV_EV_SLOW)
+                to_projection(m);
         }
     }
     m->out_valid = 0; /* a logger that read the outputs during an event filled the cache */

@@ -28,7 +28,7 @@
  * the large g_i on the deposit side, one-signed; drum_remove_mass_defect (drum_rhs.c)
  * takes the defect out of h at every stop. */
 #define IDX_G(i) (2 * (i))
-#define IDX_U(j) (2 * (j) - 1)
+#define IDX_U(j) (2 * (j)-1)
 #define BAND_HALF 2
 
 typedef enum { REGIME_REST = 0, REGIME_FLOWING = 1 } drum_regime;
@@ -39,8 +39,8 @@ typedef enum {
     VAR_BAND_MIRROR = 0, /* BDF, Newton, banded direct LU from both ends (exact mirror symmetry);
                            theta's coupling left out of the matrix */
     VAR_BAND_EXACT,      /* the same with theta's rank-one coupling added (Sherman-Morrison) */
-    VAR_GMRES,       /* BDF, Newton-Krylov (GMRES) preconditioned by the band */
-    VAR_ADAMS,          /* Adams-Moulton with fixed-point iteration (non-stiff) */
+    VAR_GMRES,           /* BDF, Newton-Krylov (GMRES) preconditioned by the band */
+    VAR_ADAMS,           /* Adams-Moulton with fixed-point iteration (non-stiff) */
     VAR_BAND_PLAIN,      /* banded LU in the natural order: mirror symmetric only to the tolerance */
     VAR_COUNT
 } drum_cv_variant;
@@ -60,22 +60,22 @@ typedef enum { INTEG_PROJ = 0, INTEG_CVODE = 1 } drum_integ;
  * beyond theta's own. */
 typedef struct {
     int N;
-    double R, dx, M2;      /* M2 = sum of x_i^2 dx, the discrete second moment (see drum_rhs.c) */
+    double R, dx, M2; /* M2 = sum of x_i^2 dx, the discrete second moment (see drum_rhs.c) */
     double mu1, dmu, delta;
     double g, d, I0;
-    double eps;            /* u_reg: velocity scale of the regularisation [m/s] */
-    double u_stop;         /* all faces slower than this (and statically stable): rest */
-    double u_hi, u_lo;     /* auto: CVODE takes over when every face is faster than u_hi, hands
+    double eps;        /* u_reg: velocity scale of the regularisation [m/s] */
+    double u_stop;     /* all faces slower than this (and statically stable): rest */
+    double u_hi, u_lo; /* auto: CVODE takes over when every face is faster than u_hi, hands
                               back when one is slower than u_lo (drum.c) */
-    double dwell;          /* auto: ... for this long [s] */
-    double D_coef0;        /* D(U) = D_coef0 (cos theta)^(-1/5) (U^2 + eps^2)^(1/5), eq. 82 */
+    double dwell;      /* auto: ... for this long [s] */
+    double D_coef0;    /* D(U) = D_coef0 (cos theta)^(-1/5) (U^2 + eps^2)^(1/5), eq. 82 */
 } drum_const;
 
 /* The coefficients that depend on theta, computed once per evaluation. */
 typedef struct {
-    double ct, st, tt;     /* cos, sin, tan of theta */
-    double G;              /* (5/7) g cos(theta), the momentum balance's gravity */
-    double dcoef;          /* D_coef0 (cos theta)^(-1/5): D = dcoef |U|^(2/5) */
+    double ct, st, tt; /* cos, sin, tan of theta */
+    double G;          /* (5/7) g cos(theta), the momentum balance's gravity */
+    double dcoef;      /* D_coef0 (cos theta)^(-1/5): D = dcoef |U|^(2/5) */
 } drum_frame;
 
 static inline drum_frame drum_frame_of(const drum_const *c, double theta)
@@ -105,11 +105,11 @@ struct drum {
      * rest or omega last changed, not summed step by step, so that the release time does not
      * depend on the communication grid. */
     double rest_t, rest_theta;
-    double *h;             /* N cells */
-    double *U;             /* N+1 faces, U[0] = U[N] = 0 */
-    double *x;             /* cell centres, N, exactly antisymmetric */
-    double *Dw, *Qw;       /* work on the N+1 faces: D and Q (drum_rhs), wave speed and Q (drum_proj) */
-    N_Vector y;            /* CVODE's unknowns, length 2N-1 */
+    double *h;       /* N cells */
+    double *U;       /* N+1 faces, U[0] = U[N] = 0 */
+    double *x;       /* cell centres, N, exactly antisymmetric */
+    double *Dw, *Qw; /* work on the N+1 faces: D and Q (drum_rhs), wave speed and Q (drum_proj) */
+    N_Vector y;      /* CVODE's unknowns, length 2N-1 */
     long avalanches;
     double theta_stop;
 
@@ -119,16 +119,16 @@ struct drum {
     SUNMatrix A;
     SUNLinearSolver LS;
     /* only for the variants of drum_variants.c */
-    N_Vector jac_c;           /* df/dtheta at the last Jacobian */
-    SUNMatrix Psaved;         /* GMRES: the banded Jacobian the preconditioner was built from */
-    SUNLinearSolver Pls;      /* GMRES: band LU of the preconditioner */
-    SUNNonlinearSolver NLS;   /* Adams: fixed-point iteration */
+    N_Vector jac_c;         /* df/dtheta at the last Jacobian */
+    SUNMatrix Psaved;       /* GMRES: the banded Jacobian the preconditioner was built from */
+    SUNLinearSolver Pls;    /* GMRES: band LU of the preconditioner */
+    SUNNonlinearSolver NLS; /* Adams: fixed-point iteration */
     N_Vector atol;
     double out_cache[DRUM_Y_COUNT];
-    int out_valid;         /* out_cache holds the outputs of the current state */
-    int warned_validity;   /* the validity warning is given once until Omega is back in range */
-    int need_reinit;       /* set at a regime switch, an input jump or after a failure */
-    int start_pending;     /* start = steady and no advance yet: a new Omega makes a new steady state */
+    int out_valid;       /* out_cache holds the outputs of the current state */
+    int warned_validity; /* the validity warning is given once until Omega is back in range */
+    int need_reinit;     /* set at a regime switch, an input jump or after a failure */
+    int start_pending;   /* start = steady and no advance yet: a new Omega makes a new steady state */
     /* Solver counters accumulated over every CVODE run. CVodeReInit clears the step and RHS
      * counts at once but the Jacobian count only inside the next CVode call, so totals are
      * advanced by differences read after each CVode call, from zero after each ReInit. */
@@ -142,19 +142,19 @@ struct drum {
     int pj_valid, pj_stop; /* the look-ahead step from ts is computed; it ends at rest */
     double pj_dt, pj_theta, pj_alpha, pj_umin;
     double pj_cend, pj_cnext; /* wave speed at the end of the last step computed, of the look-ahead */
-    double pj_c;           /* wave speed of the stored state; NAN: not known */
-    int pj_moved;          /* a face has moved since the release */
-    int pj_moves;          /* one moves at the end of the look-ahead step */
+    double pj_c;              /* wave speed of the stored state; NAN: not known */
+    int pj_moved;             /* a face has moved since the release */
+    int pj_moves;             /* one moves at the end of the look-ahead step */
     double *pj_h, *pj_U, *pj_Uh, *pj_phi, *pj_psi;
     double *pj_V, *pj_R;
     long pj_steps, pj_evals, pj_redone; /* quasi_steady: pj_steps counts its advances */
 
     /* The quasi_steady level (drum_qs.c), constants made at creation. */
-    double qs_C1;          /* C of eq. 63 per unit |Omega| at theta = 0 */
-    double qs_kw;          /* <s>_w / s(0) of the low-flux surface, (3/4) B(1/2, 16/7) */
-    double qs_J;           /* integral(h^2 dx) / (2 R^3 dmu^2 s(0)^2) of the low-flux surface */
-    double qs_omega_av;    /* estimate of the Omega below which the inertial model avalanches */
-    int qs_warned;         /* its validity warning is given once until Omega is back in range */
+    double qs_C1;       /* C of eq. 63 per unit |Omega| at theta = 0 */
+    double qs_kw;       /* <s>_w / s(0) of the low-flux surface, (3/4) B(1/2, 16/7) */
+    double qs_J;        /* integral(h^2 dx) / (2 R^3 dmu^2 s(0)^2) of the low-flux surface */
+    double qs_omega_av; /* estimate of the Omega below which the inertial model avalanches */
+    int qs_warned;      /* its validity warning is given once until Omega is back in range */
 };
 
 /* Counters stop at 2^53: beyond it a count is no longer exact in the double output that
@@ -180,8 +180,7 @@ static inline double sigma_reg(double u, double *dsigma)
 
 /* drum_rhs.c */
 int drum_rhs(sunrealtype t, N_Vector y, N_Vector ydot, void *user);
-int drum_jac(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix J, void *user,
-             N_Vector t1, N_Vector t2, N_Vector t3);
+int drum_jac(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix J, void *user, N_Vector t1, N_Vector t2, N_Vector t3);
 int drum_root(sunrealtype t, N_Vector y, sunrealtype *g, void *user);
 double drum_D(const drum_frame *f, const drum_const *c, double U);
 double drum_total_flux(const drum *m, const double *U, const drum_frame *f);
@@ -189,7 +188,6 @@ double drum_theta_of(const drum *m, const double *y);
 void drum_pile_to_solver(drum *m);
 void drum_solver_to_pile(drum *m);
 void drum_remove_mass_defect(drum *m);
-
 
 /* drum_kernels.c */
 void drum_kernels_vector(N_Vector v);
@@ -201,16 +199,15 @@ static inline int drum_band_shape_ok(const SUNMatrixContent_Band a) { return a->
 sunindextype drum_band_lu(SUNMatrixContent_Band a, sunindextype *piv);
 /* Solve with drum_band_lu's factors in place of x: 0, or -1 for a matrix of another shape. */
 int drum_band_solve(const SUNMatrixContent_Band a, const sunindextype *piv, double *x);
-int drum_band_solve2(const SUNMatrixContent_Band a, const sunindextype *pa, double *xa,
-                     const SUNMatrixContent_Band b, const sunindextype *pb, double *xb);
+int drum_band_solve2(const SUNMatrixContent_Band a, const sunindextype *pa, double *xa, const SUNMatrixContent_Band b,
+                     const sunindextype *pb, double *xb);
 
 /* The first member of a custom direct solver's content (drum_direct_ls). */
 typedef struct drum_ls_head {
     sunindextype last_flag;
     void (*free_content)(struct drum_ls_head *content);
 } drum_ls_head;
-SUNLinearSolver drum_direct_ls(SUNContext ctx, drum_ls_head *content,
-                               int (*setup)(SUNLinearSolver, SUNMatrix),
+SUNLinearSolver drum_direct_ls(SUNContext ctx, drum_ls_head *content, int (*setup)(SUNLinearSolver, SUNMatrix),
                                int (*solve)(SUNLinearSolver, SUNMatrix, N_Vector, N_Vector, sunrealtype));
 
 /* drum_proj.c */
@@ -263,8 +260,7 @@ void drum_qs_outputs(const drum *m, double out[DRUM_Y_COUNT]);
 void drum_qs_steady(const drum *m, double omega, double *theta_ss, double *tau);
 
 /* drum_log.c */
-void drum_logf(const drum *m, drum_log_kind kind, const char *fmt, ...)
-    __attribute__((format(printf, 3, 4)));
+void drum_logf(const drum *m, drum_log_kind kind, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
 
 /* drum.c */
 void drum_enter_rest(drum *m);

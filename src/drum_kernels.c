@@ -159,7 +159,10 @@ static inline __attribute__((always_inline)) sunindextype lu_fixed(SUNMatrixCont
         int l = 0;
         double big = fabs(ck[0]);
         for (int t = 1; t <= ML; t++)
-            if (t <= nl && fabs(ck[t]) > big) { big = fabs(ck[t]); l = t; }
+            if (t <= nl && fabs(ck[t]) > big) {
+                big = fabs(ck[t]);
+                l = t;
+            }
         piv[k] = k + l;
         if (big == 0.0) return k + 1;
         const double tmp = ck[l];
@@ -223,8 +226,8 @@ static inline __attribute__((always_inline)) void fwd_row(const SUNMatrixContent
     for (sunindextype i = 1; i <= cnt; i++) x[k + i] += mult * ck[i];
 }
 
-static inline __attribute__((always_inline)) void back_row(const SUNMatrixContent_Band a, double *x,
-                                                           sunindextype k, sunindextype cnt)
+static inline __attribute__((always_inline)) void back_row(const SUNMatrixContent_Band a, double *x, sunindextype k,
+                                                           sunindextype cnt)
 {
     const double *ck = a->cols[k] + SOLVE_SMU;
     const double xk = x[k] * ck[0];
@@ -330,8 +333,8 @@ int drum_band_solve(const SUNMatrixContent_Band a, const sunindextype *piv, doub
 
 /* Two solves with factors of the same size in one pass; each system sees exactly the
  * operations of drum_band_solve, in the same order. */
-int drum_band_solve2(const SUNMatrixContent_Band a, const sunindextype *pa, double *xa,
-                     const SUNMatrixContent_Band b, const sunindextype *pb, double *xb)
+int drum_band_solve2(const SUNMatrixContent_Band a, const sunindextype *pa, double *xa, const SUNMatrixContent_Band b,
+                     const sunindextype *pb, double *xb)
 {
     if (!drum_band_shape_ok(a) || !drum_band_shape_ok(b)) return -1;
     if (b->N != a->N) return drum_band_solve(a, pa, xa) | drum_band_solve(b, pb, xb);
@@ -379,9 +382,21 @@ void drum_kernels_band(SUNMatrix A, SUNLinearSolver LS)
 
 /* A custom direct linear solver around content whose first member is a drum_ls_head;
  * free_content releases the content (and the solver shell is freed here). */
-static SUNLinearSolver_Type dls_gettype(SUNLinearSolver S) { (void)S; return SUNLINEARSOLVER_DIRECT; }
-static SUNLinearSolver_ID dls_getid(SUNLinearSolver S) { (void)S; return SUNLINEARSOLVER_CUSTOM; }
-static int dls_initialize(SUNLinearSolver S) { ((drum_ls_head *)S->content)->last_flag = 0; return 0; }
+static SUNLinearSolver_Type dls_gettype(SUNLinearSolver S)
+{
+    (void)S;
+    return SUNLINEARSOLVER_DIRECT;
+}
+static SUNLinearSolver_ID dls_getid(SUNLinearSolver S)
+{
+    (void)S;
+    return SUNLINEARSOLVER_CUSTOM;
+}
+static int dls_initialize(SUNLinearSolver S)
+{
+    ((drum_ls_head *)S->content)->last_flag = 0;
+    return 0;
+}
 static sunindextype dls_lastflag(SUNLinearSolver S) { return ((drum_ls_head *)S->content)->last_flag; }
 static int dls_free(SUNLinearSolver S)
 {
@@ -392,8 +407,7 @@ static int dls_free(SUNLinearSolver S)
     return 0;
 }
 
-SUNLinearSolver drum_direct_ls(SUNContext ctx, drum_ls_head *content,
-                               int (*setup)(SUNLinearSolver, SUNMatrix),
+SUNLinearSolver drum_direct_ls(SUNContext ctx, drum_ls_head *content, int (*setup)(SUNLinearSolver, SUNMatrix),
                                int (*solve)(SUNLinearSolver, SUNMatrix, N_Vector, N_Vector, sunrealtype))
 {
     SUNLinearSolver S = SUNLinSolNewEmpty(ctx);

@@ -37,24 +37,24 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define NI 5  /* central unknowns c-2 .. c+2 */
-#define NE 2  /* of which T couples to the first two (and B to the last two) */
+#define NI 5 /* central unknowns c-2 .. c+2 */
+#define NE 2 /* of which T couples to the first two (and B to the last two) */
 
 typedef struct {
-    SUNMatrix X;          /* the side's block, factored in place */
+    SUNMatrix X; /* the side's block, factored in place */
     sunindextype *piv;
-    double *W;            /* X^-1 E, nT x NE, column after column */
-    double *y;            /* work: the side's part of a solve */
-    double F[NI][NE];     /* M_IT restricted to T's last two unknowns */
+    double *W;        /* X^-1 E, nT x NE, column after column */
+    double *y;        /* work: the side's part of a solve */
+    double F[NI][NE]; /* M_IT restricted to T's last two unknowns */
 } side;
 
 typedef struct {
     drum_ls_head head;
     sunindextype n, nT;
-    side s[2];            /* 0: top, 1: bottom read through the mirror */
-    double S[NI][NI];     /* folded Schur complement, LU-factored in place */
+    side s[2];        /* 0: top, 1: bottom read through the mirror */
+    double S[NI][NI]; /* folded Schur complement, LU-factored in place */
     int piv[NI];
-    double sg[NI];        /* mirror sign of each central unknown */
+    double sg[NI]; /* mirror sign of each central unknown */
 } mirror_ls;
 
 static inline double sig(sunindextype k) { return (k % 2 == 0) ? 1.0 : -1.0; }
@@ -93,8 +93,7 @@ static sunindextype side_setup(mirror_ls *k, const SUNMatrixContent_Band a, int 
             for (sunindextype i = lo; i <= hi; i++) dst[i] = src[i];
         } else {
             const double *src = a->cols[n - 1 - j] + a->s_mu - (n - 1 - j);
-            for (sunindextype i = lo; i <= hi; i++)
-                dst[i] = ((i - j) % 2 == 0) ? src[n - 1 - i] : -src[n - 1 - i];
+            for (sunindextype i = lo; i <= hi; i++) dst[i] = ((i - j) % 2 == 0) ? src[n - 1 - i] : -src[n - 1 - i];
         }
     }
     const sunindextype flag = drum_band_lu(x, s->piv);
@@ -179,8 +178,7 @@ static int ml_setup(SUNLinearSolver S, SUNMatrix A)
     }
     for (int r = 0; r < NI; r++)
         for (int q = 0; q < NI; q++)
-            X[r][q] = band_get(a, nT + r, nT + q) -
-                      (Z0[r][q] + k->sg[r] * k->sg[q] * Z1[NI - 1 - r][NI - 1 - q]);
+            X[r][q] = band_get(a, nT + r, nT + q) - (Z0[r][q] + k->sg[r] * k->sg[q] * Z1[NI - 1 - r][NI - 1 - q]);
     fold(X, k->sg, k->S);
     /* dense LU with partial pivoting; the diagonal kept as its reciprocal */
     for (int j = 0; j < NI; j++) {
@@ -225,7 +223,8 @@ static double coupling(const side *s, sunindextype nT, int r)
 
 static int ml_solve(SUNLinearSolver S, SUNMatrix A, N_Vector x, N_Vector b, sunrealtype tol)
 {
-    (void)A; (void)tol;
+    (void)A;
+    (void)tol;
     mirror_ls *k = S->content;
     const sunindextype n = k->n, nT = k->nT;
     const double *bd = NV_DATA_S(b);
@@ -241,8 +240,7 @@ static int ml_solve(SUNLinearSolver S, SUNMatrix A, N_Vector x, N_Vector b, sunr
         k->head.last_flag = SUNLS_ILL_INPUT;
         return SUNLS_ILL_INPUT;
     }
-    for (int q = 0; q < NI; q++)
-        r[q] -= coupling(top, nT, q) + k->sg[q] * coupling(bot, nT, NI - 1 - q);
+    for (int q = 0; q < NI; q++) r[q] -= coupling(top, nT, q) + k->sg[q] * coupling(bot, nT, NI - 1 - q);
     /* fold, solve, unfold the central block */
     for (int p = 0; p < NI / 2; p++) {
         const double u = r[p], v = k->sg[p] * r[NI - 1 - p];

@@ -40,8 +40,8 @@ static void outputs_of_state(const drum *m, const double *hh, const double *UU, 
     /* The bed is the half disc under the pile line plus the layer between the line and the
      * surface h, as for the torque: integral of r^2 = x^2 + z^2 over the half disc, pi R^4 / 4,
      * and over the layer, integral(x^2 h + h^3 / 3 dx). It does not depend on theta. */
-    out[DRUM_Y_inertia] = m->p[DRUM_P_rho_b] * m->p[DRUM_P_W] *
-                          (0.25 * M_PI * c->R * c->R * c->R * c->R + x2h + h3 / 3.0);
+    out[DRUM_Y_inertia] =
+        m->p[DRUM_P_rho_b] * m->p[DRUM_P_W] * (0.25 * M_PI * c->R * c->R * c->R * c->R + x2h + h3 / 3.0);
     out[DRUM_Y_theta_dot] = m->omega - F / c->M2;
     out[DRUM_Y_flowing] = flowing;
     out[DRUM_Y_avalanches] = (double)m->avalanches;
@@ -83,11 +83,11 @@ const char *drum_output_name(drum_output_id id)
 {
     /* the FMU's variable names (modelDescription/), for messages */
     static const char *const names[DRUM_Y_COUNT] = {
-        [DRUM_Y_theta] = "theta",         [DRUM_Y_flux] = "flux",           [DRUM_Y_torque] = "torque",
-        [DRUM_Y_theta_dot] = "theta_dot", [DRUM_Y_flowing] = "flowing",     [DRUM_Y_avalanches] = "avalanches",
-        [DRUM_Y_theta_stop] = "theta_stop", [DRUM_Y_depth] = "depth",       [DRUM_Y_mass] = "mass",
-        [DRUM_Y_moment] = "moment",       [DRUM_Y_steps] = "steps",         [DRUM_Y_rhs_evals] = "rhs_evals",
-        [DRUM_Y_jac_evals] = "jac_evals", [DRUM_Y_inertia] = "inertia",
+        [DRUM_Y_theta] = "theta",           [DRUM_Y_flux] = "flux",       [DRUM_Y_torque] = "torque",
+        [DRUM_Y_theta_dot] = "theta_dot",   [DRUM_Y_flowing] = "flowing", [DRUM_Y_avalanches] = "avalanches",
+        [DRUM_Y_theta_stop] = "theta_stop", [DRUM_Y_depth] = "depth",     [DRUM_Y_mass] = "mass",
+        [DRUM_Y_moment] = "moment",         [DRUM_Y_steps] = "steps",     [DRUM_Y_rhs_evals] = "rhs_evals",
+        [DRUM_Y_jac_evals] = "jac_evals",   [DRUM_Y_inertia] = "inertia",
     };
     return (int)id >= 0 && id < DRUM_Y_COUNT ? names[id] : "?";
 }

@@ -14,10 +14,10 @@ static const drum_param_info table[DRUM_P_COUNT] = {
     [DRUM_P_R] = {"R", 0.0, 10.0, 1, 0, 0, 0.144},
     [DRUM_P_W] = {"W", 0.0, 10.0, 1, 0, 0, 0.110},
     [DRUM_P_d] = {"d", 0.0, 0.1, 1, 0, 0, 0.003},
-    [DRUM_P_theta1] = {"theta1", 0.0, M_PI / 2, 1, 1, 0, 0.4276056667386107},      /* 24.5 deg */
-    [DRUM_P_theta2] = {"theta2", 0.0, M_PI / 2, 1, 1, 0, 0.6981317007977318},      /* 40 deg */
+    [DRUM_P_theta1] = {"theta1", 0.0, M_PI / 2, 1, 1, 0, 0.4276056667386107}, /* 24.5 deg */
+    [DRUM_P_theta2] = {"theta2", 0.0, M_PI / 2, 1, 1, 0, 0.6981317007977318}, /* 40 deg */
     [DRUM_P_I0] = {"I0", 0.0, 100.0, 1, 0, 0, 0.279},
-    [DRUM_P_mu_w] = {"mu_w", 0.0, 100.0, 1, 0, 0, 0.17317597710238217},           /* 0.38 mu1 */
+    [DRUM_P_mu_w] = {"mu_w", 0.0, 100.0, 1, 0, 0, 0.17317597710238217},                 /* 0.38 mu1 */
     [DRUM_P_theta_start] = {"theta_start", 0.0, M_PI / 2, 1, 1, 0, 0.6108652381980153}, /* 35 deg */
     [DRUM_P_theta_0] = {"theta_0", -M_PI / 2, M_PI / 2, 1, 1, 0, 0.5235987755982988},   /* 30 deg */
     [DRUM_P_g] = {"g", 0.0, 1000.0, 1, 0, 0, 9.81},
@@ -48,17 +48,18 @@ drum_status drum_param_check_one(drum_param_id id, double v, char *msg, size_t l
         return DRUM_ERROR;
     }
     const drum_param_info *t = &table[id];
-    int bad = !isfinite(v) || (t->min_open ? v <= t->min : v < t->min) ||
-              (t->max_open ? v >= t->max : v > t->max) || (t->is_integer && v != floor(v));
+    int bad = !isfinite(v) || (t->min_open ? v <= t->min : v < t->min) || (t->max_open ? v >= t->max : v > t->max) ||
+              (t->is_integer && v != floor(v));
     if (!bad && id == DRUM_P_N && fmod(v, 2.0) != 0.0) {
-        snprintf(msg, len, "N = %.17g must be even (a face sits at x = 0 for the flux output), "
-                 "valid range [4, 100000]", v);
+        snprintf(msg, len,
+                 "N = %.17g must be even (a face sits at x = 0 for the flux output), "
+                 "valid range [4, 100000]",
+                 v);
         return DRUM_ERROR;
     }
     if (!bad) return DRUM_OK;
-    snprintf(msg, len, "%s = %.17g is outside its valid range %s%.17g, %.17g%s%s", t->name, v,
-             t->min_open ? "(" : "[", t->min, t->max, t->max_open ? ")" : "]",
-             t->is_integer ? " (an integer)" : "");
+    snprintf(msg, len, "%s = %.17g is outside its valid range %s%.17g, %.17g%s%s", t->name, v, t->min_open ? "(" : "[",
+             t->min, t->max, t->max_open ? ")" : "]", t->is_integer ? " (an integer)" : "");
     return DRUM_ERROR;
 }
 
@@ -104,30 +105,36 @@ drum_status drum_params_check(const double p[DRUM_P_COUNT], char *msg, size_t le
     const double N = p[DRUM_P_N], R = p[DRUM_P_R];
     const double M2 = (2.0 / 3.0) * R * R * R * (1.0 - 1.0 / (N * N));
     if (!(M2 >= N * DBL_MIN)) {
-        snprintf(msg, len, "R = %.17g m with N = %.17g: the grid's second moment sum x_i^2 dx = %.3g m^3 underflows "
-                 "(it must be at least N DBL_MIN = %.3g m^3, R >= %.3g m)", R, N, M2, N * DBL_MIN,
-                 cbrt(1.5 * N * DBL_MIN / (1.0 - 1.0 / (N * N))));
+        snprintf(msg, len,
+                 "R = %.17g m with N = %.17g: the grid's second moment sum x_i^2 dx = %.3g m^3 underflows "
+                 "(it must be at least N DBL_MIN = %.3g m^3, R >= %.3g m)",
+                 R, N, M2, N * DBL_MIN, cbrt(1.5 * N * DBL_MIN / (1.0 - 1.0 / (N * N))));
         return DRUM_ERROR;
     }
     /* delta = mu_w / W (eq. 39) divides the depth scale D0 = (35 d dmu / (4 delta I0 sqrt(g)))^(2/5)
      * of eq. 82; delta = 0 made D0 infinite and the first step's flux 0 * inf = NaN. */
     const double delta = p[DRUM_P_mu_w] / p[DRUM_P_W];
     if (!(delta >= DBL_MIN)) {
-        snprintf(msg, len, "mu_w = %.17g with W = %.17g m: the wall friction mu_w / W = %.3g 1/m underflows (it must "
-                 "be at least %.3g)", p[DRUM_P_mu_w], p[DRUM_P_W], delta, DBL_MIN);
+        snprintf(msg, len,
+                 "mu_w = %.17g with W = %.17g m: the wall friction mu_w / W = %.3g 1/m underflows (it must "
+                 "be at least %.3g)",
+                 p[DRUM_P_mu_w], p[DRUM_P_W], delta, DBL_MIN);
         return DRUM_ERROR;
     }
     const double dmu = tan(p[DRUM_P_theta2]) - mu1;
     const double D0 = pow(35.0 * p[DRUM_P_d] * dmu / (4.0 * delta * p[DRUM_P_I0] * sqrt(p[DRUM_P_g])), 0.4);
     if (!(D0 >= DBL_MIN && D0 <= DBL_MAX)) {
-        snprintf(msg, len, "d = %.17g m, theta2 - theta1 (dmu = %.3g), mu_w / W = %.3g 1/m, I0 = %.17g and g = %.17g "
+        snprintf(msg, len,
+                 "d = %.17g m, theta2 - theta1 (dmu = %.3g), mu_w / W = %.3g 1/m, I0 = %.17g and g = %.17g "
                  "m/s2 give the layer depth scale (35 d dmu / (4 delta I0 sqrt(g)))^(2/5) = %.3g, which %s",
                  p[DRUM_P_d], dmu, delta, p[DRUM_P_I0], p[DRUM_P_g], D0, D0 > 1.0 ? "overflows" : "underflows");
         return DRUM_ERROR;
     }
     if (p[DRUM_P_W] > p[DRUM_P_R]) {
-        snprintf(msg, len, "W = %.6g m exceeds R = %.6g m: the depth-averaged wall-friction model (eq. 39) "
-                 "assumes a narrow drum", p[DRUM_P_W], p[DRUM_P_R]);
+        snprintf(msg, len,
+                 "W = %.6g m exceeds R = %.6g m: the depth-averaged wall-friction model (eq. 39) "
+                 "assumes a narrow drum",
+                 p[DRUM_P_W], p[DRUM_P_R]);
         return DRUM_WARNING;
     }
     if (msg && len) msg[0] = '\0';

@@ -57,8 +57,8 @@
 #include <string.h>
 
 #define PROJ_REDO 8
-#define PROJ_CMIN_SCALE 0.1 /* c_min = 0.1 sqrt(g R) */
-#define PROJ_MAX_TURN 0.01  /* rad: the drum's turn in one step, at most */
+#define PROJ_CMIN_SCALE 0.1  /* c_min = 0.1 sqrt(g R) */
+#define PROJ_MAX_TURN 0.01   /* rad: the drum's turn in one step, at most */
 #define PROJ_C_ABSURD 1000.0 /* wave speeds past this many sqrt(g R) are refused */
 
 /* The kick's and the drift's loops are written without branches so that they vectorize; on
@@ -66,7 +66,8 @@
  * Vector lanes round as scalars do, and no fused multiply-add is made (-ffp-contract=off), so
  * both copies give the same bits; the sums whose order matters (F) stay in order.
  * -DDRUM_NO_VECTOR_CLONES builds the plain copy alone, to check that. */
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && defined(__ELF__) && !defined(DRUM_NO_VECTOR_CLONES)
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && defined(__ELF__) &&                             \
+    !defined(DRUM_NO_VECTOR_CLONES)
 #define PROJ_VECTOR_CLONES __attribute__((target_clones("avx2", "default")))
 #else
 #define PROJ_VECTOR_CLONES
@@ -133,8 +134,8 @@ static double max_speed(const drum *m, const double *U, const drum_frame *f)
  * fluxes and wave speeds from it; then, face by face, the few faces that stuck (their arrest
  * time) or that wall_root takes further, whose values it recomputes the way wall_root does.
  * Every face gets the value the face-by-face loop would give it, to the bit. */
-PROJ_VECTOR_CLONES static double kick(drum *m, const drum_frame *f, double dt, const double *h, const double *U, double *Un,
-                   int with_cw, double *alpha, double *umin_out)
+PROJ_VECTOR_CLONES static double kick(drum *m, const drum_frame *f, double dt, const double *h, const double *U,
+                                      double *Un, int with_cw, double *alpha, double *umin_out)
 {
     const drum_const *c = &m->c;
     const int N = c->N;
@@ -319,8 +320,10 @@ drum_status drum_proj_lookahead(drum *m)
         int moving;
         const double cend = step(m, dt, m->h, m->U, m->theta, m->pj_h, m->pj_U, &m->pj_theta, &alpha, &moving);
         if (!isfinite(m->pj_theta) || !(fabs(m->pj_theta) < 0.5 * M_PI)) {
-            drum_logf(m, DRUM_LOG_WARNING, "theta reached 90 deg at t = %.17g s (Omega = %g rad/s): a pile this "
-                      "steep is beyond what the model describes", m->ts + dt, m->omega);
+            drum_logf(m, DRUM_LOG_WARNING,
+                      "theta reached 90 deg at t = %.17g s (Omega = %g rad/s): a pile this "
+                      "steep is beyond what the model describes",
+                      m->ts + dt, m->omega);
             return DRUM_DISCARD;
         }
         /* A step that does not move the clock is no step; nor is one at wave speeds a thousand
@@ -329,8 +332,10 @@ drum_status drum_proj_lookahead(drum *m)
         const double c_absurd = PROJ_C_ABSURD * sqrt(c->g * c->R);
         if (!(m->ts + dt > m->ts) || !(cend <= c_absurd) || !(speed <= c_absurd)) {
             drum_logf(m, DRUM_LOG_WARNING, "projection step at t = %.17g s: %s (dt = %g s, c = %g m/s)", m->ts,
-                      cend <= c_absurd && speed <= c_absurd ? "the CFL bound leaves a step too short to advance the time"
-                      : "wave speeds beyond 1000 sqrt(g R), which the model does not describe", dt, fmax(cend, speed));
+                      cend <= c_absurd && speed <= c_absurd
+                          ? "the CFL bound leaves a step too short to advance the time"
+                          : "wave speeds beyond 1000 sqrt(g R), which the model does not describe",
+                      dt, fmax(cend, speed));
             return DRUM_DISCARD;
         }
         if (cend * dt <= c->dx) {
@@ -346,8 +351,10 @@ drum_status drum_proj_lookahead(drum *m)
             return DRUM_OK;
         }
         if (redo == PROJ_REDO) {
-            drum_logf(m, DRUM_LOG_WARNING, "projection step at t = %.17g s: the CFL bound c dt <= dx still fails "
-                      "after %d redone steps (c = %g m/s, dt = %g s, dx = %g m)", m->ts, PROJ_REDO, cend, dt, c->dx);
+            drum_logf(m, DRUM_LOG_WARNING,
+                      "projection step at t = %.17g s: the CFL bound c dt <= dx still fails "
+                      "after %d redone steps (c = %g m/s, dt = %g s, dx = %g m)",
+                      m->ts, PROJ_REDO, cend, dt, c->dx);
             return DRUM_DISCARD;
         }
         m->pj_redone = drum_count_add(m->pj_redone, 1);
@@ -402,8 +409,10 @@ drum_status drum_proj_advance(drum *m, double t_end, long *budget, drum_proj_eve
         }
         take_step(m);
         /* every face sliding, for how long (the auto switch to CVODE) */
-        if (!(m->pj_umin >= m->c.u_hi)) m->dwell_t = NAN;
-        else if (isnan(m->dwell_t)) m->dwell_t = m->t;
+        if (!(m->pj_umin >= m->c.u_hi))
+            m->dwell_t = NAN;
+        else if (isnan(m->dwell_t))
+            m->dwell_t = m->t;
         else if (m->t - m->dwell_t >= m->c.dwell) {
             *ev = PROJ_DWELLED;
             return DRUM_OK;

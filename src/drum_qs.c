@@ -55,8 +55,8 @@ static int material_differs(const double *p)
 {
     double d[DRUM_P_COUNT];
     drum_params_default(d);
-    static const drum_param_id ids[] = {DRUM_P_R, DRUM_P_d, DRUM_P_theta1, DRUM_P_theta2, DRUM_P_I0,
-                                        DRUM_P_mu_w, DRUM_P_theta_start, DRUM_P_g};
+    static const drum_param_id ids[] = {DRUM_P_R,  DRUM_P_d,    DRUM_P_theta1,      DRUM_P_theta2,
+                                        DRUM_P_I0, DRUM_P_mu_w, DRUM_P_theta_start, DRUM_P_g};
     for (size_t i = 0; i < sizeof ids / sizeof *ids; i++)
         if (p[ids[i]] != d[ids[i]]) return 1;
     return 0;
@@ -127,28 +127,33 @@ drum_status drum_qs_check_omega(drum *m, double omega)
     /* the low-flux closure's s(0) = (35 C / 2)^(2/7) must stay below 1, at the least angle */
     const double C1 = m->qs_C1 * w / sqrt(cos(m->p[DRUM_P_theta1]));
     if (!(C1 < 2.0 / 35.0)) {
-        drum_logf(m, DRUM_LOG_ERROR, "quasi_steady: Omega = %g rad/s has no steady TSS solution: C = %.6g at theta1 "
+        drum_logf(m, DRUM_LOG_ERROR,
+                  "quasi_steady: Omega = %g rad/s has no steady TSS solution: C = %.6g at theta1 "
                   "is not below 2/35, where the low-flux closure's s(0) = (35 C / 2)^(2/7) reaches 1 (valid range "
-                  "|Omega| < %.6g rad/s); Omega keeps %g rad/s", omega, C1,
-                  (2.0 / 35.0) * sqrt(cos(m->p[DRUM_P_theta1])) / m->qs_C1, m->omega);
+                  "|Omega| < %.6g rad/s); Omega keeps %g rad/s",
+                  omega, C1, (2.0 / 35.0) * sqrt(cos(m->p[DRUM_P_theta1])) / m->qs_C1, m->omega);
         return DRUM_ERROR;
     }
     int outside = 0;
     if (w == 0.0) {
         outside = 1;
         if (!m->qs_warned)
-            drum_logf(m, DRUM_LOG_WARNING, "quasi_steady: Omega = 0 is outside this level's validity (continuous "
+            drum_logf(m, DRUM_LOG_WARNING,
+                      "quasi_steady: Omega = 0 is outside this level's validity (continuous "
                       "flow): the steady flux is zero and the relaxation time infinite, so a flowing pile keeps its "
                       "angle, and one at rest stays at rest");
     } else if (w < m->qs_omega_av) {
         outside = 1;
         if (!m->qs_warned)
-            drum_logf(m, DRUM_LOG_WARNING, "quasi_steady: Omega = %g rad/s is outside this level's validity: below "
+            drum_logf(m, DRUM_LOG_WARNING,
+                      "quasi_steady: Omega = %g rad/s is outside this level's validity: below "
                       "about %.3g rad/s the inertial model started from rest avalanches (at W = %g m, measured for "
                       "the default material and R = 144 mm%s), and quasi_steady flows continuously there, as the "
-                      "inertial model does only when slowed down from continuous flow", omega, m->qs_omega_av,
-                      m->p[DRUM_P_W], material_differs(m->p) ? "; these parameters differ from those, so the "
-                      "estimate is uncertain" : "");
+                      "inertial model does only when slowed down from continuous flow",
+                      omega, m->qs_omega_av, m->p[DRUM_P_W],
+                      material_differs(m->p) ? "; these parameters differ from those, so the "
+                                               "estimate is uncertain"
+                                             : "");
     }
     const int warn = outside && !m->qs_warned;
     m->qs_warned = outside;
@@ -174,8 +179,10 @@ drum_status drum_qs_advance(drum *m, double t_end)
             }
             m->regime = REGIME_FLOWING;
             m->avalanches = drum_count_add(m->avalanches, 1);
-            drum_logf(m, DRUM_LOG_EVENT, "release %ld at t = %.9g s, theta = %.6f deg (quasi_steady: continuous "
-                      "flow from here on)", m->avalanches, m->t, m->theta * 180.0 / M_PI);
+            drum_logf(m, DRUM_LOG_EVENT,
+                      "release %ld at t = %.9g s, theta = %.6f deg (quasi_steady: continuous "
+                      "flow from here on)",
+                      m->avalanches, m->t, m->theta * 180.0 / M_PI);
         } else {
             double th_ss, rate;
             steady_of(m, m->omega, &th_ss, &rate);

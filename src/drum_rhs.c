@@ -104,8 +104,10 @@ int drum_rhs(sunrealtype t, N_Vector y, N_Vector ydot, void *user)
      * discard (drum_solver.c: CV_RHSFUNC_FAIL is recoverable at the FMU's level). */
     if (isnan(theta)) return 1;
     if (!(fabs(theta) < 0.5 * M_PI)) {
-        drum_logf(m, DRUM_LOG_WARNING, "theta reached 90 deg at t = %.17g s (Omega = %g rad/s): a pile this "
-                  "steep is beyond what the model describes", t, m->omega);
+        drum_logf(m, DRUM_LOG_WARNING,
+                  "theta reached 90 deg at t = %.17g s (Omega = %g rad/s): a pile this "
+                  "steep is beyond what the model describes",
+                  t, m->omega);
         return -1;
     }
     const drum_frame f = drum_frame_of(c, theta);
@@ -149,10 +151,13 @@ int drum_rhs(sunrealtype t, N_Vector y, N_Vector ydot, void *user)
  * only the Newton convergence rate; the invariants do not depend on it (see
  * drum_internal.h). The study variant VAR_BAND_EXACT adds it (src/study/drum_variants.c);
  * docs/accuracy.md compares the two. */
-int drum_jac(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix J, void *user,
-             N_Vector t1, N_Vector t2, N_Vector t3)
+int drum_jac(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix J, void *user, N_Vector t1, N_Vector t2, N_Vector t3)
 {
-    (void)t; (void)fy; (void)t1; (void)t2; (void)t3;
+    (void)t;
+    (void)fy;
+    (void)t1;
+    (void)t2;
+    (void)t3;
     drum *m = user;
     const drum_const *c = &m->c;
     const int N = c->N;

@@ -20,8 +20,7 @@ static int error_weights(N_Vector y, N_Vector ewt, void *data)
     double *w = N_VGetArrayPointer(ewt);
     const double rtol = m->p[DRUM_P_rtol];
     const double theta = drum_theta_of(m, Y);
-    for (int i = 0; i < m->c.N; i++)
-        w[IDX_G(i)] = 1.0 / (rtol * fabs(Y[IDX_G(i)] + m->x[i] * theta) + a[IDX_G(i)]);
+    for (int i = 0; i < m->c.N; i++) w[IDX_G(i)] = 1.0 / (rtol * fabs(Y[IDX_G(i)] + m->x[i] * theta) + a[IDX_G(i)]);
     for (int j = 1; j < m->c.N; j++) w[IDX_U(j)] = 1.0 / (rtol * fabs(Y[IDX_U(j)]) + a[IDX_U(j)]);
     return 0;
 }
@@ -42,8 +41,7 @@ static int discard_worthy(int flag)
     case CV_UNREC_RHSFUNC_ERR:
     case CV_FIRST_RHSFUNC_ERR: /* the state the run starts from is one the model refuses (theta past 90 deg) */
         return 1;
-    default:
-        return 0;
+    default: return 0;
     }
 }
 
@@ -134,8 +132,7 @@ drum_status drum_solver_create(drum *m)
     }
     if (failed(m, "CVodeRootInit", CVodeRootInit(m->cvode, 2, drum_root)) ||
         /* BDF orders 3 to 5 are not A-stable; the avalanche fronts are advection dominated. */
-        (variant != VAR_ADAMS &&
-         failed(m, "CVodeSetStabLimDet", CVodeSetStabLimDet(m->cvode, SUNTRUE))))
+        (variant != VAR_ADAMS && failed(m, "CVodeSetStabLimDet", CVodeSetStabLimDet(m->cvode, SUNTRUE))))
         return DRUM_ERROR;
     /* the stop root rises through zero; the slow-face root (auto only) falls through it */
     int dir[2] = {1, -1};
@@ -159,8 +156,16 @@ void drum_solver_free(drum *m)
     if (m->y) N_VDestroy(m->y);
     if (m->atol) N_VDestroy(m->atol);
     if (m->sunctx) SUNContext_Free(&m->sunctx);
-    m->cvode = NULL; m->LS = NULL; m->A = NULL; m->y = NULL; m->atol = NULL; m->sunctx = NULL;
-    m->Pls = NULL; m->NLS = NULL; m->Psaved = NULL; m->jac_c = NULL;
+    m->cvode = NULL;
+    m->LS = NULL;
+    m->A = NULL;
+    m->y = NULL;
+    m->atol = NULL;
+    m->sunctx = NULL;
+    m->Pls = NULL;
+    m->NLS = NULL;
+    m->Psaved = NULL;
+    m->jac_c = NULL;
 }
 
 double drum_atol_u(const double p[DRUM_P_COUNT])
@@ -190,10 +195,8 @@ static void account(drum *m)
     /* GMRES builds its banded Jacobians in the preconditioner set-up: those count */
     if (failed(m, "CVodeGetNumSteps", CVodeGetNumSteps(m->cvode, &s)) ||
         failed(m, "CVodeGetNumRhsEvals", CVodeGetNumRhsEvals(m->cvode, &r)) ||
-        (uses_ls && variant != VAR_GMRES &&
-         failed(m, "CVodeGetNumJacEvals", CVodeGetNumJacEvals(m->cvode, &j))) ||
-        (variant == VAR_GMRES &&
-         failed(m, "CVodeGetNumPrecEvals", CVodeGetNumPrecEvals(m->cvode, &j))) ||
+        (uses_ls && variant != VAR_GMRES && failed(m, "CVodeGetNumJacEvals", CVodeGetNumJacEvals(m->cvode, &j))) ||
+        (variant == VAR_GMRES && failed(m, "CVodeGetNumPrecEvals", CVodeGetNumPrecEvals(m->cvode, &j))) ||
         /* GMRES' difference-quotient products are right-hand sides too */
         (uses_ls && failed(m, "CVodeGetNumLinRhsEvals", CVodeGetNumLinRhsEvals(m->cvode, &lr))))
         return; /* the counters stay as they were; the reason is logged */
@@ -230,8 +233,10 @@ drum_status drum_solver_advance(drum *m, double t_end, long *budget, double *t_r
     *ev = CV_EV_NONE;
     *t_reached = m->t;
     if (*budget <= 0) {
-        drum_logf(m, DRUM_LOG_WARNING, "max_steps = %.0f integrator steps taken by t = %.17g s, short of "
-                  "t = %.17g s: the step is discarded there", m->p[DRUM_P_max_steps], m->t, t_end);
+        drum_logf(m, DRUM_LOG_WARNING,
+                  "max_steps = %.0f integrator steps taken by t = %.17g s, short of "
+                  "t = %.17g s: the step is discarded there",
+                  m->p[DRUM_P_max_steps], m->t, t_end);
         return DRUM_DISCARD;
     }
     if (m->need_reinit && drum_solver_reinit(m) != 0) return DRUM_ERROR;

@@ -41,10 +41,7 @@
 #define HEADER_BYTES 16u
 #define COUNT_MAX ((uint64_t)DRUM_COUNT_MAX)
 
-static size_t size_for(int N)
-{
-    return HEADER_BYTES + 8u * (DRUM_P_COUNT + 3u + 4u + 2u * (size_t)N + 8u);
-}
+static size_t size_for(int N) { return HEADER_BYTES + 8u * (DRUM_P_COUNT + 3u + 4u + 2u * (size_t)N + 8u); }
 
 size_t drum_state_size(const drum *m) { return size_for(m->c.N); }
 
@@ -96,9 +93,11 @@ drum_status drum_state_load(drum *m, const unsigned char *buf, size_t len)
     const uint32_t regime = get_u32(b);
     if (version != STATE_VERSION) {
         drum_logf(m, DRUM_LOG_ERROR, "drum state format version %u, this model reads version %u only%s", version,
-                  STATE_VERSION, version == 1 ? " (an older build's state: it lacks the integrator "
-                  "in charge and the projection stepper's time, and cannot be continued exactly)" :
-                  version == 2 ? " (an older build's state: it lacks the parameter model, the fidelity level)" : "");
+                  STATE_VERSION,
+                  version == 1   ? " (an older build's state: it lacks the integrator "
+                                   "in charge and the projection stepper's time, and cannot be continued exactly)"
+                  : version == 2 ? " (an older build's state: it lacks the parameter model, the fidelity level)"
+                                 : "");
         return DRUM_ERROR;
     }
     if (N < 4 || N > 100000 || len != size_for((int)N) || regime > 1) {
@@ -114,17 +113,20 @@ drum_status drum_state_load(drum *m, const unsigned char *buf, size_t len)
     for (int i = 0; i < DRUM_P_COUNT; i++) p[i] = get_f64(b);
     for (int i = 0; i < DRUM_P_COUNT; i++)
         if (!(p[i] == m->p[i])) {
-            drum_logf(m, DRUM_LOG_ERROR, "drum state was saved with %s = %.17g, this instance has %.17g: "
-                      "create the instance with the state's parameters first", drum_param_table()[i].name, p[i],
-                      m->p[i]);
+            drum_logf(m, DRUM_LOG_ERROR,
+                      "drum state was saved with %s = %.17g, this instance has %.17g: "
+                      "create the instance with the state's parameters first",
+                      drum_param_table()[i].name, p[i], m->p[i]);
             return DRUM_ERROR;
         }
     const double t = get_f64(b), omega = get_f64(b), theta_stop = get_f64(b);
     uint64_t count[4];
     for (int k = 0; k < 4; k++) count[k] = get_u64(b);
     if (!isfinite(t) || !isfinite(omega) || !(fabs(theta_stop) < M_PI / 2)) {
-        drum_logf(m, DRUM_LOG_ERROR, "drum state holds t = %g s, Omega = %g rad/s, theta_stop = %g rad: "
-                  "t and Omega must be finite, abs(theta_stop) below 90 deg", t, omega, theta_stop);
+        drum_logf(m, DRUM_LOG_ERROR,
+                  "drum state holds t = %g s, Omega = %g rad/s, theta_stop = %g rad: "
+                  "t and Omega must be finite, abs(theta_stop) below 90 deg",
+                  t, omega, theta_stop);
         return DRUM_ERROR;
     }
     /* A count beyond 2^53 is no longer exact in the double output that reports it, and no run
@@ -153,8 +155,10 @@ drum_status drum_state_load(drum *m, const unsigned char *buf, size_t len)
     const double theta_start = m->p[DRUM_P_theta_start];
     const double slack = fmin(8.0 * DBL_EPSILON * (theta_start + fabs(omega) * fabs(t)), 1e-6);
     if (regime == REGIME_REST && !(fabs(theta) <= theta_start + slack)) {
-        drum_logf(m, DRUM_LOG_ERROR, "drum state holds a pile at rest at theta = %.17g rad, steeper than "
-                  "theta_start = %.17g rad, where it is released", theta, theta_start);
+        drum_logf(m, DRUM_LOG_ERROR,
+                  "drum state holds a pile at rest at theta = %.17g rad, steeper than "
+                  "theta_start = %.17g rad, where it is released",
+                  theta, theta_start);
         return DRUM_ERROR;
     }
     /* Read into a candidate first: the instance takes the state only once all of it is known
@@ -187,7 +191,8 @@ drum_status drum_state_load(drum *m, const unsigned char *buf, size_t len)
     const uint64_t moved = get_u64(b);
     const int solver = (int)m->p[DRUM_P_solver];
     const char *bad_integ = NULL;
-    if (integ > INTEG_CVODE) bad_integ = "an unknown integrator";
+    if (integ > INTEG_CVODE)
+        bad_integ = "an unknown integrator";
     else if (regime == REGIME_FLOWING && integ == INTEG_CVODE && solver == DRUM_SOLVER_PROJECTION)
         bad_integ = "CVODE in charge, with solver = projection";
     else if (regime == REGIME_FLOWING && integ == INTEG_PROJ && solver == DRUM_SOLVER_CVODE)
@@ -255,14 +260,15 @@ drum_status drum_state_load(drum *m, const unsigned char *buf, size_t len)
             if (!isfinite(y[i])) bad_output = i;
     }
     if (!finite)
-        drum_logf(m, DRUM_LOG_ERROR, "drum state holds a non-finite surface height, or a velocity that is "
+        drum_logf(m, DRUM_LOG_ERROR,
+                  "drum state holds a non-finite surface height, or a velocity that is "
                   "not finite or beyond 1.3e154 m/s (whose square overflows)");
     else if (moving)
         drum_logf(m, DRUM_LOG_ERROR, "drum state holds a pile at rest with U_%u = %g m/s: at rest every face is still",
                   moving, U[moving]);
     else if (beyond_step)
-        drum_logf(m, DRUM_LOG_ERROR, "drum state holds t = %.17g s beyond the projection step from ts = %.17g s",
-                  t, ts);
+        drum_logf(m, DRUM_LOG_ERROR, "drum state holds t = %.17g s beyond the projection step from ts = %.17g s", t,
+                  ts);
     else if (bad_output >= 0)
         drum_logf(m, DRUM_LOG_ERROR, "drum state gives the non-finite output %s = %g: its values are out of range",
                   drum_output_name((drum_output_id)bad_output), y[bad_output]);

@@ -59,7 +59,10 @@ static double U_of_flux(double a, const drum_frame *f, double eps, int regularis
             const double r = u * u + eps * eps;
             const double D = f->dcoef * drum_root5(r);
             const double g = u * D - aa;
-            if (g > 0.0) hi = u; else lo = u;
+            if (g > 0.0)
+                hi = u;
+            else
+                lo = u;
             const double dg = D * (1.0 + 0.4 * u * u / r);
             double un = u - g / dg;
             if (!(un > lo && un < hi)) un = 0.5 * (lo + hi);
@@ -97,8 +100,10 @@ static double surface_at(drum *m, const scheme *sc, double theta, const double *
     for (int j = 1; j < N; j++) {
         const double u = U[j];
         double dU = 0.0;
-        if (u > 0.0) dU = (u - U[j - 1]) + (sc->muscl ? 0.5 * (phi[j] - phi[j - 1]) : 0.0);
-        else if (u < 0.0) dU = (U[j + 1] - u) - (sc->muscl ? 0.5 * (phi[j + 1] - phi[j]) : 0.0);
+        if (u > 0.0)
+            dU = (u - U[j - 1]) + (sc->muscl ? 0.5 * (phi[j] - phi[j - 1]) : 0.0);
+        else if (u < 0.0)
+            dU = (U[j + 1] - u) - (sc->muscl ? 0.5 * (phi[j + 1] - phi[j]) : 0.0);
         double sg;
         if (sc->regularised) {
             double ds;
@@ -177,8 +182,10 @@ drum_status drum_steady_state(drum *m, double omega, double *umin_out)
     int rounds = 0;
     for (; rounds < (sc.dissipation ? STEADY_OUTER : 1); rounds++) {
         if (theta_root(m, &sc, a, U, h, &theta) != 0) {
-            drum_logf(m, DRUM_LOG_ERROR, "start = steady: no steady continuous flow at Omega = %g rad/s: its "
-                      "least-squares angle would lie beyond %g deg", omega, THETA_EDGE * 180.0 / M_PI);
+            drum_logf(m, DRUM_LOG_ERROR,
+                      "start = steady: no steady continuous flow at Omega = %g rad/s: its "
+                      "least-squares angle would lie beyond %g deg",
+                      omega, THETA_EDGE * 180.0 / M_PI);
             st = DRUM_ERROR;
             goto done;
         }
@@ -199,8 +206,10 @@ drum_status drum_steady_state(drum *m, double omega, double *umin_out)
         if (change <= 1e-14) break;
     }
     if (sc.dissipation && !(change <= 1e-14)) {
-        drum_logf(m, DRUM_LOG_ERROR, "start = steady: the surface dissipation's fixed point did not settle at "
-                  "Omega = %g rad/s (last relative change of a face flux %.3g after %d rounds)", omega, change, rounds);
+        drum_logf(m, DRUM_LOG_ERROR,
+                  "start = steady: the surface dissipation's fixed point did not settle at "
+                  "Omega = %g rad/s (last relative change of a face flux %.3g after %d rounds)",
+                  omega, change, rounds);
         st = DRUM_ERROR;
         goto done;
     }

@@ -80,8 +80,10 @@ double drum_tss_q_inverse(double c)
     for (int k = 0; k < 200; k++) {
         const double f = drum_tss_q(s) - c;
         if (f == 0.0) return s;
-        if (f > 0.0) hi = s;
-        else lo = s;
+        if (f > 0.0)
+            hi = s;
+        else
+            lo = s;
         double next = s - f / drum_tss_dq(s);
         if (!(next > lo && next < hi)) next = 0.5 * (lo + hi); /* rounding near the root */
         if (fabs(next - s) <= 2.0 * DBL_EPSILON * s || hi - lo <= 2.0 * DBL_EPSILON * hi) return next;
@@ -152,9 +154,12 @@ static double integrate(const quad *qd, double a, double b, integrand f, const v
     double sum = 0.0;
     for (int p = 0; p <= qd->panels; p++) { /* [0, 2^-K], then [2^-k-1, 2^-k] up to [1/2, 3/4] */
         double lo, hi;
-        if (p == 0) lo = 0.0, hi = ldexp(1.0, -qd->panels);
-        else if (p < qd->panels) lo = ldexp(1.0, -(qd->panels - p + 1)), hi = 2.0 * lo;
-        else lo = 0.5, hi = 0.75;
+        if (p == 0)
+            lo = 0.0, hi = ldexp(1.0, -qd->panels);
+        else if (p < qd->panels)
+            lo = ldexp(1.0, -(qd->panels - p + 1)), hi = 2.0 * lo;
+        else
+            lo = 0.5, hi = 0.75;
         lo = fmax(lo, a);
         hi = fmin(hi, b);
         if (!(hi > lo)) continue;
@@ -278,21 +283,26 @@ drum_status drum_tss_solve(drum_tss *t, const double p[DRUM_P_COUNT], double ome
      * (s in [0, 1)), and below the angle where C reaches the bound. */
     const double C1 = C0 / sqrt(cos(th1));
     if (!(C1 < bound)) {
-        say(msg, len, "no steady TSS solution at Omega = %g rad/s (Q = %g m2/s): C = %.6g at theta = theta1 = %.4f deg, "
-            "the least angle a flowing pile has, is not below the bound %s", omega, 0.5 * fabs(omega) * t->R * t->R,
-            C1, th1 * 180.0 / M_PI, bound_name);
+        say(msg, len,
+            "no steady TSS solution at Omega = %g rad/s (Q = %g m2/s): C = %.6g at theta = theta1 = %.4f deg, "
+            "the least angle a flowing pile has, is not below the bound %s",
+            omega, 0.5 * fabs(omega) * t->R * t->R, C1, th1 * 180.0 / M_PI, bound_name);
         return DRUM_ERROR;
     }
     double hi = th2;
     const double cc = (C0 / bound) * (C0 / bound);
-    if (cc < cos(th2)) hi = th2;
-    else hi = acos(cc); /* C(hi) = bound */
+    if (cc < cos(th2))
+        hi = th2;
+    else
+        hi = acos(cc); /* C(hi) = bound */
     double lo = th1;
     double f_lo = balance(t, C0, lo), f_hi = balance(t, C0, hi);
     if (!(f_hi > 0.0)) {
-        say(msg, len, "no steady TSS solution at Omega = %g rad/s (Q = %g m2/s): C = %.6g at theta1 = %.4f deg grows "
+        say(msg, len,
+            "no steady TSS solution at Omega = %g rad/s (Q = %g m2/s): C = %.6g at theta1 = %.4f deg grows "
             "with cos(theta)^(-1/2) and reaches the bound %s at theta = %.4f deg, before tan(theta) = mu1 + dmu <s> "
-            "is met", omega, 0.5 * fabs(omega) * t->R * t->R, C1, th1 * 180.0 / M_PI, bound_name, hi * 180.0 / M_PI);
+            "is met",
+            omega, 0.5 * fabs(omega) * t->R * t->R, C1, th1 * 180.0 / M_PI, bound_name, hi * 180.0 / M_PI);
         return DRUM_ERROR;
     }
     /* Illinois regula falsi on the bracket [lo, hi], f(lo) < 0 < f(hi) */

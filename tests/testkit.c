@@ -9,8 +9,10 @@ _Atomic int test_failures;
 
 int test_done(const char *name)
 {
-    if (test_failures) fprintf(stderr, "%s: %d check(s) failed\n", name, (int)test_failures);
-    else printf("%s: all checks passed\n", name);
+    if (test_failures)
+        fprintf(stderr, "%s: %d check(s) failed\n", name, (int)test_failures);
+    else
+        printf("%s: all checks passed\n", name);
     return test_failures ? 1 : 0;
 }
 

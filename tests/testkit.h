@@ -20,39 +20,39 @@
 
 /* ---- assertions: every failed check is printed and counted */
 extern _Atomic int test_failures;
-#define CHECK(cond)                                                                        \
-    do {                                                                                   \
-        if (!(cond)) {                                                                     \
-            fprintf(stderr, "%s:%d: CHECK failed: %s\n", __FILE__, __LINE__, #cond);       \
-            test_failures++;                                                               \
-        }                                                                                  \
+#define CHECK(cond)                                                                                                    \
+    do {                                                                                                               \
+        if (!(cond)) {                                                                                                 \
+            fprintf(stderr, "%s:%d: CHECK failed: %s\n", __FILE__, __LINE__, #cond);                                   \
+            test_failures++;                                                                                           \
+        }                                                                                                              \
     } while (0)
-#define CHECK_MSG(cond, ...)                                                               \
-    do {                                                                                   \
-        if (!(cond)) {                                                                     \
-            fprintf(stderr, "%s:%d: CHECK failed: %s: ", __FILE__, __LINE__, #cond);       \
-            fprintf(stderr, __VA_ARGS__);                                                  \
-            fputc('\n', stderr);                                                           \
-            test_failures++;                                                               \
-        }                                                                                  \
+#define CHECK_MSG(cond, ...)                                                                                           \
+    do {                                                                                                               \
+        if (!(cond)) {                                                                                                 \
+            fprintf(stderr, "%s:%d: CHECK failed: %s: ", __FILE__, __LINE__, #cond);                                   \
+            fprintf(stderr, __VA_ARGS__);                                                                              \
+            fputc('\n', stderr);                                                                                       \
+            test_failures++;                                                                                           \
+        }                                                                                                              \
     } while (0)
-#define FAIL(...)                                                                          \
-    do {                                                                                   \
-        fprintf(stderr, "%s:%d: FAIL: ", __FILE__, __LINE__);                              \
-        fprintf(stderr, __VA_ARGS__);                                                      \
-        fputc('\n', stderr);                                                               \
-        test_failures++;                                                                   \
+#define FAIL(...)                                                                                                      \
+    do {                                                                                                               \
+        fprintf(stderr, "%s:%d: FAIL: ", __FILE__, __LINE__);                                                          \
+        fprintf(stderr, __VA_ARGS__);                                                                                  \
+        fputc('\n', stderr);                                                                                           \
+        test_failures++;                                                                                               \
     } while (0)
 /* A verdict line on stdout, "ok: ..." or "FAIL: ...", for checks whose measured values are
  * worth seeing when they pass. */
-#define REPORT(ok, ...)                                                                    \
-    do {                                                                                   \
-        const int report_ok_ = (ok);                                                       \
-        printf("%s: ", report_ok_ ? "ok" : "FAIL");                                        \
-        printf(__VA_ARGS__);                                                               \
-        printf("\n");                                                                      \
-        fflush(stdout);                                                                    \
-        if (!report_ok_) test_failures++;                                                  \
+#define REPORT(ok, ...)                                                                                                \
+    do {                                                                                                               \
+        const int report_ok_ = (ok);                                                                                   \
+        printf("%s: ", report_ok_ ? "ok" : "FAIL");                                                                    \
+        printf(__VA_ARGS__);                                                                                           \
+        printf("\n");                                                                                                  \
+        fflush(stdout);                                                                                                \
+        if (!report_ok_) test_failures++;                                                                              \
     } while (0)
 
 /* Prints a summary; the exit code for main (0 or 1). */
@@ -62,17 +62,17 @@ _Noreturn void test_skip(const char *name, const char *fmt, ...) __attribute__((
 
 /* ---- the FMU loader */
 
-#define FMI2_FUNCTIONS(X)                                                                                 \
-    X(GetTypesPlatform) X(GetVersion) X(SetDebugLogging) X(Instantiate) X(FreeInstance)                   \
-    X(SetupExperiment) X(EnterInitializationMode) X(ExitInitializationMode) X(Terminate) X(Reset)         \
-    X(GetReal) X(GetInteger) X(GetBoolean) X(GetString) X(SetReal) X(SetInteger) X(SetBoolean)            \
-    X(SetString) X(GetFMUstate) X(SetFMUstate) X(FreeFMUstate) X(SerializedFMUstateSize)                  \
-    X(SerializeFMUstate) X(DeSerializeFMUstate) X(GetDirectionalDerivative) X(EnterEventMode)            \
-    X(NewDiscreteStates) X(EnterContinuousTimeMode) X(CompletedIntegratorStep) X(SetTime)                 \
-    X(SetContinuousStates) X(GetDerivatives) X(GetEventIndicators) X(GetContinuousStates)                 \
-    X(GetNominalsOfContinuousStates) X(SetRealInputDerivatives) X(GetRealOutputDerivatives) X(DoStep)     \
-    X(CancelStep) X(GetStatus) X(GetRealStatus) X(GetIntegerStatus) X(GetBooleanStatus)                   \
-    X(GetStringStatus)
+#define FMI2_FUNCTIONS(X)                                                                                              \
+    X(GetTypesPlatform)                                                                                                \
+    X(GetVersion) X(SetDebugLogging) X(Instantiate) X(FreeInstance) X(SetupExperiment) X(EnterInitializationMode)      \
+        X(ExitInitializationMode) X(Terminate) X(Reset) X(GetReal) X(GetInteger) X(GetBoolean) X(GetString) X(SetReal) \
+            X(SetInteger) X(SetBoolean) X(SetString) X(GetFMUstate) X(SetFMUstate) X(FreeFMUstate)                     \
+                X(SerializedFMUstateSize) X(SerializeFMUstate) X(DeSerializeFMUstate) X(GetDirectionalDerivative)      \
+                    X(EnterEventMode) X(NewDiscreteStates) X(EnterContinuousTimeMode) X(CompletedIntegratorStep)       \
+                        X(SetTime) X(SetContinuousStates) X(GetDerivatives) X(GetEventIndicators)                      \
+                            X(GetContinuousStates) X(GetNominalsOfContinuousStates) X(SetRealInputDerivatives)         \
+                                X(GetRealOutputDerivatives) X(DoStep) X(CancelStep) X(GetStatus) X(GetRealStatus)      \
+                                    X(GetIntegerStatus) X(GetBooleanStatus) X(GetStringStatus)
 
 typedef struct {
     void *so;
@@ -90,9 +90,9 @@ typedef struct test_log {
     struct test_log *self;
     const char *expect_name; /* NULL: any */
     int count, warnings, errors;
-    int bad_calls;           /* NULL arguments, wrong environment or instance name */
+    int bad_calls; /* NULL arguments, wrong environment or instance name */
     char last[2048];
-    char all[65536];         /* every message, one a line: "status category: text" */
+    char all[65536]; /* every message, one a line: "status category: text" */
     size_t all_len;
 } test_log;
 
@@ -101,14 +101,17 @@ void test_log_clear(test_log *log);
 void test_logger(fmi2ComponentEnvironment env, fmi2String instanceName, fmi2Status status, fmi2String category,
                  fmi2String message, ...);
 /* A callbacks struct whose environment is log; its fields are const, hence this helper. */
-#define TEST_CALLBACKS(log) {test_logger, NULL, NULL, NULL, (log)}
+#define TEST_CALLBACKS(log)                                                                                            \
+    {                                                                                                                  \
+        test_logger, NULL, NULL, NULL, (log)                                                                           \
+    }
 
 /* Instantiates a co-simulation instance with the guid of the table. */
 fmi2Component test_instantiate(fmu_api *api, const char *name, const fmi2CallbackFunctions *cb, int logging_on);
 /* Instantiate + SetupExperiment(0) + EnterInitializationMode. */
 fmi2Component test_init_mode(fmu_api *api, const char *name, const fmi2CallbackFunctions *cb);
 
-fmi2ValueReference test_vr(const char *name); /* aborts for an unknown name */
+fmi2ValueReference test_vr(const char *name);                     /* aborts for an unknown name */
 double test_get(fmu_api *api, fmi2Component c, const char *name); /* any type, as double */
 /* The absolute tolerance CVODE gives the face velocities U: drum_atol_u (include/drum.h) of
  * the instance's parameters as the FMU reports them. */

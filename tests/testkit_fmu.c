@@ -19,11 +19,11 @@ int fmu_api_load(fmu_api *api, const char *so_path)
         return 1;
     }
     int missing = 0;
-#define X(name)                                                                  \
-    *(void **)&api->name = dlsym(api->so, "fmi2" #name);                        \
-    if (!api->name) {                                                            \
-        fprintf(stderr, "%s does not export fmi2" #name "\n", so_path);          \
-        missing++;                                                               \
+#define X(name)                                                                                                        \
+    *(void **)&api->name = dlsym(api->so, "fmi2" #name);                                                               \
+    if (!api->name) {                                                                                                  \
+        fprintf(stderr, "%s does not export fmi2" #name "\n", so_path);                                                \
+        missing++;                                                                                                     \
     }
     FMI2_FUNCTIONS(X)
 #undef X
@@ -67,8 +67,7 @@ void test_logger(fmi2ComponentEnvironment env, fmi2String instanceName, fmi2Stat
         test_failures++;
         return;
     }
-    if (!instanceName || !category || !message ||
-        (log->expect_name && strcmp(instanceName, log->expect_name) != 0)) {
+    if (!instanceName || !category || !message || (log->expect_name && strcmp(instanceName, log->expect_name) != 0)) {
         fprintf(stderr, "logger called with instanceName %s, category %s, message %s\n",
                 instanceName ? instanceName : "NULL", category ? category : "NULL", message ? message : "NULL");
         log->bad_calls++;
@@ -89,7 +88,8 @@ void test_logger(fmi2ComponentEnvironment env, fmi2String instanceName, fmi2Stat
     int n = snprintf(log->all + log->all_len, sizeof log->all - log->all_len, "%s %s: %s\n", status_name(status),
                      category, text);
     if (n > 0) log->all_len += (size_t)n < sizeof log->all - log->all_len ? (size_t)n : 0;
-    if (getenv("TEST_FMU_VERBOSE")) fprintf(stderr, "[%s] %s %s: %s\n", instanceName, status_name(status), category, text);
+    if (getenv("TEST_FMU_VERBOSE"))
+        fprintf(stderr, "[%s] %s %s: %s\n", instanceName, status_name(status), category, text);
 }
 
 fmi2Component test_instantiate(fmu_api *api, const char *name, const fmi2CallbackFunctions *cb, int logging_on)

@@ -128,7 +128,12 @@ static int prec_setup(sunrealtype t, N_Vector y, N_Vector fy, sunbooleantype jok
 static int prec_solve(sunrealtype t, N_Vector y, N_Vector fy, N_Vector r, N_Vector z, sunrealtype gamma,
                       sunrealtype delta, int lr, void *user)
 {
-    (void)t; (void)y; (void)fy; (void)gamma; (void)delta; (void)lr;
+    (void)t;
+    (void)y;
+    (void)fy;
+    (void)gamma;
+    (void)delta;
+    (void)lr;
     drum *m = user;
     return SUNLinSolSolve(m->Pls, m->A, z, r, 0.0) == 0 ? 0 : 1;
 }

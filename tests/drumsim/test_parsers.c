@@ -123,10 +123,11 @@ static void test_model_description_and_units(void)
                        "<ScalarVariable name=\"a\" valueReference=\"x\"><Real/></ScalarVariable></ModelVariables>"
                        "<ModelStructure/></fmiModelDescription>";
     CHECK(md_parse(bad, sizeof bad - 1, &md, err) != 0 && strstr(err, "valueReference=\"x\"") != NULL);
-    const char bad2[] = "<fmiModelDescription fmiVersion=\"2.0\" modelName=\"M\" guid=\"g\"><ModelVariables>"
-                        "<ScalarVariable name=\"a\" valueReference=\"1\" causality=\"parameter\" variability=\"continuous\">"
-                        "<Real start=\"1\"/></ScalarVariable><ScalarVariable name=\"b\" valueReference=\"2\" causality=\"output\">"
-                        "<Integer/></ScalarVariable></ModelVariables><ModelStructure/></fmiModelDescription>";
+    const char bad2[] =
+        "<fmiModelDescription fmiVersion=\"2.0\" modelName=\"M\" guid=\"g\"><ModelVariables>"
+        "<ScalarVariable name=\"a\" valueReference=\"1\" causality=\"parameter\" variability=\"continuous\">"
+        "<Real start=\"1\"/></ScalarVariable><ScalarVariable name=\"b\" valueReference=\"2\" causality=\"output\">"
+        "<Integer/></ScalarVariable></ModelVariables><ModelStructure/></fmiModelDescription>";
     CHECK(md_parse(bad2, sizeof bad2 - 1, &md, err) == 0);
     ds_diag_free(&d);
     ds_validate_rules(&md, &d);
@@ -198,8 +199,10 @@ static void test_md_many_names(void)
     enum { N = 5000 };
     char *x = NULL;
     size_t len = 0, cap = 0;
-    append(&x, &len, &cap, "<fmiModelDescription fmiVersion=\"2.0\" modelName=\"M\" guid=\"g%d\">"
-           "<CoSimulation modelIdentifier=\"M\"/><UnitDefinitions><Unit name=\"m\">", 0);
+    append(&x, &len, &cap,
+           "<fmiModelDescription fmiVersion=\"2.0\" modelName=\"M\" guid=\"g%d\">"
+           "<CoSimulation modelIdentifier=\"M\"/><UnitDefinitions><Unit name=\"m\">",
+           0);
     for (int i = 0; i < N; i++) append(&x, &len, &cap, "<DisplayUnit name=\"d%d\" factor=\"2\"/>", i);
     append(&x, &len, &cap, "<DisplayUnit name=\"d%d\"/></Unit>", 17);
     for (int i = 0; i < N; i++) append(&x, &len, &cap, "<Unit name=\"u%d\"/>", i);
@@ -207,13 +210,18 @@ static void test_md_many_names(void)
     for (int i = 0; i < N; i++) append(&x, &len, &cap, "<SimpleType name=\"t%d\"><Real/></SimpleType>", i);
     append(&x, &len, &cap, "<SimpleType name=\"t%d\"><Real/></SimpleType><SimpleType name=\"E\"><Enumeration>", 17);
     for (int i = 0; i < N; i++) append(&x, &len, &cap, "<Item name=\"i%d\" value=\"%d\"/>", i);
-    append(&x, &len, &cap, "<Item name=\"i%d\" value=\"-1\"/></Enumeration></SimpleType></TypeDefinitions><ModelVariables>", 17);
+    append(&x, &len, &cap,
+           "<Item name=\"i%d\" value=\"-1\"/></Enumeration></SimpleType></TypeDefinitions><ModelVariables>", 17);
     for (int i = 0; i < N; i++)
-        append(&x, &len, &cap, "<ScalarVariable name=\"l%d\" valueReference=\"%d\" causality=\"local\" initial=\"exact\">"
-               "<Real declaredType=\"t4999\" unit=\"u4999\" start=\"0\"/></ScalarVariable>", i);
-    append(&x, &len, &cap, "<ScalarVariable name=\"e\" valueReference=\"%d\" causality=\"local\" variability=\"discrete\" "
+        append(&x, &len, &cap,
+               "<ScalarVariable name=\"l%d\" valueReference=\"%d\" causality=\"local\" initial=\"exact\">"
+               "<Real declaredType=\"t4999\" unit=\"u4999\" start=\"0\"/></ScalarVariable>",
+               i);
+    append(&x, &len, &cap,
+           "<ScalarVariable name=\"e\" valueReference=\"%d\" causality=\"local\" variability=\"discrete\" "
            "initial=\"exact\"><Enumeration declaredType=\"E\" start=\"4999\"/></ScalarVariable></ModelVariables>"
-           "<ModelStructure/></fmiModelDescription>", N);
+           "<ModelStructure/></fmiModelDescription>",
+           N);
     model_description md;
     char err[DS_ERRLEN];
     strcmp_calls = 0;
@@ -228,8 +236,7 @@ static void test_md_many_names(void)
     ds_validate_rules(&md, &d);
     unsigned long calls = strcmp_calls;
     const char *want[] = {"unit \"u17\" (line 1) is declared twice", "type \"t17\" (line 1) is defined twice",
-                          "DisplayUnit \"d17\" is declared twice", "item name \"i17\" is used twice",
-                          "item value"};
+                          "DisplayUnit \"d17\" is declared twice", "item name \"i17\" is used twice", "item value"};
     for (size_t k = 0; k < sizeof want / sizeof want[0]; k++) {
         int found = 0;
         for (size_t i = 0; i < d.n; i++) found += strstr(d.items[i].msg, want[k]) != NULL;
@@ -268,7 +275,8 @@ static int has_finding(const char *xml, const char *want, int essential)
     ds_validate_rules(&md, &d);
     int found = 0;
     for (size_t i = 0; i < d.n; i++)
-        found |= d.items[i].sev == DS_ERROR && d.items[i].essential == essential && strstr(d.items[i].msg, want) != NULL;
+        found |=
+            d.items[i].sev == DS_ERROR && d.items[i].essential == essential && strstr(d.items[i].msg, want) != NULL;
     ds_diag_free(&d);
     md_free(&md);
     return found;
@@ -277,10 +285,11 @@ static int has_finding(const char *xml, const char *want, int essential)
 /* NaN and infinite factors, offsets and bounds passed every check, and --set x0=5mm became NaN. */
 static void test_md_nonfinite(void)
 {
-    static const char head[] = "<fmiModelDescription fmiVersion=\"2.0\" modelName=\"M\" guid=\"g\"><CoSimulation modelIdentifier=\"M\"/>"
-                               "<UnitDefinitions><Unit name=\"m\"><DisplayUnit name=\"mm\" %s/></Unit></UnitDefinitions><ModelVariables>"
-                               "<ScalarVariable name=\"x\" valueReference=\"1\" causality=\"parameter\" variability=\"fixed\">"
-                               "<Real unit=\"m\" %s/></ScalarVariable></ModelVariables><ModelStructure/></fmiModelDescription>";
+    static const char head[] =
+        "<fmiModelDescription fmiVersion=\"2.0\" modelName=\"M\" guid=\"g\"><CoSimulation modelIdentifier=\"M\"/>"
+        "<UnitDefinitions><Unit name=\"m\"><DisplayUnit name=\"mm\" %s/></Unit></UnitDefinitions><ModelVariables>"
+        "<ScalarVariable name=\"x\" valueReference=\"1\" causality=\"parameter\" variability=\"fixed\">"
+        "<Real unit=\"m\" %s/></ScalarVariable></ModelVariables><ModelStructure/></fmiModelDescription>";
     char xml[1000];
     snprintf(xml, sizeof xml, head, "factor=\"NaN\"", "start=\"1\"");
     CHECK(has_finding(xml, "DisplayUnit \"mm\": factor=nan, expected a finite number", 1));
@@ -327,7 +336,8 @@ static void test_plan_int_ranges(void)
     char err[DS_ERRLEN];
     CHECK(md_parse(plan_xml, sizeof plan_xml - 1, &md, err) == 0);
     ds_setting st;
-    CHECK(ds_resolve_setting(&md, "mode", "99999999999", "--set", &st, err) != 0 && strstr(err, "outside the 32-bit range"));
+    CHECK(ds_resolve_setting(&md, "mode", "99999999999", "--set", &st, err) != 0 &&
+          strstr(err, "outside the 32-bit range"));
     CHECK(ds_resolve_setting(&md, "mode", "a", "--set", &st, err) == 0 && st.num == 1);
     /* an interval longer than any run records the start and the end only, as it did before */
     const char *long_oi = "[run]\nstep = 0.1\nstop_time = 2\noutput_interval = 1e30\n";
@@ -372,8 +382,10 @@ static void test_plan_scene_input_ranges(void)
     CHECK(plan_from(&md, "[run]\nstop_time = 1\n[input]\nu = steps 0, 1: 5, 2: 6, 3: 7, 4: 50\n", err) != 0 &&
           strstr(err, "at t = 1 s: u = 5"));
     CHECK(plan_from(&md, "[input]\nu = constant 100\n", err) != 0 && strstr(err, "u = 100 is out of range"));
-    CHECK(plan_from(&md, "[input]\nu = sine amplitude=2, period=1\n", err) != 0 && strstr(err, "the sine's largest value in the run"));
-    CHECK(plan_from(&md, "[input]\nu = sine mean=1e308, amplitude=1e308, period=1\n", err) != 0 && strstr(err, "finite"));
+    CHECK(plan_from(&md, "[input]\nu = sine amplitude=2, period=1\n", err) != 0 &&
+          strstr(err, "the sine's largest value in the run"));
+    CHECK(plan_from(&md, "[input]\nu = sine mean=1e308, amplitude=1e308, period=1\n", err) != 0 &&
+          strstr(err, "finite"));
     CHECK(plan_from(&md, "[input]\nn = steps 0, 1: 1e12\n", err) != 0 && strstr(err, "outside the 32-bit range"));
     md_free(&md);
 }
@@ -387,17 +399,23 @@ static void test_plan_many_names(void)
     enum { N = 3000 };
     char *x = NULL, *scene = NULL;
     size_t len = 0, cap = 0, slen = 0, scap = 0;
-    append(&x, &len, &cap, "<fmiModelDescription fmiVersion=\"2.0\" modelName=\"M\" guid=\"g%d\"><CoSimulation "
+    append(&x, &len, &cap,
+           "<fmiModelDescription fmiVersion=\"2.0\" modelName=\"M\" guid=\"g%d\"><CoSimulation "
            "modelIdentifier=\"M\" canHandleVariableCommunicationStepSize=\"true\"/><TypeDefinitions>"
-           "<SimpleType name=\"E\"><Enumeration>", 0);
+           "<SimpleType name=\"E\"><Enumeration>",
+           0);
     for (int i = 0; i < N; i++) append(&x, &len, &cap, "<Item name=\"i%d\" value=\"%d\"/>", i);
     append(&x, &len, &cap, "</Enumeration></SimpleType></TypeDefinitions><ModelVariables>%.0d", 0);
     for (int i = 0; i < N; i++)
-        append(&x, &len, &cap, "<ScalarVariable name=\"e%d\" valueReference=\"%d\" causality=\"parameter\" "
-               "variability=\"fixed\"><Enumeration declaredType=\"E\" start=\"0\"/></ScalarVariable>", i);
+        append(&x, &len, &cap,
+               "<ScalarVariable name=\"e%d\" valueReference=\"%d\" causality=\"parameter\" "
+               "variability=\"fixed\"><Enumeration declaredType=\"E\" start=\"0\"/></ScalarVariable>",
+               i);
     for (int i = 0; i < N; i++)
-        append(&x, &len, &cap, "<ScalarVariable name=\"u%d\" valueReference=\"%d\" causality=\"input\">"
-               "<Real start=\"0\"/></ScalarVariable>", i);
+        append(&x, &len, &cap,
+               "<ScalarVariable name=\"u%d\" valueReference=\"%d\" causality=\"input\">"
+               "<Real start=\"0\"/></ScalarVariable>",
+               i);
     append(&x, &len, &cap, "</ModelVariables><ModelStructure/></fmiModelDescription>%.0d", 0);
     append(&scene, &slen, &scap, "[parameters%.0d]\n", 0);
     for (int i = 0; i < N; i++) append(&scene, &slen, &scap, "e%d = i%d\n", i);
@@ -435,7 +453,8 @@ static void test_plan_many_names(void)
     CHECK(calls < 100ul * N);
     CHECK(ds_scene_add_set(&sc, "u2042=1", err) == 0);
     CHECK(ds_plan_build(&md, &sc, &p, err) != 0 &&
-          strstr(err, "input 'u2042' is both set to a value and driven by many.scene line 5045: expected one of the two"));
+          strstr(err,
+                 "input 'u2042' is both set to a value and driven by many.scene line 5045: expected one of the two"));
     ds_scene_free(&sc);
     md_free(&md);
 }
@@ -468,13 +487,13 @@ static void test_scene(void)
     ds_scene_free(&sc);
 
     const char *bad[] = {
-        "x = 1\n",                       /* before any section */
-        "[runs]\n",                      /* unknown section */
-        "[run]\nstop_time = soon\n",     /* not a time */
-        "[run]\nstep = 1\nstep = 2\n",   /* twice */
+        "x = 1\n",                     /* before any section */
+        "[runs]\n",                    /* unknown section */
+        "[run]\nstop_time = soon\n",   /* not a time */
+        "[run]\nstep = 1\nstep = 2\n", /* twice */
         "[run]\nstart_time = 5\nstop_time = 1\n",
-        "[input]\nOmega = wobble 3\n",   /* unknown signal */
-        "[input]\nOmega = ramp 0: 0\n",  /* one point */
+        "[input]\nOmega = wobble 3\n",         /* unknown signal */
+        "[input]\nOmega = ramp 0: 0\n",        /* one point */
         "[input]\nOmega = table 5: 0, 1: 1\n", /* decreasing time */
         "[input]\nOmega = sine amplitude=1\n", /* no period */
         "[parameters]\nW =\n",
@@ -512,7 +531,8 @@ static void test_scene_many_names(void)
     ds_scene_free(&sc);
     append(&x, &len, &cap, "i%d = constant 1\n", 17);
     CHECK(ds_scene_parse(x, len, "many.scene", &sc, err) != 0 &&
-          strstr(err, "many.scene line 10003: input 'i17' is given twice (first at many.scene line 5020), expected once"));
+          strstr(err,
+                 "many.scene line 10003: input 'i17' is given twice (first at many.scene line 5020), expected once"));
     free(x);
     const char twice[] = "[parameters]\nb = 1\na = 1\nb = 2\na = 2\n";
     CHECK(ds_scene_parse(twice, sizeof twice - 1, "t.scene", &sc, err) != 0 &&
@@ -525,7 +545,8 @@ static void test_csv(void)
     ds_table t;
     char err[DS_ERRLEN];
     CHECK(ds_csv_parse(text, sizeof text - 1, "x.csv", &t, err) == 0);
-    CHECK(t.ncol == 3 && t.nrow == 2 && strcmp(t.names[1], "a, b") == 0 && DS_CELL(&t, 1, 1) == 3 && DS_CELL(&t, 1, 2) == 4);
+    CHECK(t.ncol == 3 && t.nrow == 2 && strcmp(t.names[1], "a, b") == 0 && DS_CELL(&t, 1, 1) == 3 &&
+          DS_CELL(&t, 1, 2) == 4);
     CHECK(t.lines[1] == 5);
     ds_table_free(&t);
     const char bad_num[] = "time,u\n0,1\n1,0,5\n";
@@ -540,7 +561,8 @@ static void test_csv(void)
     CHECK(ds_csv_parse(cr, sizeof cr - 1, "cr.csv", &t, err) != 0 && strstr(err, "cr.csv: its lines end in CR alone"));
     /* CR CR LF, a CR inside a comment and a CR before trailing blanks read as before */
     const char crcrlf[] = "time,u\r\r\n# exported\rby tool\n0,0.5\r\r\n1,0.5\r \n";
-    CHECK(ds_csv_parse(crcrlf, sizeof crcrlf - 1, "crcrlf.csv", &t, err) == 0 && t.nrow == 2 && DS_CELL(&t, 1, 1) == 0.5);
+    CHECK(ds_csv_parse(crcrlf, sizeof crcrlf - 1, "crcrlf.csv", &t, err) == 0 && t.nrow == 2 &&
+          DS_CELL(&t, 1, 1) == 0.5);
     ds_table_free(&t);
 }
 

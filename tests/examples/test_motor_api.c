@@ -18,7 +18,6 @@ enum { VR_OMEGA_REF = 0, VR_T_LOAD = 1, VR_OMEGA = 2, VR_CURRENT = 3, VR_R = 5, 
 
 static fmu_api api;
 
-
 static fmi2Component make(const char *name, const fmi2CallbackFunctions *cb)
 {
     return api.Instantiate(name, fmi2CoSimulation, GUID, "", cb, fmi2False, fmi2False);
@@ -56,12 +55,12 @@ static void refusals(void)
     test_log_init(&log, NULL);
     fmi2CallbackFunctions cb = TEST_CALLBACKS(&log);
     CHECK_MSG(api.Instantiate("m", fmi2CoSimulation, "{wrong}", "", &cb, fmi2False, fmi2False) == NULL,
-          "a wrong GUID was accepted");
+              "a wrong GUID was accepted");
     CHECK_MSG(log.errors == 1 && strstr(log.last, "GUID"), "the wrong GUID was not named: %s", log.last);
     CHECK_MSG(api.Instantiate("m", fmi2ModelExchange, GUID, "", &cb, fmi2False, fmi2False) == NULL,
-          "Model Exchange was accepted");
+              "Model Exchange was accepted");
     CHECK_MSG(api.DoStep(NULL, 0, 0.01, fmi2True) == fmi2Error && api.SetReal(NULL, NULL, 0, NULL) == fmi2Error,
-          "a NULL instance was not refused");
+              "a NULL instance was not refused");
     fmi2Component c = make("m", &cb);
     CHECK_MSG(c != NULL, "fmi2Instantiate failed: %s", log.last);
     if (!c) return;
@@ -71,9 +70,11 @@ static void refusals(void)
     double v[2] = {2.0, -1.0};
     CHECK_MSG(api.SetReal(c, vr, 2, v) == fmi2Error, "L = -1 was accepted");
     CHECK_MSG(get(c, VR_R) == 1.0 && get(c, VR_L) == 1e-3, "a refused call changed R or L: %g %g", get(c, VR_R),
-          get(c, VR_L));
-    CHECK_MSG(strstr(log.last, "L = -1") && strstr(log.last, "0 < L <= 10 H"), "the message does not name L and its "
-          "range: %s", log.last);
+              get(c, VR_L));
+    CHECK_MSG(strstr(log.last, "L = -1") && strstr(log.last, "0 < L <= 10 H"),
+              "the message does not name L and its "
+              "range: %s",
+              log.last);
     double nan = NAN;
     fmi2ValueReference in = VR_T_LOAD;
     CHECK_MSG(api.SetReal(c, &in, 1, &nan) == fmi2Error && get(c, VR_T_LOAD) == 0.0, "T_load = NaN was accepted");
@@ -82,7 +83,8 @@ static void refusals(void)
     CHECK_MSG(start(c, 0.02, 1.6) == 0, "the start failed: %s", log.last);
     double one = 2.0;
     fmi2ValueReference r = VR_R;
-    CHECK_MSG(api.SetReal(c, &r, 1, &one) == fmi2Error && get(c, VR_R) == 1.0, "a fixed parameter changed in step mode");
+    CHECK_MSG(api.SetReal(c, &r, 1, &one) == fmi2Error && get(c, VR_R) == 1.0,
+              "a fixed parameter changed in step mode");
     CHECK_MSG(api.DoStep(c, 0.5, 0.01, fmi2True) == fmi2Error, "a step from the wrong time was accepted");
     CHECK_MSG(api.DoStep(c, 0, 0, fmi2True) == fmi2Error, "a step of 0 s was accepted");
     CHECK_MSG(api.DoStep(c, 0, NAN, fmi2True) == fmi2Error, "a step of NaN s was accepted");
@@ -160,7 +162,7 @@ static void threads(void)
     for (int i = 0; i < N; i++) pthread_join(th[i], NULL);
     for (int i = 0; i < N; i++)
         CHECK_MSG(memcmp(&alone[i].result, &together[i].result, sizeof(double)) == 0 && isfinite(alone[i].result),
-              "instance %d: %.17g in a thread, %.17g alone", i, together[i].result, alone[i].result);
+                  "instance %d: %.17g in a thread, %.17g alone", i, together[i].result, alone[i].result);
 }
 
 int main(int argc, char **argv)

@@ -54,13 +54,17 @@ static void parameters(fmu_api *api, fmi2Component c)
         const double step = t->is_integer ? 1.0 : fmax(fabs(t->min), fabs(t->max)) * 1e-3;
         if (isfinite(t->min)) {
             expect_refused(api, c, t, t->min - step, ok);
-            if (t->min_open) expect_refused(api, c, t, t->min, ok);
-            else if (!t->is_integer) expect_refused(api, c, t, nextafter(t->min, -INFINITY), ok);
+            if (t->min_open)
+                expect_refused(api, c, t, t->min, ok);
+            else if (!t->is_integer)
+                expect_refused(api, c, t, nextafter(t->min, -INFINITY), ok);
         }
         if (isfinite(t->max) && t->max + step <= (double)INT32_MAX) {
             expect_refused(api, c, t, t->max + step, ok);
-            if (t->max_open) expect_refused(api, c, t, t->max, ok);
-            else if (!t->is_integer) expect_refused(api, c, t, nextafter(t->max, INFINITY), ok);
+            if (t->max_open)
+                expect_refused(api, c, t, t->max, ok);
+            else if (!t->is_integer)
+                expect_refused(api, c, t, nextafter(t->max, INFINITY), ok);
         }
         if (!t->is_integer) {
             expect_refused(api, c, t, NAN, ok);

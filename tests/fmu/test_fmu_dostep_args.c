@@ -42,8 +42,8 @@ static void refused(fmi2Component c, double t, double h, const char *needle)
     const fmi2Status st = api.DoStep(c, t, h, fmi2True);
     CHECK_MSG(st == fmi2Error, "fmi2DoStep(%.17g, %.17g) returned %d, expected fmi2Error", t, h, (int)st);
     CHECK_MSG(lg.errors == errors + 1, "fmi2DoStep(%.17g, %.17g) logged %d errors", t, h, lg.errors - errors);
-    CHECK_MSG(strstr(lg.last, needle) != NULL, "fmi2DoStep(%.17g, %.17g) logged \"%s\", expected \"%s\"", t, h,
-              lg.last, needle);
+    CHECK_MSG(strstr(lg.last, needle) != NULL, "fmi2DoStep(%.17g, %.17g) logged \"%s\", expected \"%s\"", t, h, lg.last,
+              needle);
     CHECK_MSG(now(c) == t0, "fmi2DoStep(%.17g, %.17g) moved the time from %.17g to %.17g", t, h, t0, now(c));
     CHECK_MSG(test_get(&api, c, "theta") == theta0, "fmi2DoStep(%.17g, %.17g) changed theta", t, h);
 }

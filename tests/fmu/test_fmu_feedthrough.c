@@ -21,8 +21,8 @@
 static fmu_api api;
 static test_log lg;
 
-static const char *const state_only[] = {"theta", "flux", "torque", "flowing", "avalanches", "theta_stop", "depth",
-                                         "inertia"};
+static const char *const state_only[] = {"theta",      "flux",       "torque", "flowing",
+                                         "avalanches", "theta_stop", "depth",  "inertia"};
 enum { NS = sizeof state_only / sizeof state_only[0] };
 
 static void read_all(fmi2Component c, double y[NS], double *theta_dot)
@@ -45,8 +45,8 @@ static void probe(fmi2Component c, const char *what, double omega_run)
     read_all(c, yb, &tdb);
     double settle = 0.0;
     for (int i = 0; i < NS; i++) {
-        CHECK_MSG(ya[i] == yb[i], "%s: %s = %.17g with Omega = %g but %.17g with Omega = %g", what, state_only[i], ya[i],
-                  a, yb[i], b);
+        CHECK_MSG(ya[i] == yb[i], "%s: %s = %.17g with Omega = %g but %.17g with Omega = %g", what, state_only[i],
+                  ya[i], a, yb[i], b);
         if (y0[i] != 0.0) settle = fmax(settle, fabs(ya[i] / y0[i] - 1.0));
     }
     const double scale = fmax(fmax(fabs(a), fabs(b)), fmax(fabs(tda), fabs(tdb)));
@@ -54,7 +54,8 @@ static void probe(fmi2Component c, const char *what, double omega_run)
     CHECK_MSG(off <= 2.0 * DBL_EPSILON * scale, "%s: theta_dot moved by %.17g for an Omega step of %.17g", what,
               tda - tdb, a - b);
     printf("%s: theta_dot %.6g -> %.6g for Omega %.6g -> %.6g (off %.2e); state-only outputs identical; "
-           "a change of Omega itself moved them by %.2e relative\n", what, tda, tdb, a, b, off, settle);
+           "a change of Omega itself moved them by %.2e relative\n",
+           what, tda, tdb, a, b, off, settle);
     CHECK(api.SetFMUstate(c, st) == fmi2OK);
     CHECK(test_set(&api, c, "Omega", omega_run) == fmi2OK);
     CHECK(api.FreeFMUstate(c, &st) == fmi2OK);

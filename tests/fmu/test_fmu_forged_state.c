@@ -120,12 +120,12 @@ int main(int argc, char **argv)
     CHECK(api.DeSerializeFMUstate(c, (const fmi2Byte *)good, n, &s) == fmi2OK && s != NULL);
     CHECK(api.FreeFMUstate(c, &s) == fmi2OK);
 
-#define FORGE(stmt, what, n1, n2)      \
-    do {                               \
-        memcpy(b, good, n);            \
-        stmt;                          \
-        reseal(b, n);                  \
-        refused(c, b, n, what, n1, n2); \
+#define FORGE(stmt, what, n1, n2)                                                                                      \
+    do {                                                                                                               \
+        memcpy(b, good, n);                                                                                            \
+        stmt;                                                                                                          \
+        reseal(b, n);                                                                                                  \
+        refused(c, b, n, what, n1, n2);                                                                                \
     } while (0)
 
     FORGE(put_real(b + l.stop, 0.5), "stopTime 0.5 < time 1", "past stopTime = 0.5", "time 1");
@@ -133,8 +133,8 @@ int main(int argc, char **argv)
     FORGE(put_real(b + l.start, 2.0), "startTime 2 > time 1", "before startTime = 2", "time 1");
     FORGE(put_le(b + l.code, 1, 4), "instantiated at t = 1", "instantiated", "time 1");
     FORGE(put_le(b + l.code, 2, 4), "initializationMode at t = 1", "initializationMode", "time 1");
-    FORGE(put_real(b + l.params + 8 * DRUM_P_theta1, 0.69); put_real(b + l.params + 8 * DRUM_P_theta2, 0.5),
-          "theta1 > theta2 in stepComplete", "theta1", "stepComplete");
+    FORGE(put_real(b + l.params + 8 * DRUM_P_theta1, 0.69);
+          put_real(b + l.params + 8 * DRUM_P_theta2, 0.5), "theta1 > theta2 in stepComplete", "theta1", "stepComplete");
 
     /* terminated exactly at stopTime, as a run that went to its end: accepted */
     memcpy(b, good, n);

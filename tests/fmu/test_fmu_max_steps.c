@@ -49,8 +49,8 @@ static void run(int solver, int max_steps)
     fmi2Real reached = NAN;
     CHECK(api.GetRealStatus(c, fmi2LastSuccessfulTime, &reached) == fmi2OK);
     const double grew = test_get(&api, c, "steps") - steps0, theta = test_get(&api, c, "theta");
-    const int ok = st == fmi2Discard && grew >= 1 && grew <= max_steps && reached > t && reached < t + 1e6 &&
-                   isfinite(theta);
+    const int ok =
+        st == fmi2Discard && grew >= 1 && grew <= max_steps && reached > t && reached < t + 1e6 && isfinite(theta);
     printf("%s: solver %d: DoStep(%g, 1e6) returned %d (want %d, discard) after %.0f steps (max_steps %d), "
            "reached t = %.9g s, theta = %.6f rad, %.3f s wall\n",
            ok ? "ok" : "FAIL", solver, t, (int)st, (int)fmi2Discard, grew, max_steps, reached, theta, w1 - w0);

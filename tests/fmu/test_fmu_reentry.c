@@ -17,8 +17,8 @@ static fmu_api api;
 static test_log lg;
 
 enum { NONE, NESTED_CALLS, NESTED_RESET, NESTED_FREE, STORM };
-static int action;           /* what the logger does on the trigger message */
-static const char *trigger;  /* a substring of the message that triggers it, once */
+static int action;          /* what the logger does on the trigger message */
+static const char *trigger; /* a substring of the message that triggers it, once */
 static fmi2Component target;
 static fmi2FMUstate saved;
 static unsigned char *saved_bytes;

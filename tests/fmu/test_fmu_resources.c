@@ -16,8 +16,10 @@ static void accepted(fmu_api *api, const fmi2CallbackFunctions *cb, const char *
     fmi2Component c = api->Instantiate("res", fmi2CoSimulation, fmu_guid, uri, cb, fmi2False, fmi2True);
     CHECK_MSG(c != NULL, "%s refused", uri ? uri : "NULL");
     char expect[512];
-    if (path) snprintf(expect, sizeof expect, "resources at \"%s\"", path);
-    else snprintf(expect, sizeof expect, "resources not given");
+    if (path)
+        snprintf(expect, sizeof expect, "resources at \"%s\"", path);
+    else
+        snprintf(expect, sizeof expect, "resources not given");
     CHECK_MSG(strstr(lg.all, expect) != NULL, "%s: expected %s in\n%s", uri ? uri : "NULL", expect, lg.all);
     CHECK_MSG(lg.warnings == 0 && lg.errors == 0, "%s: warnings or errors\n%s", uri ? uri : "NULL", lg.all);
     if (c) {

@@ -27,8 +27,8 @@ static test_log lg;
 enum { NOUT = 11, PER_S = 1024 };
 #define T_SAVE 4.5
 #define T_END 5.5
-static const char *const names[NOUT] = {"theta", "flux",    "torque",  "theta_dot",  "theta_stop", "depth",
-                                        "mass",  "moment",  "flowing", "avalanches", "steps"};
+static const char *const names[NOUT] = {"theta", "flux",   "torque",  "theta_dot",  "theta_stop", "depth",
+                                        "mass",  "moment", "flowing", "avalanches", "steps"};
 static double (*ref)[NOUT]; /* the uninterrupted run at every 1/1024 s */
 static const int NPTS = (int)(T_END * PER_S) + 1;
 
@@ -74,8 +74,8 @@ static int follow(fmi2Component c, double t, int ticks, const char *what, uint64
         points++;
         for (int j = 0; j < NOUT; j++)
             if (memcmp(&y[j], &ref[k][j], sizeof(double)) != 0) {
-                printf("FAIL: %s: at t = %.9g s %s = %.17g, uninterrupted %.17g\n", what, (double)k / PER_S,
-                       names[j], y[j], ref[k][j]);
+                printf("FAIL: %s: at t = %.9g s %s = %.17g, uninterrupted %.17g\n", what, (double)k / PER_S, names[j],
+                       y[j], ref[k][j]);
                 test_failures++;
                 return -1;
             }
@@ -97,8 +97,8 @@ int main(int argc, char **argv)
     }
     const int ks = (int)(T_SAVE * PER_S);
     printf("uninterrupted run: flowing at %g s: %g, theta = %.9f rad; at %g s flowing %g, theta_stop %.9f rad, "
-           "%.0f steps\n", T_SAVE, ref[ks][8], ref[ks][0], T_END, ref[NPTS - 1][8], ref[NPTS - 1][4],
-           ref[NPTS - 1][10]);
+           "%.0f steps\n",
+           T_SAVE, ref[ks][8], ref[ks][0], T_END, ref[NPTS - 1][8], ref[NPTS - 1][4], ref[NPTS - 1][10]);
     CHECK(ref[ks][8] == 1.0 && ref[NPTS - 1][8] == 0.0);
     api.FreeInstance(a);
 

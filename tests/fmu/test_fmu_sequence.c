@@ -11,15 +11,13 @@
 static test_log lg;
 
 /* The call must return `expected` and log one message (error or discard) containing needle. */
-#define FAILS_WITH(call, expected, needle)                                                           \
-    do {                                                                                             \
-        int errors_before_ = lg.errors;                                                              \
-        fmi2Status st_ = (call);                                                                     \
-        CHECK_MSG(st_ == (expected), "%s returned %d", #call, (int)st_);                             \
-        CHECK_MSG(lg.errors == errors_before_ + 1, "%s logged %d errors", #call,                     \
-                  lg.errors - errors_before_);                                                       \
-        CHECK_MSG(strstr(lg.last, needle) != NULL, "%s logged \"%s\", expected \"%s\"", #call, lg.last, \
-                  needle);                                                                           \
+#define FAILS_WITH(call, expected, needle)                                                                             \
+    do {                                                                                                               \
+        int errors_before_ = lg.errors;                                                                                \
+        fmi2Status st_ = (call);                                                                                       \
+        CHECK_MSG(st_ == (expected), "%s returned %d", #call, (int)st_);                                               \
+        CHECK_MSG(lg.errors == errors_before_ + 1, "%s logged %d errors", #call, lg.errors - errors_before_);          \
+        CHECK_MSG(strstr(lg.last, needle) != NULL, "%s logged \"%s\", expected \"%s\"", #call, lg.last, needle);       \
     } while (0)
 /* Refused: fmi2Error. */
 #define REFUSED(call, needle) FAILS_WITH(call, fmi2Error, needle)
@@ -112,7 +110,8 @@ static void cross_checks(fmu_api *api, const fmi2CallbackFunctions *cb)
     cross_refused(api, cb, "theta_start", 35.0 * DEG, "theta1", 35.0 * DEG, "must exceed theta1", "theta1", 30.0 * DEG);
     /* abs(theta_0) < theta_start, strict and on both sides: theta_0 = -theta_start */
     cross_refused(api, cb, "theta_start", 0.5, "theta_0", -0.5, "abs(theta_0) must be below theta_start", NULL, 0.0);
-    cross_refused(api, cb, "theta_start", 0.5, "theta_0", 0.6, "abs(theta_0) must be below theta_start", "theta_0", -0.4);
+    cross_refused(api, cb, "theta_start", 0.5, "theta_0", 0.6, "abs(theta_0) must be below theta_start", "theta_0",
+                  -0.4);
 }
 
 static void sequence(fmu_api *api, const fmi2CallbackFunctions *cb)
@@ -180,7 +179,7 @@ static void sequence(fmu_api *api, const fmi2CallbackFunctions *cb)
     REFUSED(api->DoStep(c, 0.0, 0.0, fmi2True), "communicationStepSize");
     REFUSED(api->DoStep(c, 0.0, -1.0, fmi2True), "communicationStepSize");
     REFUSED(api->DoStep(c, 0.0, NAN, fmi2True), "communicationStepSize");
-    CHECK(api->DoStep(c, 0.0, 0.01, fmi2True) == fmi2OK); /* the refusals changed nothing */
+    CHECK(api->DoStep(c, 0.0, 0.01, fmi2True) == fmi2OK);          /* the refusals changed nothing */
     CHECK(api->DoStep(c, 0.01 + 1e-15, 0.01, fmi2True) == fmi2OK); /* rounding of t is tolerated */
     CHECK(api->GetRealStatus(c, fmi2LastSuccessfulTime, &status_time) == fmi2OK);
     CHECK(fabs(status_time - 0.02) < 1e-14);
@@ -197,7 +196,7 @@ static void sequence(fmu_api *api, const fmi2CallbackFunctions *cb)
     DISCARDED(api->GetBooleanStatus(c, fmi2DoStepStatus, &terminated), "not available");
     CHECK(api->DoStep(c, 0.02, 0.01, fmi2True) == fmi2OK); /* a discarded query ends nothing */
     fmi2FMUstate none = NULL;
-    CHECK(api->FreeFMUstate(c, NULL) == fmi2OK);  /* FMI 2.0, 2.1.8: a null pointer is ignored */
+    CHECK(api->FreeFMUstate(c, NULL) == fmi2OK); /* FMI 2.0, 2.1.8: a null pointer is ignored */
     CHECK(api->FreeFMUstate(c, &none) == fmi2OK);
     REFUSED(api->ExitInitializationMode(c), "not allowed in state stepComplete");
     REFUSED(api->EnterInitializationMode(c), "not allowed in state stepComplete");
@@ -289,15 +288,23 @@ static void stop_time(fmu_api *api, const fmi2CallbackFunctions *cb)
 
     /* The documented margin, 1e-9 max(1, |stopTime|) s: 0.9e-9 s past stopTime = 1 is
      * accepted, 1e-6 s refused; at stopTime = 600 the margin is 6e-7 s. */
-    const struct { double stop, over; int ok; } cases[] = {
-        {1.0, 0.9e-9, 1}, {1.0, 1e-6, 0}, {600.0, 5e-7, 1}, {600.0, 1e-6, 0},
+    const struct {
+        double stop, over;
+        int ok;
+    } cases[] = {
+        {1.0, 0.9e-9, 1},
+        {1.0, 1e-6, 0},
+        {600.0, 5e-7, 1},
+        {600.0, 1e-6, 0},
     };
     for (size_t k = 0; k < sizeof cases / sizeof cases[0]; k++) {
         c = test_instantiate(api, "seq", cb, 0);
         CHECK(api->SetupExperiment(c, fmi2False, 0.0, 0.0, fmi2True, cases[k].stop) == fmi2OK);
         CHECK(api->EnterInitializationMode(c) == fmi2OK && api->ExitInitializationMode(c) == fmi2OK);
-        if (cases[k].ok) CHECK(api->DoStep(c, 0.0, cases[k].stop + cases[k].over, fmi2True) == fmi2OK);
-        else REFUSED(api->DoStep(c, 0.0, cases[k].stop + cases[k].over, fmi2True), "past stopTime");
+        if (cases[k].ok)
+            CHECK(api->DoStep(c, 0.0, cases[k].stop + cases[k].over, fmi2True) == fmi2OK);
+        else
+            REFUSED(api->DoStep(c, 0.0, cases[k].stop + cases[k].over, fmi2True), "past stopTime");
         api->FreeInstance(c);
     }
 }

@@ -19,8 +19,9 @@
 
 enum { STEPS = 120, NOUT = 13 };
 static const double H = 0.05;
-static const char *const outputs[NOUT] = {"theta", "flux",    "torque", "theta_dot", "flowing",   "avalanches", "theta_stop",
-                                          "depth", "mass",    "moment", "steps",     "rhs_evals", "jac_evals"};
+static const char *const outputs[NOUT] = {"theta",      "flux",       "torque",   "theta_dot", "flowing",
+                                          "avalanches", "theta_stop", "depth",    "mass",      "moment",
+                                          "steps",      "rhs_evals",  "jac_evals"};
 static fmu_api api;
 static test_log lg;
 /* The outputs and mass, moment must be bit-identical; with --counters also the solver
@@ -57,8 +58,21 @@ static int same(const trace *a, const trace *b)
 }
 
 /* Positions in outputs[]. */
-enum { O_THETA, O_FLUX, O_TORQUE, O_THETA_DOT, O_FLOWING, O_AVALANCHES, O_THETA_STOP, O_DEPTH, O_MASS, O_MOMENT,
-       O_STEPS, O_RHS, O_JAC };
+enum {
+    O_THETA,
+    O_FLUX,
+    O_TORQUE,
+    O_THETA_DOT,
+    O_FLOWING,
+    O_AVALANCHES,
+    O_THETA_STOP,
+    O_DEPTH,
+    O_MASS,
+    O_MOMENT,
+    O_STEPS,
+    O_RHS,
+    O_JAC
+};
 
 /* A state saved at rest, restored: the rest motion is exact (theta advances by Omega dt, no
  * solver runs), and the release that follows happens at theta_start from the same surface,
@@ -79,8 +93,8 @@ static void continues_from_rest(const trace *uninterrupted, const trace *restore
            "at step %d (bound 1e-12)\n",
            STEPS, flowing, worst, at);
     CHECK_MSG(flowing > 0, "the runs from the rest state never reached the release");
-    CHECK_MSG(worst <= 1e-12, "restored at rest: |theta - theta_uninterrupted| = %.3g rad at step %d > 1e-12 rad", worst,
-              at);
+    CHECK_MSG(worst <= 1e-12, "restored at rest: |theta - theta_uninterrupted| = %.3g rad at step %d > 1e-12 rad",
+              worst, at);
 }
 
 /* docs/model.md eq. 82: K = delta I0 sqrt(g cos theta) / (d dmu), U = (4/35) K D^(5/2), so
@@ -91,7 +105,10 @@ static double K_at(fmi2Component c, double theta)
     const double delta = test_get(&api, c, "mu_w") / test_get(&api, c, "W");
     return delta * test_get(&api, c, "I0") * sqrt(test_get(&api, c, "g") * cos(theta)) / (test_get(&api, c, "d") * dmu);
 }
-static double depth_at(fmi2Component c, double U, double theta) { return pow(35.0 * fabs(U) / (4.0 * K_at(c, theta)), 0.4); }
+static double depth_at(fmi2Component c, double U, double theta)
+{
+    return pow(35.0 * fabs(U) / (4.0 * K_at(c, theta)), 0.4);
+}
 static double depth_of_flux(fmi2Component c, double Q, double theta)
 {
     return pow(35.0 * fabs(Q) / (4.0 * K_at(c, theta)), 2.0 / 7.0);
@@ -126,8 +143,8 @@ static void continues_from_flow(fmi2Component c, const trace *uninterrupted, con
         if (dq > worst_q) worst_q = dq;
         if (dq / tol_q > ratio_q) ratio_q = dq / tol_q;
         CHECK_MSG(dth <= tol_th, "restored while flowing, step %d: |dtheta| = %.3g rad > %.3g rad", k, dth, tol_th);
-        CHECK_MSG(dq <= tol_q, "restored while flowing, step %d: |dflux| = %.3g m2/s > %.3g m2/s (flux %.6g)", k, dq, tol_q,
-                  a[O_FLUX]);
+        CHECK_MSG(dq <= tol_q, "restored while flowing, step %d: |dflux| = %.3g m2/s > %.3g m2/s (flux %.6g)", k, dq,
+                  tol_q, a[O_FLUX]);
         CHECK_MSG(a[O_FLOWING] == b[O_FLOWING], "restored while flowing, step %d: flowing %g vs %g", k, a[O_FLOWING],
                   b[O_FLOWING]);
     }
@@ -279,7 +296,8 @@ static void forged_grids(const fmi2CallbackFunctions *cb)
         CHECK(api.DeSerializeFMUstate(c, (const fmi2Byte *)bad, bad_n, &f) == fmi2OK);
         int errors = lg.errors;
         CHECK(api.SetFMUstate(c, f) == fmi2Error);
-        CHECK_MSG(lg.errors > errors && strstr(lg.all, forged[k] == 100 ? "holds N = 100 cells" : "holds N = 400 cells"),
+        CHECK_MSG(lg.errors > errors &&
+                      strstr(lg.all, forged[k] == 100 ? "holds N = 100 cells" : "holds N = 400 cells"),
                   "forged N = %u: \"%s\"", forged[k], lg.last);
         CHECK(api.FreeFMUstate(c, &f) == fmi2OK);
         /* the good state still restores and steps */
@@ -296,7 +314,7 @@ static void forged_grids(const fmi2CallbackFunctions *cb)
 static void round_trips(const fmi2CallbackFunctions *cb)
 {
     fmi2Component c = started(cb);
-    advance_to(c, 3.0);  /* at rest */
+    advance_to(c, 3.0); /* at rest */
     fmi2FMUstate at_rest = NULL, flowing = NULL;
     CHECK(api.GetFMUstate(c, &at_rest) == fmi2OK && at_rest);
     trace first, again, bytes, fresh, flow1, flow2;
@@ -343,7 +361,8 @@ static void round_trips(const fmi2CallbackFunctions *cb)
     CHECK_MSG(flow1.y[0][O_FLOWING] == 1.0, "the state was not saved while flowing");
     CHECK(api.SetFMUstate(c, flowing) == fmi2OK);
     run(c, &flow2);
-    CHECK_MSG(same(&flow1, &flow2), "restored while flowing, the projection stepper's run is not the uninterrupted one");
+    CHECK_MSG(same(&flow1, &flow2),
+              "restored while flowing, the projection stepper's run is not the uninterrupted one");
     trace flow3;
     CHECK(api.SetFMUstate(c, flowing) == fmi2OK);
     run(c, &flow3);
@@ -437,7 +456,8 @@ static void after_stop(const fmi2CallbackFunctions *cb)
     trace first, again, fresh;
     run(c, &first);
     CHECK_MSG(first.y[STEPS - 1][O_AVALANCHES] == 2.0 && first.y[STEPS - 1][O_FLOWING] == 0.0,
-              "the run from 14 s did not go through the second avalanche (avalanches %g)", first.y[STEPS - 1][O_AVALANCHES]);
+              "the run from 14 s did not go through the second avalanche (avalanches %g)",
+              first.y[STEPS - 1][O_AVALANCHES]);
     CHECK(api.SetFMUstate(c, s) == fmi2OK);
     run(c, &again);
     after_stop_agree(&first, &again, "in this instance");
@@ -524,7 +544,7 @@ static void left_to_free_instance(const fmi2CallbackFunctions *cb)
     CHECK(api.DeSerializeFMUstate(d, (const fmi2Byte *)bytes, n, &e) == fmi2OK);
     CHECK(api.SetFMUstate(d, lent) == fmi2OK);
     CHECK(api.FreeFMUstate(d, &lent) == fmi2OK && lent == NULL); /* c's state, freed through d */
-    CHECK(api.Reset(c) == fmi2OK); /* states outlive a reset */
+    CHECK(api.Reset(c) == fmi2OK);                               /* states outlive a reset */
     CHECK(api.SetFMUstate(c, b) == fmi2OK);
     api.FreeInstance(c); /* a and b are still allocated */
     CHECK(api.SetFMUstate(d, e) == fmi2OK);

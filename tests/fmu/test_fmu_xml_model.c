@@ -21,11 +21,14 @@ static void ids_once(void)
         case FMU_OUTPUT:
         case FMU_LOCAL: seen = y_seen, count = DRUM_Y_COUNT; break;
         }
-        if (seen && v->index >= 0 && v->index < count) seen[v->index]++;
-        else FAIL("%s: index %d outside [0, %d) for its causality %d", v->name, v->index, count, (int)v->causality);
+        if (seen && v->index >= 0 && v->index < count)
+            seen[v->index]++;
+        else
+            FAIL("%s: index %d outside [0, %d) for its causality %d", v->name, v->index, count, (int)v->causality);
     }
     const drum_param_info *t = drum_param_table();
-    for (int i = 0; i < DRUM_P_COUNT; i++) CHECK_MSG(p_seen[i] == 1, "DRUM_P_%s appears %d times", t[i].name, p_seen[i]);
+    for (int i = 0; i < DRUM_P_COUNT; i++)
+        CHECK_MSG(p_seen[i] == 1, "DRUM_P_%s appears %d times", t[i].name, p_seen[i]);
     for (int i = 0; i < DRUM_Y_COUNT; i++) CHECK_MSG(y_seen[i] == 1, "DRUM_Y_ id %d appears %d times", i, y_seen[i]);
     for (int i = 0; i < FMU_IN_COUNT; i++) CHECK_MSG(in_seen[i] == 1, "input %d appears %d times", i, in_seen[i]);
 }
@@ -44,7 +47,8 @@ static void parameters_agree(void)
                   t[i].start);
         CHECK_MSG(defaults[i] == v->start, "%s: drum_params_default %.17g, xml start %.17g", t[i].name, defaults[i],
                   v->start);
-        CHECK_MSG((v->type == FMU_INTEGER) == (t[i].is_integer != 0), "%s: xml type and is_integer disagree", t[i].name);
+        CHECK_MSG((v->type == FMU_INTEGER) == (t[i].is_integer != 0), "%s: xml type and is_integer disagree",
+                  t[i].name);
         CHECK_MSG(v->variability == FMU_FIXED, "%s should be fixed", t[i].name);
         char msg[256];
         CHECK_MSG(drum_param_check_one((drum_param_id)i, v->start, msg, sizeof msg) == DRUM_OK, "%s", msg);
@@ -60,9 +64,12 @@ static void outputs_typed(void)
         if (v->causality != FMU_OUTPUT && v->causality != FMU_LOCAL) continue;
         int integral = v->index == DRUM_Y_avalanches || v->index == DRUM_Y_steps || v->index == DRUM_Y_rhs_evals ||
                        v->index == DRUM_Y_jac_evals;
-        if (v->index == DRUM_Y_flowing) CHECK(v->type == FMU_BOOLEAN);
-        else if (integral) CHECK_MSG(v->type == FMU_INTEGER, "%s should be Integer", v->name);
-        else CHECK_MSG(v->type == FMU_REAL, "%s should be Real", v->name);
+        if (v->index == DRUM_Y_flowing)
+            CHECK(v->type == FMU_BOOLEAN);
+        else if (integral)
+            CHECK_MSG(v->type == FMU_INTEGER, "%s should be Integer", v->name);
+        else
+            CHECK_MSG(v->type == FMU_REAL, "%s should be Real", v->name);
         CHECK_MSG(!v->has_start, "%s is calculated and must have no start", v->name);
     }
     CHECK(fmu_input_var(FMU_IN_Omega)->type == FMU_REAL && isfinite(fmu_input_var(FMU_IN_Omega)->start));

@@ -26,7 +26,7 @@ enum { N = 200 };
 #define OFF_OMEGA (OFF_T + 8u)
 #define OFF_THETA (OFF_T + 56u)
 #define OFF_H(i) (OFF_THETA + 8u + 8u * (i))
-#define OFF_U(j) (OFF_H(N) + 8u * ((j) - 1u))
+#define OFF_U(j) (OFF_H(N) + 8u * ((j)-1u))
 #define OFF_INTEG OFF_U(N)
 #define OFF_TS (OFF_INTEG + 8u)
 #define OFF_DWELL (OFF_TS + 8u)

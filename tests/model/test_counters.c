@@ -105,7 +105,8 @@ static void follow(const char *label, drum *m, events *e, double t_end, int chec
         const int flowing = out(m, DRUM_Y_flowing) != 0.0;
         if (!flowing && !flowing_prev && jac != jac_prev) (*jac_at_rest_moves)++;
         int bad = jac != sum.jac;
-        if (check_steps_rhs) bad |= (long)out(m, DRUM_Y_steps) != sum.steps || (long)out(m, DRUM_Y_rhs_evals) != sum.rhs;
+        if (check_steps_rhs)
+            bad |= (long)out(m, DRUM_Y_steps) != sum.steps || (long)out(m, DRUM_Y_rhs_evals) != sum.rhs;
         if (bad && mismatches++ < 5)
             FAIL("%s, t = %.2f s: outputs steps %.0f, rhs_evals %.0f, jac_evals %ld; CVODE's sums %ld, %ld, %ld", label,
                  k * 0.01, out(m, DRUM_Y_steps), out(m, DRUM_Y_rhs_evals), jac, sum.steps, sum.rhs, sum.jac);
@@ -116,9 +117,11 @@ static void follow(const char *label, drum *m, events *e, double t_end, int chec
         const long share = (long)out(m, DRUM_Y_jac_evals) - start;
         if (*min_jac_per_restart < 0 || share < *min_jac_per_restart) *min_jac_per_restart = share;
     }
-    REPORT(mismatches == 0, "%s: to %.0f s, %d CVODE restart(s); outputs steps %.0f, rhs_evals %.0f, jac_evals %.0f; "
-           "CVODE's sums %ld, %ld, %ld", label, t_end, e->restarts, out(m, DRUM_Y_steps), out(m, DRUM_Y_rhs_evals),
-           out(m, DRUM_Y_jac_evals), sum.steps, sum.rhs, sum.jac);
+    REPORT(mismatches == 0,
+           "%s: to %.0f s, %d CVODE restart(s); outputs steps %.0f, rhs_evals %.0f, jac_evals %.0f; "
+           "CVODE's sums %ld, %ld, %ld",
+           label, t_end, e->restarts, out(m, DRUM_Y_steps), out(m, DRUM_Y_rhs_evals), out(m, DRUM_Y_jac_evals),
+           sum.steps, sum.rhs, sum.jac);
 }
 
 int main(void)
@@ -152,11 +155,13 @@ int main(void)
     double jac_before = -1.0, t_over = -1.0;
     for (long k = 1; k <= 500 && t_over < 0.0; k++) {
         drum_advance(m, k * 0.01);
-        if (e.restarts >= 2) t_over = k * 0.01; /* the release, then "CVODE takes over" */
-        else jac_before = out(m, DRUM_Y_jac_evals);
+        if (e.restarts >= 2)
+            t_over = k * 0.01; /* the release, then "CVODE takes over" */
+        else
+            jac_before = out(m, DRUM_Y_jac_evals);
     }
-    REPORT(t_over > 0.0 && jac_before == 0.0, "C auto: no Jacobian before CVODE takes over (%.0f), by %.2f s", jac_before,
-           t_over);
+    REPORT(t_over > 0.0 && jac_before == 0.0, "C auto: no Jacobian before CVODE takes over (%.0f), by %.2f s",
+           jac_before, t_over);
     drum_free(m);
     e = (events){0};
     m = make(DRUM_SOLVER_AUTO, 0.3, &e);

@@ -47,7 +47,12 @@
 #include <stdlib.h>
 
 static int failures;
-#define FAIL(...) do { printf("FAIL: " __VA_ARGS__); printf("\n"); failures++; } while (0)
+#define FAIL(...)                                                                                                      \
+    do {                                                                                                               \
+        printf("FAIL: " __VA_ARGS__);                                                                                  \
+        printf("\n");                                                                                                  \
+        failures++;                                                                                                    \
+    } while (0)
 static const double U_RND = 0x1p-53;
 
 static double F_disc(double x, double R)
@@ -67,12 +72,16 @@ int main(void)
 
     /* 1. flat */
     drum *m = drum_create(p, 0.0, NULL, NULL);
-    if (!m) { printf("FAIL: drum_create\n"); return 1; }
+    if (!m) {
+        printf("FAIL: drum_create\n");
+        return 1;
+    }
     drum_outputs(m, y);
     const double I0 = K * M_PI * R * R * R * R / 4.0;
     printf("flat: I = %.17g, rho_b pi R^4 W / 4 = %.17g, rel %.2e\n", y[DRUM_Y_inertia], I0,
            fabs(y[DRUM_Y_inertia] / I0 - 1.0));
-    if (!(fabs(y[DRUM_Y_inertia] - I0) <= 16.0 * U_RND * I0)) FAIL("flat pile: I = %.17g, expected %.17g", y[DRUM_Y_inertia], I0);
+    if (!(fabs(y[DRUM_Y_inertia] - I0) <= 16.0 * U_RND * I0))
+        FAIL("flat pile: I = %.17g, expected %.17g", y[DRUM_Y_inertia], I0);
 
     /* 2. P2 surface */
     const int N = m->c.N;
@@ -101,7 +110,10 @@ int main(void)
     drum_free(m);
     p[DRUM_P_solver] = DRUM_SOLVER_CVODE;
     m = drum_create(p, 0.0, NULL, NULL);
-    if (!m) { printf("FAIL: drum_create (cvode)\n"); return 1; }
+    if (!m) {
+        printf("FAIL: drum_create (cvode)\n");
+        return 1;
+    }
     drum_set_omega(m, 0.02);
     if (drum_advance(m, 200.0) >= DRUM_DISCARD) FAIL("advance to 200 s");
     drum_outputs(m, y);
@@ -111,7 +123,8 @@ int main(void)
     drum_outputs(m, y);
     if (!(y[DRUM_Y_flowing] == 0.0 && y[DRUM_Y_inertia] == I_rest))
         FAIL("at rest I moved from %.17g to %.17g", I_rest, y[DRUM_Y_inertia]);
-    printf("at rest after avalanches: I = %.17g (%.3e from flat), unchanged over 0.5 s of turn\n", I_rest, I_rest / I0 - 1.0);
+    printf("at rest after avalanches: I = %.17g (%.3e from flat), unchanged over 0.5 s of turn\n", I_rest,
+           I_rest / I0 - 1.0);
 
     /* 3. during an avalanche: step until it flows, then 0.25 s into it */
     double t = 200.5;
@@ -137,7 +150,8 @@ int main(void)
     const double Ig = K * (disc + layer);
     const double tol = K * (dx * dx / 12.0 * fabs(mass) + 4.0 * N * U_RND * (mag + M_PI * R * R * R * R / 4.0));
     printf("avalanche at t = %.2f s: max |h| = %.1f mm, I = %.17g, cell-exact integral %.17g, diff %.2e (bound %.2e); "
-           "%.3e from flat\n", t + 0.25, 1e3 * hmax, y[DRUM_Y_inertia], Ig, y[DRUM_Y_inertia] - Ig, tol, Ig / I0 - 1.0);
+           "%.3e from flat\n",
+           t + 0.25, 1e3 * hmax, y[DRUM_Y_inertia], Ig, y[DRUM_Y_inertia] - Ig, tol, Ig / I0 - 1.0);
     if (!(hmax > 1e-3)) FAIL("the avalanche's surface is only %.3g m deep, too flat to test the correction", hmax);
     if (!(fabs(y[DRUM_Y_inertia] - Ig) <= tol))
         FAIL("flowing: I = %.17g against the region's integral %.17g (bound %.2e)", y[DRUM_Y_inertia], Ig, tol);

@@ -45,7 +45,9 @@
 static unsigned long long rng = 88172645463325252ULL;
 static double urand(void) /* in [-1, 1) */
 {
-    rng ^= rng << 13; rng ^= rng >> 7; rng ^= rng << 17;
+    rng ^= rng << 13;
+    rng ^= rng >> 7;
+    rng ^= rng << 17;
     return (double)(rng >> 11) * (2.0 / 9007199254740992.0) - 1.0;
 }
 
@@ -62,13 +64,15 @@ static void fill(SUNMatrix M, double gamma)
         if (r % 2 == 1) { /* a face */
             /* a creeping face (friction stiffness G mu1 sigma' / u_reg) or a flowing one
              * (sigma' = 0: only advection), which is where partial pivoting has to act */
-            if (urand() > 0.0) SM_ELEMENT_B(M, r, r) += gamma * 1e4 * (0.5 + 0.5 * urand());
-            else SM_ELEMENT_B(M, r, r) += gamma * 20.0 * fabs(urand());
+            if (urand() > 0.0)
+                SM_ELEMENT_B(M, r, r) += gamma * 1e4 * (0.5 + 0.5 * urand());
+            else
+                SM_ELEMENT_B(M, r, r) += gamma * 20.0 * fabs(urand());
             SM_ELEMENT_B(M, r, r - 1) = gamma * 4e3 * (1.0 + 0.1 * urand());
             SM_ELEMENT_B(M, r, r + 1) = -gamma * 4e3 * (1.0 + 0.1 * urand());
             if (r >= 3) SM_ELEMENT_B(M, r, r - 2) = gamma * 50.0 * urand();
             if (r + 2 < n) SM_ELEMENT_B(M, r, r + 2) = gamma * 50.0 * urand();
-        } else {           /* a cell */
+        } else { /* a cell */
             if (r >= 1) SM_ELEMENT_B(M, r, r - 1) = gamma * 10.0 * urand();
             if (r + 1 < n) SM_ELEMENT_B(M, r, r + 1) = gamma * 10.0 * urand();
         }
@@ -81,8 +85,7 @@ static void mirror_matrix(SUNMatrix M, SUNMatrix Mm)
     SUNMatZero(Mm);
     for (sunindextype j = 0; j < n; j++)
         for (sunindextype i = j - 2; i <= j + 2; i++)
-            if (i >= 0 && i < n)
-                SM_ELEMENT_B(Mm, n - 1 - i, n - 1 - j) = sgn(i) * sgn(j) * SM_ELEMENT_B(M, i, j);
+            if (i >= 0 && i < n) SM_ELEMENT_B(Mm, n - 1 - i, n - 1 - j) = sgn(i) * sgn(j) * SM_ELEMENT_B(M, i, j);
 }
 
 /* sum_j |(M^-1)_ij| for every row i, from the columns of M^-1 (Lp holds M's band LU). */
@@ -170,10 +173,12 @@ static int case_run(drum *m, double gamma)
            "|x_g| %.2e (%.1e of its bound), U %.2e of max |x_U| %.2e (%.1e of its bound); mirror mismatches %ld\n",
            N, gamma, res, res_p, tol, dp[0], xk[0], worst[0], dp[1], xk[1], worst[1], mirror_bad);
     if (!(res <= tol)) FAIL("residual %.3g above %.3g at N = %d, gamma = %g", res, tol, N, gamma);
-    if (!(res_p <= tol)) FAIL("the plain band LU's residual %.3g is above %.3g at N = %d, gamma = %g", res_p, tol, N, gamma);
+    if (!(res_p <= tol))
+        FAIL("the plain band LU's residual %.3g is above %.3g at N = %d, gamma = %g", res_p, tol, N, gamma);
     if (plain_bad)
         FAIL("%ld unknowns differ from the plain band LU beyond 2 B sum_j |(M^-1)_ij| at N = %d, gamma = %g "
-             "(worst g %.3g, U %.3g of the bound)", plain_bad, N, gamma, worst[0], worst[1]);
+             "(worst g %.3g, U %.3g of the bound)",
+             plain_bad, N, gamma, worst[0], worst[1]);
     if (mirror_bad) FAIL("%ld entries not mirrored bit for bit at N = %d, gamma = %g", mirror_bad, N, gamma);
 
     /* singular: a zero column, first in T, then in B (there the elimination meets it
@@ -189,12 +194,22 @@ static int case_run(drum *m, double gamma)
         const long last = (long)SUNLinSolLastFlag(L);
         if (flag != SUNLS_LUFACT_FAIL || last != zs[q] + 1)
             FAIL("a matrix with column %ld zero gave flag %d (last flag %ld), not SUNLS_LUFACT_FAIL (%ld), at "
-                 "N = %d", (long)zs[q], flag, last, (long)zs[q] + 1, N);
+                 "N = %d",
+                 (long)zs[q], flag, last, (long)zs[q] + 1, N);
     }
 
-    SUNLinSolFree(L); SUNLinSolFree(Lm); SUNLinSolFree(Lp);
-    SUNMatDestroy(M); SUNMatDestroy(Mm); SUNMatDestroy(Mp);
-    N_VDestroy(b); N_VDestroy(bm); N_VDestroy(x); N_VDestroy(xm); N_VDestroy(xp); N_VDestroy(e);
+    SUNLinSolFree(L);
+    SUNLinSolFree(Lm);
+    SUNLinSolFree(Lp);
+    SUNMatDestroy(M);
+    SUNMatDestroy(Mm);
+    SUNMatDestroy(Mp);
+    N_VDestroy(b);
+    N_VDestroy(bm);
+    N_VDestroy(x);
+    N_VDestroy(xm);
+    N_VDestroy(xp);
+    N_VDestroy(e);
     free(rowsum);
     return 0;
 }
@@ -207,7 +222,10 @@ int main(void)
         drum_params_default(p);
         p[DRUM_P_N] = grids[g];
         drum *m = drum_create(p, 0.0, NULL, NULL);
-        if (!m) { FAIL("drum_create at N = %d", grids[g]); continue; }
+        if (!m) {
+            FAIL("drum_create at N = %d", grids[g]);
+            continue;
+        }
         const double gammas[] = {1e-6, 1e-4, 1e-3, 2.5e-2};
         for (size_t k = 0; k < sizeof gammas / sizeof gammas[0]; k++) case_run(m, gammas[k]);
         drum_free(m);

@@ -104,7 +104,8 @@ static void rest_in_name(void)
         double worst_theta = 0.0, worst_flux = 0.0;
         for (double t = t0; t < t0 + 20.0 && ok;) {
             double h;
-            if (v < 3) h = hs[v];
+            if (v < 3)
+                h = hs[v];
             else {
                 seed = seed * 6364136223846793005u + 1442695040888963407u;
                 h = 0.5 * (double)(seed >> 11) / 9007199254740992.0 + 1e-6;
@@ -119,8 +120,12 @@ static void rest_in_name(void)
         ok = ok && surface_as(m, b, "rest in name") && worst_theta == 0.0 && worst_flux == 0.0 && l.stops == 0;
         printf("%s: every face below the limit, Omega = 0, 20 s with %s steps: %ld projection steps, max |theta - "
                "theta0| = %g rad, max |flux| = %g, h and U unchanged\n",
-               ok ? "ok" : "FAIL", v == 0 ? "1 ms" : v == 1 ? "0.1 s" : v == 2 ? "20 s" : "random", steps,
-               worst_theta, worst_flux);
+               ok ? "ok" : "FAIL",
+               v == 0   ? "1 ms"
+               : v == 1 ? "0.1 s"
+               : v == 2 ? "20 s"
+                        : "random",
+               steps, worst_theta, worst_flux);
         if (!ok) test_failures++;
         free(now);
         drum_free(m);

@@ -30,7 +30,12 @@
 #include <string.h>
 
 static int failures;
-#define FAIL(...) do { printf("FAIL: " __VA_ARGS__); printf("\n"); failures++; } while (0)
+#define FAIL(...)                                                                                                      \
+    do {                                                                                                               \
+        printf("FAIL: " __VA_ARGS__);                                                                                  \
+        printf("\n");                                                                                                  \
+        failures++;                                                                                                    \
+    } while (0)
 
 static drum *make(double W, double omega, int level)
 {
@@ -60,7 +65,8 @@ int main(void)
             drum_qs_steady(m, omega, &th, &tau);
             drum_tss t;
             char msg[512];
-            if (drum_tss_solve(&t, m->p, omega, DRUM_TSS_LEAST_SQUARES, DRUM_TSS_LOW_FLUX, msg, sizeof msg) != DRUM_OK) {
+            if (drum_tss_solve(&t, m->p, omega, DRUM_TSS_LEAST_SQUARES, DRUM_TSS_LOW_FLUX, msg, sizeof msg) !=
+                DRUM_OK) {
                 drum_free(m);
                 continue; /* past the closure's bound: the level refuses such Omega too */
             }
@@ -81,8 +87,9 @@ int main(void)
     for (int k = 1; k <= 100; k++) drum_advance(b, 1.0 + 0.01 * k);
     const double diff = fabs(a->theta - b->theta), bound = 1e-13 * fabs(off0) + 4.0 * DBL_EPSILON * fabs(th_ss);
     const double want = th_ss + off0 * exp(-1.0 / tau);
-    printf("2. tau = %.6f s, offset %.3e rad; 1 s in one advance against 100: %.2e rad (bound %.2e); against exp: %.2e rad\n", tau, off0,
-           diff, bound, fabs(a->theta - want));
+    printf(
+        "2. tau = %.6f s, offset %.3e rad; 1 s in one advance against 100: %.2e rad (bound %.2e); against exp: %.2e rad\n",
+        tau, off0, diff, bound, fabs(a->theta - want));
     if (!(diff <= bound)) FAIL("the communication grid changes theta by %.3e rad", diff);
     if (!(fabs(a->theta - want) <= bound)) FAIL("theta is not th_ss + offset exp(-t/tau)");
 
@@ -117,7 +124,8 @@ int main(void)
         drum_qs_steady(nar, 0.01 * 0.9999, &tk, &tl);
         const double kin = (t2 - tk) / (0.0002 * 0.01);
         printf("4. W = 17 mm, Omega = 0.01 rad/s: tau %.4f s, kinematic d(theta_ss)/d(Omega) %.4f s\n", tau, kin);
-        if (!(tau <= kin && tau >= 0.88 * kin)) FAIL("overdamped tau %.4f s is not near the kinematic %.4f s", tau, kin);
+        if (!(tau <= kin && tau >= 0.88 * kin))
+            FAIL("overdamped tau %.4f s is not near the kinematic %.4f s", tau, kin);
         double th;
         drum_qs_steady(wide, 1.0, &th, &tau);
         drum_tss t;
@@ -141,7 +149,9 @@ int main(void)
             drum_advance(q5, k == 0 ? 0.5 : 60.0);
             drum_outputs(q5, y);
             for (int i = 0; i < DRUM_Y_COUNT; i++)
-                if (!isfinite(y[i])) FAIL("quasi_steady output %s = %g at t = %g s", drum_output_name((drum_output_id)i), y[i], drum_time(q5));
+                if (!isfinite(y[i]))
+                    FAIL("quasi_steady output %s = %g at t = %g s", drum_output_name((drum_output_id)i), y[i],
+                         drum_time(q5));
             if (!(fabs(y[DRUM_Y_inertia] - flat) <= 4.0 * DBL_EPSILON * flat))
                 FAIL("quasi_steady inertia %.17g, the flat bed's %.17g", y[DRUM_Y_inertia], flat);
         }
@@ -149,7 +159,8 @@ int main(void)
         double yi[DRUM_Y_COUNT];
         drum_outputs(i5, yi);
         printf("5. inertia: quasi_steady %.9g, inertial in steady flow %.9g kg m2\n", flat, yi[DRUM_Y_inertia]);
-        if (!(fabs(yi[DRUM_Y_inertia] / flat - 1.0) <= 3.2e-3)) FAIL("the inertial model's steady inertia %.9g is not near %.9g", yi[DRUM_Y_inertia], flat);
+        if (!(fabs(yi[DRUM_Y_inertia] / flat - 1.0) <= 3.2e-3))
+            FAIL("the inertial model's steady inertia %.9g is not near %.9g", yi[DRUM_Y_inertia], flat);
     } else {
         FAIL("no instances for check 5");
     }
@@ -170,9 +181,11 @@ int main(void)
                 drum_outputs(s6, y);
                 worst = fmax(worst, fabs(y[DRUM_Y_theta] - th));
                 if (y[DRUM_Y_flowing] != 1.0 || y[DRUM_Y_avalanches] != 0.0)
-                    FAIL("start = steady: flowing %g, avalanches %g at t = %g s", y[DRUM_Y_flowing], y[DRUM_Y_avalanches], 0.1 * k);
+                    FAIL("start = steady: flowing %g, avalanches %g at t = %g s", y[DRUM_Y_flowing],
+                         y[DRUM_Y_avalanches], 0.1 * k);
             }
-            printf("6. start = steady at 0.3 rad/s: theta_ss %.12f deg, worst offset %.3g rad over 2 s\n", th * 180.0 / M_PI, worst);
+            printf("6. start = steady at 0.3 rad/s: theta_ss %.12f deg, worst offset %.3g rad over 2 s\n",
+                   th * 180.0 / M_PI, worst);
             if (!(worst <= 4.0 * DBL_EPSILON * th)) FAIL("start = steady left theta_ss by %.3g rad", worst);
         } else {
             FAIL("no quasi_steady instance with start = steady");

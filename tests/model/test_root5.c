@@ -62,7 +62,10 @@ static void check(double r)
     const double refd = (double)ref;
     const double ulp = nextafter(refd, INFINITY) - refd;
     const double err = (double)(fabsl((long double)got - ref) / ulp);
-    if (!(err <= worst_ulp)) { worst_ulp = err; worst_r = r; }
+    if (!(err <= worst_ulp)) {
+        worst_ulp = err;
+        worst_r = r;
+    }
     count++;
 }
 

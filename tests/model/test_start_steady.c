@@ -33,7 +33,12 @@
 #include <stdlib.h>
 
 static int failures;
-#define FAIL(...) do { printf("FAIL: " __VA_ARGS__); printf("\n"); failures++; } while (0)
+#define FAIL(...)                                                                                                      \
+    do {                                                                                                               \
+        printf("FAIL: " __VA_ARGS__);                                                                                  \
+        printf("\n");                                                                                                  \
+        failures++;                                                                                                    \
+    } while (0)
 
 static const drum_output_id cont[] = {DRUM_Y_theta, DRUM_Y_flux, DRUM_Y_torque, DRUM_Y_depth, DRUM_Y_inertia};
 enum { NC = sizeof cont / sizeof cont[0] };
@@ -56,7 +61,10 @@ static double drift_from(drum *m, const double *y0, double t0, double t1, const 
 {
     double worst = 0.0, y[DRUM_Y_COUNT];
     for (int k = 1; t0 + 0.1 * k <= t1 + 1e-9; k++) {
-        if (drum_advance(m, t0 + 0.1 * k) != DRUM_OK) { FAIL("advance to %.1f s", t0 + 0.1 * k); break; }
+        if (drum_advance(m, t0 + 0.1 * k) != DRUM_OK) {
+            FAIL("advance to %.1f s", t0 + 0.1 * k);
+            break;
+        }
         drum_outputs(m, y);
         for (int i = 0; i < NC; i++) worst = fmax(worst, fabs(y[cont[i]] - y0[cont[i]]) / scale[i]);
     }
@@ -91,7 +99,8 @@ static void cvode_case(void)
     double worst = 0.0;
     for (int i = 0; i < NC; i++) worst = fmax(worst, fabs(y[cont[i]] - y0[cont[i]]) / scale[i]);
     printf("auto: from rest after 300 s theta = %.15f deg; the outputs within %.3g rtol |y| of the steady start "
-           "(allowed 10)\n", y[DRUM_Y_theta] * 180.0 / M_PI, worst);
+           "(allowed 10)\n",
+           y[DRUM_Y_theta] * 180.0 / M_PI, worst);
     if (!(worst <= 10.0)) FAIL("auto: the long run from rest ends %.3g rtol |y| from the steady start", worst);
     drum_free(r);
 }
@@ -119,8 +128,8 @@ static void projection_case(int order)
     drum_outputs(r, y);
     const double off = fabs(y[DRUM_Y_theta] - y0[DRUM_Y_theta]);
     printf("projection order %d: start theta %.15f deg; over 10 s it moves by %.3g rad, the run from rest ends "
-           "%.3g rad away (bound e U_max / (k G) = %.3g rad, U_max %.3g m/s, k %.3g s)\n", order,
-           y0[DRUM_Y_theta] * 180.0 / M_PI, stay, off, bound, umax, k);
+           "%.3g rad away (bound e U_max / (k G) = %.3g rad, U_max %.3g m/s, k %.3g s)\n",
+           order, y0[DRUM_Y_theta] * 180.0 / M_PI, stay, off, bound, umax, k);
     if (!(stay <= bound)) FAIL("projection order %d: the steady start moved by %.3g rad", order, stay);
     if (!(off <= bound)) FAIL("projection order %d: the run from rest ends %.3g rad away", order, off);
     drum_free(m);
@@ -134,7 +143,8 @@ static void edges(void)
     if (!m) return;
     if (drum_set_omega(m, 0.0) != DRUM_WARNING) FAIL("Omega = 0 with start = steady: expected DRUM_WARNING");
     drum_outputs(m, y);
-    if (!(y[DRUM_Y_flowing] == 0.0 && y[DRUM_Y_theta] == m->p[DRUM_P_theta_0])) FAIL("Omega = 0: not at rest at theta_0");
+    if (!(y[DRUM_Y_flowing] == 0.0 && y[DRUM_Y_theta] == m->p[DRUM_P_theta_0]))
+        FAIL("Omega = 0: not at rest at theta_0");
     if (drum_set_omega(m, 0.3) != DRUM_OK) FAIL("Omega = 0.3 after 0");
     drum_outputs(m, y3);
     if (y3[DRUM_Y_flowing] != 1.0) FAIL("Omega = 0.3 after 0: not flowing");
@@ -157,8 +167,8 @@ static void edges(void)
     if (l) {
         double yl[DRUM_Y_COUNT];
         drum_outputs(l, yl);
-        if (yl[DRUM_Y_theta] != y[DRUM_Y_theta]) FAIL("loaded steady state: theta %.17g, original %.17g", yl[DRUM_Y_theta],
-                                                      y[DRUM_Y_theta]);
+        if (yl[DRUM_Y_theta] != y[DRUM_Y_theta])
+            FAIL("loaded steady state: theta %.17g, original %.17g", yl[DRUM_Y_theta], y[DRUM_Y_theta]);
         drum_free(l);
     }
     free(buf);

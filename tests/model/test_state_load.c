@@ -29,7 +29,7 @@ enum { N = 16 };
 #define OFF_COUNT(k) (OFF_T + 24u + 8u * (k))
 #define OFF_THETA (OFF_T + 56u)
 #define OFF_H(i) (OFF_THETA + 8u + 8u * (i))
-#define OFF_U(j) (OFF_H(N) + 8u * ((j) - 1u))
+#define OFF_U(j) (OFF_H(N) + 8u * ((j)-1u))
 #define OFF_INTEG OFF_U(N)
 #define OFF_TS (OFF_INTEG + 8u)
 #define OFF_PJ(k) (OFF_TS + 16u + 8u * (k)) /* projection steps, evaluations, redone */
@@ -143,10 +143,14 @@ static void expect(const char *what, int from, forgery forge, int must_load, con
     int finite = 1;
     for (int i = 0; i < DRUM_Y_COUNT; i++) finite = finite && isfinite(y[i]);
     if (must_load) {
-        if (st != DRUM_OK) FAIL("%s: refused (%s)", what, l.last);
-        else if (memcmp(after, b, state_len) != 0) FAIL("%s: does not save back to the same bytes", what);
-        else if (!finite) FAIL("%s: taken with non-finite outputs", what);
-        else printf("ok: %s: taken\n", what);
+        if (st != DRUM_OK)
+            FAIL("%s: refused (%s)", what, l.last);
+        else if (memcmp(after, b, state_len) != 0)
+            FAIL("%s: does not save back to the same bytes", what);
+        else if (!finite)
+            FAIL("%s: taken with non-finite outputs", what);
+        else
+            printf("ok: %s: taken\n", what);
     } else {
         if (st == DRUM_OK) {
             FAIL("%s: taken (outputs %s: torque %g, flux %g, theta_stop %g)", what, finite ? "finite" : "NOT finite",
@@ -191,7 +195,11 @@ static void u_square_finite(unsigned char *b)
 static void theta_stop_nan(unsigned char *b) { put_f64(b, OFF_THETA_STOP, NAN); }
 /* a state of format version 1 (before the integrator and the projection stepper's time were
  * part of it) cannot be continued exactly: refused, with the versions named */
-static void version_1(unsigned char *b) { b[4] = 1; b[5] = b[6] = b[7] = 0; }
+static void version_1(unsigned char *b)
+{
+    b[4] = 1;
+    b[5] = b[6] = b[7] = 0;
+}
 /* an integrator the model does not have */
 static void integ_unknown(unsigned char *b) { put_u64(b, OFF_INTEG, 7); }
 static void theta_stop_inf(unsigned char *b) { put_f64(b, OFF_THETA_STOP, INFINITY); }
@@ -258,7 +266,8 @@ static void rest_on_release_time(void)
         drum_free(m);
     }
     printf("%s: 400 states at rest on the release time, %d past theta_start (by up to %.3g rad, %.3g of the "
-           "allowance), %d refused\n", refused ? "FAIL" : "ok", past, worst, worst_units, refused);
+           "allowance), %d refused\n",
+           refused ? "FAIL" : "ok", past, worst, worst_units, refused);
     if (refused) test_failures++;
 }
 
@@ -294,12 +303,15 @@ static void discard_keeps_state(void)
         drum_outputs(m, y);
         int finite = 1;
         for (int i = 0; i < DRUM_Y_COUNT; i++) finite = finite && isfinite(y[i]);
-        if (st != DRUM_DISCARD) FAIL("flowing, U_4 = 1e150: the step returned %d, not a discard", (int)st);
+        if (st != DRUM_DISCARD)
+            FAIL("flowing, U_4 = 1e150: the step returned %d, not a discard", (int)st);
         else if (differ != state_len)
-            FAIL("flowing, U_4 = 1e150: the discard changed the state from byte %zu on (theta %.17g, was %.17g)", differ,
-                 y[DRUM_Y_theta], get_f64(b, OFF_THETA));
-        else if (!finite) FAIL("flowing, U_4 = 1e150: outputs not finite after the discard");
-        else printf("ok: flowing, U_4 = 1e150: taken, and its discarded step left it as loaded\n");
+            FAIL("flowing, U_4 = 1e150: the discard changed the state from byte %zu on (theta %.17g, was %.17g)",
+                 differ, y[DRUM_Y_theta], get_f64(b, OFF_THETA));
+        else if (!finite)
+            FAIL("flowing, U_4 = 1e150: outputs not finite after the discard");
+        else
+            printf("ok: flowing, U_4 = 1e150: taken, and its discarded step left it as loaded\n");
         free(after);
     }
     drum_free(m);
@@ -324,7 +336,8 @@ int main(void)
     expect("at rest, theta = theta_start + 0.1", S_STOPPED, rest_beyond, 0, "theta_start");
     expect("at rest, theta = -theta_start - 0.1", S_START, rest_beyond_neg, 0, "theta_start");
     expect("at rest, theta = theta_start + 1e-9", S_STOPPED, rest_beyond_1e9, 0, "theta_start");
-    expect("at rest, theta = theta_start + 0.1, Omega = t = 1e300", S_STOPPED, rest_beyond_huge_omega, 0, "theta_start");
+    expect("at rest, theta = theta_start + 0.1, Omega = t = 1e300", S_STOPPED, rest_beyond_huge_omega, 0,
+           "theta_start");
     expect("at rest, theta = theta_start", S_STOPPED, rest_at_start, 1, "");
     expect("at rest, theta = theta_start + 2 ulp", S_STOPPED, rest_2ulp, 1, "");
     expect("at rest, U_4 = 1 mm/s", S_STOPPED, rest_moving, 0, "at rest");

@@ -43,8 +43,6 @@
  * stop within 60 s at Omega = 0; 3e-2 slides and stops within 0.1 s. */
 #define E_PROJ 3e-2
 
-
-
 static drum *make(int solver, int order, log_seen *l)
 {
     double p[DRUM_P_COUNT];
@@ -145,7 +143,8 @@ static unsigned forge(unsigned char *b, const consts *c, unsigned integ, double 
         if (k != j && x > second_ex) second_ex = x, second = k;
     }
     printf("forged: theta %.12f deg, face %u past the limit by %.3g in tan; every other face within it (the closest, "
-           "face %u, by %.3g)\n", *theta * DEG, j, ex, second, -second_ex);
+           "face %u, by %.3g)\n",
+           *theta * DEG, j, ex, second, -second_ex);
     CHECK_MSG(at == j && fabs(ex - e) < 1e-9 && second_ex < 0.0, "the forged state is not the one intended");
     return j;
 }
@@ -170,9 +169,11 @@ static void run_forged(const char *label, drum *m, const unsigned char *b, doubl
         for (unsigned k = 1; k < N; k++)
             if (get_f64(first, OFF_U(k)) != 0.0) moving = k;
         const double ex = worst_excess(first, c->dx, c->mu1, &at);
-        REPORT(get_f64(first, OFF_TS) > t0 && moving == 0 && ex > 0.0,
-               "%s: the first step (to %.6g s) ends with every face at U = 0 (the last moving: %u) and face %u past the "
-               "limit by %.3g: the static test decides", label, get_f64(first, OFF_TS) - t0, moving, at, ex);
+        REPORT(
+            get_f64(first, OFF_TS) > t0 && moving == 0 && ex > 0.0,
+            "%s: the first step (to %.6g s) ends with every face at U = 0 (the last moving: %u) and face %u past the "
+            "limit by %.3g: the static test decides",
+            label, get_f64(first, OFF_TS) - t0, moving, at, ex);
         free(first);
     }
     for (int k = 1; k <= 600 && out(m, DRUM_Y_flowing) == 1.0; k++) drum_advance(m, t0 + t_check + 0.1 * k);
@@ -207,8 +208,9 @@ int main(void)
         dt = c.cfl * c.dx / fmax(w, cmin);
     }
     put_f64(b, OFF_U(j), U0);
-    printf("projection, order 1: U_%u = %.6g m/s uphill, first step dt = %.6g s, kick remainder bound dt G mu1 = %.3g\n",
-           j, U0, dt, dt * G * c.mu1);
+    printf(
+        "projection, order 1: U_%u = %.6g m/s uphill, first step dt = %.6g s, kick remainder bound dt G mu1 = %.3g\n",
+        j, U0, dt, dt * G * c.mu1);
     run_forged("projection, order 1", m, b, 1.5 * dt, 1, &c, &l);
     free(b);
     drum_free(m);

@@ -41,10 +41,12 @@ static void steep(int N, double omega)
     printf("N = %d, Omega = %g rad/s: status %d at t = %.6g s, theta = %.6f rad, %g CVODE steps\n", N, omega, (int)st,
            drum_time(m), y[DRUM_Y_theta], y[DRUM_Y_steps]);
     if (st != DRUM_DISCARD) FAIL("N = %d, Omega = %g: status %d, not a discard", N, omega, (int)st);
-    if (!(y[DRUM_Y_steps] <= 1000)) FAIL("N = %d, Omega = %g: %g CVODE steps before giving up", N, omega, y[DRUM_Y_steps]);
+    if (!(y[DRUM_Y_steps] <= 1000))
+        FAIL("N = %d, Omega = %g: %g CVODE steps before giving up", N, omega, y[DRUM_Y_steps]);
     if (!said_90) FAIL("N = %d, Omega = %g: no warning that theta reached 90 deg", N, omega);
     if (!finite || !(fabs(y[DRUM_Y_theta]) < M_PI / 2))
-        FAIL("N = %d, Omega = %g: left at theta = %g, outputs %s", N, omega, y[DRUM_Y_theta], finite ? "finite" : "not finite");
+        FAIL("N = %d, Omega = %g: left at theta = %g, outputs %s", N, omega, y[DRUM_Y_theta],
+             finite ? "finite" : "not finite");
     /* the state it stopped in is one to go on from, with a rate back in range */
     drum_set_omega(m, 0.0);
     const double t = drum_time(m);

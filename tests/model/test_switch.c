@@ -51,10 +51,14 @@ static void logger(void *ctx, drum_log_kind kind, const char *msg)
     events *e = ctx;
     if (!e || kind != DRUM_LOG_EVENT || e->n >= 15) return;
     char k = 0;
-    if (strstr(msg, "CVODE takes over")) k = 'C';
-    else if (strstr(msg, "the projection stepper takes over")) k = 'P';
-    else if (strstr(msg, "pile at rest")) k = 'S';
-    else if (strstr(msg, "release")) k = 'R';
+    if (strstr(msg, "CVODE takes over"))
+        k = 'C';
+    else if (strstr(msg, "the projection stepper takes over"))
+        k = 'P';
+    else if (strstr(msg, "pile at rest"))
+        k = 'S';
+    else if (strstr(msg, "release"))
+        k = 'R';
     if (k) e->seq[e->n++] = k, e->seq[e->n] = 0;
     printf("  event: %s\n", msg);
 }
@@ -96,8 +100,10 @@ static void integrators_agree(void)
 {
     drum *a = make(DRUM_SOLVER_PROJECTION, 1, 0.05, NULL), *b = make(DRUM_SOLVER_CVODE, 2, 0.4, NULL);
     const double sa = first_stop(a), sb = first_stop(b);
-    REPORT(fabs(sa - sb) <= 4e-3, "first avalanche: projection order 1 cfl 0.05 theta_stop = %.6f deg, cvode %.6f, "
-           "difference %.2e deg (bound 4e-3)", sa, sb, sa - sb);
+    REPORT(fabs(sa - sb) <= 4e-3,
+           "first avalanche: projection order 1 cfl 0.05 theta_stop = %.6f deg, cvode %.6f, "
+           "difference %.2e deg (bound 4e-3)",
+           sa, sb, sa - sb);
     drum_free(a);
     drum_free(b);
 }
@@ -125,7 +131,8 @@ static void auto_is_projection(void)
     if (diff >= 0) printf("  first difference at t = %.2f s, output %d\n", 0.01 * (double)k_diff, diff);
     REPORT(diff < 0 && nrel >= 5 && out(a, DRUM_Y_jac_evals) == 0,
            "auto and projection over 100 s at Omega = 0.02: %d avalanches, period %.3f s (to 0.01 s), last theta_stop "
-           "%.9f deg, %s", nrel, period, nrel ? stops[nrel - 2] : NAN,
+           "%.9f deg, %s",
+           nrel, period, nrel ? stops[nrel - 2] : NAN,
            diff < 0 ? "every output bit-identical at 10000 points" : "outputs DIFFER");
     drum_free(a);
     drum_free(b);
@@ -191,11 +198,12 @@ static void round_trip(void)
     const char *after = ea.seq + n0;
     REPORT(after[0] == 'P' && strchr(after, 'S') == NULL && eb.n == 0,
            "events after Omega = 0.02: %s (want P first, by %.2f s; then C again in the steady flow), projection-only "
-           "run: %d events", after, t_proj, eb.n);
+           "run: %d events",
+           after, t_proj, eb.n);
     REPORT(worst <= 1e-3 && !regime_bad,
            "steady flow at 0.02 from t = 10 to 15 s: theta auto %.6f, projection %.6f deg, worst difference %.2e deg "
-           "(bound 1e-3), both flowing: %s", out(a, DRUM_Y_theta) * DEG, out(b, DRUM_Y_theta) * DEG, worst,
-           regime_bad ? "NO" : "yes");
+           "(bound 1e-3), both flowing: %s",
+           out(a, DRUM_Y_theta) * DEG, out(b, DRUM_Y_theta) * DEG, worst, regime_bad ? "NO" : "yes");
     drum_free(a);
     drum_free(b);
 }

@@ -117,7 +117,8 @@ int main(void)
         const double rnd = 32.0 * U_RND * fabs(T_closed) + 2.0 * N * U_RND * R * R * A * K * fabs(cos(theta));
         const double off = fabs(err[k] - E[k]);
         printf("N = %3d: T = %.15g N m, T - T_closed = %.6e (midpoint bound %.6e), minus the midpoint "
-               "error: %.2e (rounding bound %.2e)\n", N, T, err[k], E[k] + rnd, off, rnd);
+               "error: %.2e (rounding bound %.2e)\n",
+               N, T, err[k], E[k] + rnd, off, rnd);
         if (!(fabs(err[k]) <= fabs(E[k]) + rnd))
             FAIL("N = %d: torque off the closed form by %.6e N m, beyond the midpoint bound %.6e", N, err[k],
                  fabs(E[k]) + rnd);

@@ -36,7 +36,12 @@
 #include <stdlib.h>
 
 static int failures;
-#define FAIL(...) do { printf("FAIL: " __VA_ARGS__); printf("\n"); failures++; } while (0)
+#define FAIL(...)                                                                                                      \
+    do {                                                                                                               \
+        printf("FAIL: " __VA_ARGS__);                                                                                  \
+        printf("\n");                                                                                                  \
+        failures++;                                                                                                    \
+    } while (0)
 
 /* E / (rho_b g W) of the resting pile h at angle theta. */
 static double energy(const double *h, int N, double R, double theta)
@@ -59,7 +64,10 @@ static void run(double omega)
     if (omega < 0) p[DRUM_P_theta_0] = -p[DRUM_P_theta_0];
     const double R = p[DRUM_P_R], K = p[DRUM_P_rho_b] * p[DRUM_P_g] * p[DRUM_P_W];
     drum *m = drum_create(p, 0.0, NULL, NULL);
-    if (!m) { FAIL("drum_create"); return; }
+    if (!m) {
+        FAIL("drum_create");
+        return;
+    }
     const int N = m->c.N;
     double *h = malloc(sizeof(double) * (size_t)N);
     drum_set_omega(m, omega);
@@ -67,12 +75,17 @@ static void run(double omega)
     int prev_flow = -1, checked_energy = 0, rest_pairs = 0, flow_pairs = 0, rising_flow = 0;
     double worst = 0.0;
     for (int k = 1; k <= 6000; k++) { /* 60 s in steps of 0.01 s */
-        if (drum_advance(m, 0.01 * k) >= DRUM_DISCARD) { FAIL("advance"); break; }
+        if (drum_advance(m, 0.01 * k) >= DRUM_DISCARD) {
+            FAIL("advance");
+            break;
+        }
         drum_outputs(m, y);
         const double T = y[DRUM_Y_torque], th = y[DRUM_Y_theta];
         const int flow = y[DRUM_Y_flowing] != 0.0;
-        if (!(T * th > 0.0)) FAIL("Omega = %g, t = %.2f: torque %.6g and theta %.6g differ in sign", omega, 0.01 * k, T, th);
-        if (!flow && !(T * omega > 0.0)) FAIL("Omega = %g, t = %.2f, at rest: T Omega = %.6g, not > 0", omega, 0.01 * k, T * omega);
+        if (!(T * th > 0.0))
+            FAIL("Omega = %g, t = %.2f: torque %.6g and theta %.6g differ in sign", omega, 0.01 * k, T, th);
+        if (!flow && !(T * omega > 0.0))
+            FAIL("Omega = %g, t = %.2f, at rest: T Omega = %.6g, not > 0", omega, 0.01 * k, T * omega);
         if (prev_flow == flow && k > 1) {
             if (!flow) {
                 rest_pairs++;
@@ -100,7 +113,8 @@ static void run(double omega)
             const double dE = K * (energy(h, N, R, th + dth) - energy(h, N, R, th - dth)) / (2.0 * dth);
             worst = fabs(dE - T) / Tmax;
             printf("Omega = %+.2f, t = %.2f s at rest, theta = %.4f deg: T = %.12g N m, dE/dtheta = %.12g N m "
-                   "(%.2e of |T|max, allowed 1e-6)\n", omega, 0.01 * k, th * 180.0 / M_PI, T, dE, worst);
+                   "(%.2e of |T|max, allowed 1e-6)\n",
+                   omega, 0.01 * k, th * 180.0 / M_PI, T, dE, worst);
             if (!(worst <= 1e-6)) FAIL("Omega = %g: T = %.12g but dE/dtheta = %.12g", omega, T, dE);
             checked_energy = 1;
         }

@@ -42,7 +42,12 @@
 #include <string.h>
 
 static int failures;
-#define FAIL(...) do { printf("FAIL: " __VA_ARGS__); printf("\n"); failures++; } while (0)
+#define FAIL(...)                                                                                                      \
+    do {                                                                                                               \
+        printf("FAIL: " __VA_ARGS__);                                                                                  \
+        printf("\n");                                                                                                  \
+        failures++;                                                                                                    \
+    } while (0)
 
 static double beta(double a, double b) { return exp(lgamma(a) + lgamma(b) - lgamma(a + b)); }
 
@@ -94,15 +99,25 @@ int main(void)
 
     /* 2. */
     double w2 = 0.0;
-    const double Cs[] = {1e-12, 1e-9, 1e-6, 1e-3, 0.01, 0.05, 0.1, 0.13, (2.0 / 15.0) * (1.0 - 1e-4),
-                         (2.0 / 15.0) * (1.0 - 1e-8), (2.0 / 15.0) * (1.0 - 1e-12), 2.0 / 15.0};
+    const double Cs[] = {1e-12,
+                         1e-9,
+                         1e-6,
+                         1e-3,
+                         0.01,
+                         0.05,
+                         0.1,
+                         0.13,
+                         (2.0 / 15.0) * (1.0 - 1e-4),
+                         (2.0 / 15.0) * (1.0 - 1e-8),
+                         (2.0 / 15.0) * (1.0 - 1e-12),
+                         2.0 / 15.0};
     for (int a = 0; a < 2; a++)
         for (size_t i = 0; i < sizeof Cs / sizeof *Cs; i++) {
             const double m = drum_tss_mean_s(Cs[i], a, DRUM_TSS_FULL), r = full_mean(Cs[i], a);
             const double e = fabs(m / r - 1.0);
             if (e > w2) w2 = e;
-            if (!(e <= 1e-12)) FAIL("full %s mean at C = %.17g: %.17g, the s-space reference %.17g (%.2e)", ANG[a],
-                                    Cs[i], m, r, e);
+            if (!(e <= 1e-12))
+                FAIL("full %s mean at C = %.17g: %.17g, the s-space reference %.17g (%.2e)", ANG[a], Cs[i], m, r, e);
         }
     printf("2. full-closure means against the s-space reference, C in [1e-12, 2/15]: worst %.2e relative\n", w2);
     if (!isnan(drum_tss_mean_s(nextafter(2.0 / 15.0, 1.0), DRUM_TSS_LEAST_SQUARES, DRUM_TSS_FULL)))
@@ -116,16 +131,19 @@ int main(void)
         const double CC[2] = {1e-6, 1e-9};
         for (int i = 0; i < 2; i++) {
             const double s0 = pow(17.5 * CC[i], 2.0 / 7.0);
-            const double ratio = drum_tss_mean_s(CC[i], a, DRUM_TSS_FULL) / drum_tss_mean_s(CC[i], a, DRUM_TSS_LOW_FLUX);
+            const double ratio =
+                drum_tss_mean_s(CC[i], a, DRUM_TSS_FULL) / drum_tss_mean_s(CC[i], a, DRUM_TSS_LOW_FLUX);
             rem[i] = (ratio - 1.0) / s0 - k;
             printf("3. %s, C = %g: s_lf(0) = %.4g, (full / low-flux - 1) / s0 = %.9f, k = %.9f, remainder %.3e "
-                   "(%.3f s0)\n", ANG[a], CC[i], s0, (ratio - 1.0) / s0, k, rem[i], rem[i] / s0);
+                   "(%.3f s0)\n",
+                   ANG[a], CC[i], s0, (ratio - 1.0) / s0, k, rem[i], rem[i] / s0);
         }
         const double want = pow(1000.0, 2.0 / 7.0), got = rem[0] / rem[1];
         printf("   remainder ratio C = 1e-6 / 1e-9: %.4f (first order in s0: %.4f)\n", got, want);
         if (!(fabs(got / want - 1.0) <= 0.15))
             FAIL("%s: the full mean does not tend to the low-flux one at first order in s0 (remainder ratio %.4f, "
-                 "want %.4f)", ANG[a], got, want);
+                 "want %.4f)",
+                 ANG[a], got, want);
     }
     {
         double p[DRUM_P_COUNT];
@@ -165,8 +183,8 @@ int main(void)
                     drum_tss t, m;
                     char msg[600];
                     if (drum_tss_solve(&t, p, omega, a, cl, msg, sizeof msg) != DRUM_OK) {
-                        if (!strstr(msg, "bound")) FAIL("W = %g, Q = %g: refused but not for the bound: %s",
-                                                        widths[wi], Q, msg);
+                        if (!strstr(msg, "bound"))
+                            FAIL("W = %g, Q = %g: refused but not for the bound: %s", widths[wi], Q, msg);
                         continue;
                     }
                     solved++;
@@ -181,7 +199,8 @@ int main(void)
                         FAIL("W = %g, Q = %g: -Omega gives theta %.17g, not -%.17g", widths[wi], Q, m.theta, t.theta);
                 }
     printf("4. %d solutions (5 widths, Q in [1e-6, 1e-2] m2/s, 2 definitions, 2 closures): worst residual of "
-           "the balance with the independent means %.2e\n", solved, w4);
+           "the balance with the independent means %.2e\n",
+           solved, w4);
     if (solved < 100) FAIL("only %d of 180 cases solved", solved);
 
     /* 5. */
@@ -202,8 +221,8 @@ int main(void)
         if (!(sb == DRUM_ERROR && strstr(msg, "reaches the bound 2/15")))
             FAIL("C reaching 2/15 before the balance is not refused so");
         const double om_c = 0.9 * (2.0 / 35.0) / per_omega;
-        const drum_status sc = drum_tss_solve(&t, p, 1.2 * om_c / 0.9, DRUM_TSS_LEAST_SQUARES, DRUM_TSS_LOW_FLUX, msg,
-                                              sizeof msg);
+        const drum_status sc =
+            drum_tss_solve(&t, p, 1.2 * om_c / 0.9, DRUM_TSS_LEAST_SQUARES, DRUM_TSS_LOW_FLUX, msg, sizeof msg);
         printf("   low-flux closure past 2/35: %s\n", msg);
         if (!(sc == DRUM_ERROR && strstr(msg, "2/35"))) FAIL("the low-flux closure's bound is not named");
         if (drum_tss_solve(&t, p, NAN, DRUM_TSS_LEAST_SQUARES, DRUM_TSS_FULL, msg, sizeof msg) != DRUM_ERROR ||

@@ -25,7 +25,12 @@
 #include <stdlib.h>
 
 static int failures;
-#define FAIL(...) do { printf("FAIL: " __VA_ARGS__); printf("\n"); failures++; } while (0)
+#define FAIL(...)                                                                                                      \
+    do {                                                                                                               \
+        printf("FAIL: " __VA_ARGS__);                                                                                  \
+        printf("\n");                                                                                                  \
+        failures++;                                                                                                    \
+    } while (0)
 
 typedef struct {
     const drum_tss *t;
@@ -101,8 +106,9 @@ int main(void)
                 c.what = 2;
                 const double h2 = kit_tanh_sinh(f_prof, &c, -R, R);
                 const double scale = R * R * hmax;
-                printf("  2. max|h| = %.4f mm, integral(h) = %.2e, integral(x h) = %.3e of R^2 max|h|, h(R) = %.3e mm\n",
-                       hmax * 1e3, mass / scale, xh / scale, drum_tss_h(&t, R) * 1e3);
+                printf(
+                    "  2. max|h| = %.4f mm, integral(h) = %.2e, integral(x h) = %.3e of R^2 max|h|, h(R) = %.3e mm\n",
+                    hmax * 1e3, mass / scale, xh / scale, drum_tss_h(&t, R) * 1e3);
                 if (!(fabs(mass) <= 1e-12 * scale)) FAIL("integral(h) = %.3e", mass);
                 if (a == DRUM_TSS_LEAST_SQUARES && !(fabs(xh) <= 1e-12 * scale))
                     FAIL("least squares: integral(x h) = %.3e of R^2 max|h|", xh / scale);
@@ -141,8 +147,9 @@ int main(void)
                 if (!(fabs(m_h2 / h2 - 1.0) <= 1e-10)) FAIL("integral(h^2) off by %.3e", m_h2 / h2 - 1.0);
                 if (!(fabs(m_xh - xh) <= 1e-10 * R * R * hmax)) FAIL("integral(x h) off by %.3e", m_xh - xh);
                 const double T = drum_tss_torque(&t, p[DRUM_P_W], p[DRUM_P_rho_b]);
-                const double Tw = p[DRUM_P_rho_b] * p[DRUM_P_g] * p[DRUM_P_W] *
-                                  ((2.0 / 3.0) * R * R * R * sin(t.theta) - cos(t.theta) * xh - 0.5 * sin(t.theta) * h2);
+                const double Tw =
+                    p[DRUM_P_rho_b] * p[DRUM_P_g] * p[DRUM_P_W] *
+                    ((2.0 / 3.0) * R * R * R * sin(t.theta) - cos(t.theta) * xh - 0.5 * sin(t.theta) * h2);
                 if (!(fabs(T / Tw - 1.0) <= 1e-12)) FAIL("torque %.17g, from the moments %.17g", T, Tw);
             }
     printf("%s\n", failures ? "test_tss_profile: FAILED" : "test_tss_profile: passed");

@@ -37,7 +37,12 @@ int main(void)
 #include <quadmath.h>
 
 static int failures;
-#define FAIL(...) do { printf("FAIL: " __VA_ARGS__); printf("\n"); failures++; } while (0)
+#define FAIL(...)                                                                                                      \
+    do {                                                                                                               \
+        printf("FAIL: " __VA_ARGS__);                                                                                  \
+        printf("\n");                                                                                                  \
+        failures++;                                                                                                    \
+    } while (0)
 
 typedef __float128 quad;
 
@@ -71,8 +76,10 @@ static quad inverse_ref(quad c)
     quad lo = 0, hi = 1;
     for (int k = 0; k < 200 && hi - lo > 1e-32Q * hi; k++) {
         const quad m = 0.5Q * (lo + hi);
-        if (q_ref(m) < c) lo = m;
-        else hi = m;
+        if (q_ref(m) < c)
+            lo = m;
+        else
+            hi = m;
     }
     return 0.5Q * (lo + hi);
 }
@@ -115,7 +122,8 @@ int main(void)
     }
     const double below = nextafter(sw, 0.0);
     printf("2. around the switch s = %.2f (+-1e-3 relative, +-3 ulp): series %.2e, closed form %.2e; "
-           "q(s-) = %.17g (series), q(s) = %.17g (closed)\n", sw, w_ser, w_clo, drum_tss_q(below), drum_tss_q(sw));
+           "q(s-) = %.17g (series), q(s) = %.17g (closed)\n",
+           sw, w_ser, w_clo, drum_tss_q(below), drum_tss_q(sw));
     if (!(w_ser <= TOL && w_clo <= TOL))
         FAIL("at the switch the series (%.3e) or the closed form (%.3e) misses 1e-14", w_ser, w_clo);
     if (!(rel(drum_tss_q_series(below), q_ref(below)) <= TOL && rel(drum_tss_q_closed(sw), q_ref(sw)) <= TOL))

@@ -46,8 +46,8 @@ int phys_open(phys_inst *s, fmu_api *api, const char *name, ...)
 void phys_close(phys_inst *s)
 {
     if (!s->c) return;
-    CHECK_MSG(s->log.errors == 0 && s->log.bad_calls == 0, "%s logged %d errors: %s", s->log.expect_name,
-              s->log.errors, s->log.last);
+    CHECK_MSG(s->log.errors == 0 && s->log.bad_calls == 0, "%s logged %d errors: %s", s->log.expect_name, s->log.errors,
+              s->log.last);
     s->api->Terminate(s->c);
     s->api->FreeInstance(s->c);
     s->c = NULL;

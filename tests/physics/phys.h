@@ -18,8 +18,8 @@ typedef struct {
     fmu_api *api;
     fmi2Component c;
     test_log log;
-    double t;        /* the FMU's time: the host adds h exactly as the FMU does (t + h) */
-    int failed;      /* a DoStep did not return fmi2OK */
+    double t;   /* the FMU's time: the host adds h exactly as the FMU does (t + h) */
+    int failed; /* a DoStep did not return fmi2OK */
 } phys_inst;
 
 /* Loads the .so named by argv[1] (exit code 2 on failure, as tests/fmu does). */
@@ -35,12 +35,10 @@ int phys_step(phys_inst *s, double h);
 void phys_set_omega(phys_inst *s, double omega);
 void phys_read(phys_inst *s, phys_out *y);
 
-double phys_wall(void);       /* monotonic clock [s] */
+double phys_wall(void); /* monotonic clock [s] */
 double phys_param(phys_inst *s, const char *name);
 
 #define DEG (180.0 / 3.14159265358979323846)
-
-
 
 /* One run's avalanches, followed from its own communication points. Release and stop times
  * are reconstructed from the rest motion, which is exact (fact 1, test_phys_rest): a release
@@ -66,11 +64,11 @@ void phys_track_point(phys_track *tr, double t, const phys_out *y);
 typedef struct {
     double rtol, sign;
     int N;
-    double max_diff, t_max_diff;          /* |theta_b - sign theta_a| */
-    double max_rest_diff;                 /* the same, where both are at rest */
-    double worst_plain, t_worst_plain;    /* max |diff| / tol */
-    double worst_shift, t_worst_shift;    /* max |diff| / (tol + |dt| max|theta_dot|) */
-    double max_dt;                        /* largest release-time shift seen */
+    double max_diff, t_max_diff;       /* |theta_b - sign theta_a| */
+    double max_rest_diff;              /* the same, where both are at rest */
+    double worst_plain, t_worst_plain; /* max |diff| / tol */
+    double worst_shift, t_worst_shift; /* max |diff| / (tol + |dt| max|theta_dot|) */
+    double max_dt;                     /* largest release-time shift seen */
     int points, discrete_mismatch;
 } phys_twin;
 

@@ -39,9 +39,12 @@ static int run(fmu_api *api, const char *name, double solver, double rtol, doubl
     const double t_end = small ? T_SMALL : T_LARGE;
     while (s.t < t_end - 0.5 * h) {
         double w;
-        if (small == 1) w = 0.02 * (1.0 + 0.005 * ((k % 2) ? -1.0 : 1.0));
-        else if (small == 2) w = 0.02;
-        else w = fmod(s.t + 0.25 * h, 1.0) < 0.5 ? 0.1 : 0.0;
+        if (small == 1)
+            w = 0.02 * (1.0 + 0.005 * ((k % 2) ? -1.0 : 1.0));
+        else if (small == 2)
+            w = 0.02;
+        else
+            w = fmod(s.t + 0.25 * h, 1.0) < 0.5 ? 0.1 : 0.0;
         phys_set_omega(&s, w);
         if (phys_step(&s, h)) break;
         k++;
@@ -94,9 +97,11 @@ int main(int argc, char **argv)
            "%.2e deg, bound %.2e)\n",
            a_ls, tl_s * DEG, tl_r * DEG, (tl_s - tl_r) * DEG, tol_l * DEG);
     CHECK_MSG(a_ls >= 2 && a_ls == a_lr, "large jumps: %ld and %ld avalanches", a_ls, a_lr);
-    CHECK_MSG(fabs(tl_s - tl_r) <= tol_l, "large jumps integrated to %.3g rad only (bound %.3g)", fabs(tl_s - tl_r), tol_l);
-    printf("projection: constant Omega %ld steps, +-0.5 %% every 1 ms %ld steps (%ld changes), %ld and %ld avalanches\n",
-           sp_c, sp_s, changes, ap_c, ap_s);
+    CHECK_MSG(fabs(tl_s - tl_r) <= tol_l, "large jumps integrated to %.3g rad only (bound %.3g)", fabs(tl_s - tl_r),
+              tol_l);
+    printf(
+        "projection: constant Omega %ld steps, +-0.5 %% every 1 ms %ld steps (%ld changes), %ld and %ld avalanches\n",
+        sp_c, sp_s, changes, ap_c, ap_s);
     CHECK_MSG(ap_c >= 2 && ap_s == ap_c, "projection: avalanches %ld and %ld", ap_c, ap_s);
     CHECK_MSG(sp_s <= sp_c + changes, "projection: small input changes cost %ld steps, more than %ld + one per change",
               sp_s, sp_c);

@@ -143,8 +143,8 @@ static int run_fmu(fmu_api *api, const char *name, double solver, double order, 
         if (k >= 0 && k < NS) fmu_depth[k] = y.depth, fmu_flux[k] = y.flux, fmu_theta[k] = y.theta;
         if (isnan(*stop1) && y.avalanches == 1 && !y.flowing) *stop1 = y.theta_stop;
     }
-    CHECK_MSG(!isnan(*stop1) && y.avalanches == 1 && !y.flowing, "%s: one avalanche that stops before t = %g s expected",
-              name, T_END);
+    CHECK_MSG(!isnan(*stop1) && y.avalanches == 1 && !y.flowing,
+              "%s: one avalanche that stops before t = %g s expected", name, T_END);
     *torque_end = y.torque;
     phys_close(&s);
     return 0;
@@ -165,18 +165,25 @@ int main(int argc, char **argv)
     if (run_fmu(&api, "explicit_cvode", 3.0, 2.0, 0.4, &stop1, &torque)) return test_done("test_phys_explicit");
     double dstop = (stop1 - ex_stop1) * DEG, dtorque = (torque - ex_torque) / ex_torque;
     printf("first avalanche: theta_stop %.6f deg (FMU, cvode), %.6f deg (explicit_ref, CFL 1/128): %+.2e deg, "
-           "expected %.1e +- 3e-4\n", stop1 * DEG, ex_stop1 * DEG, dstop, REG_OFFSET);
+           "expected %.1e +- 3e-4\n",
+           stop1 * DEG, ex_stop1 * DEG, dstop, REG_OFFSET);
     printf("t = %g s, at rest: torque %.9g N m (FMU, cvode), %.9g N m (explicit_ref): relative %+.2e, limit 7e-5\n",
            T_END, torque, ex_torque, dtorque);
-    CHECK_MSG(fabs(dstop - REG_OFFSET) <= 3e-4, "cvode: theta_stop differs from the explicit solution by %.3g deg, not "
-              "by the regularisation's %.2g deg", dstop, REG_OFFSET);
+    CHECK_MSG(fabs(dstop - REG_OFFSET) <= 3e-4,
+              "cvode: theta_stop differs from the explicit solution by %.3g deg, not "
+              "by the regularisation's %.2g deg",
+              dstop, REG_OFFSET);
     CHECK_MSG(fabs(dtorque) <= 7e-5, "cvode: the torque at rest differs from the explicit solution's by %.3g", dtorque);
     int nd;
     double td, wq, wd = depth_vs_explicit(&nd, &td, &wq);
-    printf("cvode: depth at the centre vs eq. 82 at explicit_ref's flux, %d samples: worst relative %.3g at t = %.2f s, "
-           "limit 2e-2 (flux: worst relative %.3g)\n", nd, wd, td, wq);
-    CHECK_MSG(nd >= 30 && wd <= 2e-2, "cvode: the depth at the centre differs from eq. 82's at explicit_ref's flux by "
-              "%.3g relative (%d samples)", wd, nd);
+    printf(
+        "cvode: depth at the centre vs eq. 82 at explicit_ref's flux, %d samples: worst relative %.3g at t = %.2f s, "
+        "limit 2e-2 (flux: worst relative %.3g)\n",
+        nd, wd, td, wq);
+    CHECK_MSG(nd >= 30 && wd <= 2e-2,
+              "cvode: the depth at the centre differs from eq. 82's at explicit_ref's flux by "
+              "%.3g relative (%d samples)",
+              wd, nd);
     /* The projection stepper at order 1 is explicit_ref's scheme (upwind advection, symplectic
      * Euler, the same exact friction projection), written anew: at the same CFL 1/128 the two
      * differ only by where the stop is put inside the last step (explicit_ref: at its end;
@@ -186,17 +193,22 @@ int main(int argc, char **argv)
     dstop = (stop1 - ex_stop1) * DEG;
     dtorque = (torque - ex_torque) / ex_torque;
     printf("first avalanche: theta_stop %.9f deg (FMU, projection order 1), %.9f deg (explicit_ref): %+.2e deg, "
-           "limit 1e-5\n", stop1 * DEG, ex_stop1 * DEG, dstop);
+           "limit 1e-5\n",
+           stop1 * DEG, ex_stop1 * DEG, dstop);
     printf("t = %g s, at rest: torque relative %+.2e, limit 1e-7\n", T_END, dtorque);
     CHECK_MSG(fabs(dstop) <= 1e-5, "projection order 1: theta_stop differs from the explicit solution by %.3g deg",
               dstop);
     CHECK_MSG(fabs(dtorque) <= 1e-7, "projection order 1: the torque at rest differs by %.3g", dtorque);
     wd = depth_vs_explicit(&nd, &td, &wq);
     printf("projection order 1: depth at the centre vs eq. 82 at explicit_ref's flux, %d samples: worst relative %.3g "
-           "at t = %.2f s, limit 4e-6; flux: worst relative %.3g, limit 1e-5\n", nd, wd, td, wq);
-    CHECK_MSG(nd >= 30 && wd <= 4e-6, "projection order 1: the depth at the centre differs from eq. 82's at "
-              "explicit_ref's flux by %.3g relative (%d samples)", wd, nd);
-    CHECK_MSG(wq <= 1e-5, "projection order 1: the flux at the centre differs from explicit_ref's by %.3g relative", wq);
+           "at t = %.2f s, limit 4e-6; flux: worst relative %.3g, limit 1e-5\n",
+           nd, wd, td, wq);
+    CHECK_MSG(nd >= 30 && wd <= 4e-6,
+              "projection order 1: the depth at the centre differs from eq. 82's at "
+              "explicit_ref's flux by %.3g relative (%d samples)",
+              wd, nd);
+    CHECK_MSG(wq <= 1e-5, "projection order 1: the flux at the centre differs from explicit_ref's by %.3g relative",
+              wq);
     fmu_api_unload(&api);
     return test_done("test_phys_explicit");
 }

@@ -124,9 +124,11 @@ static void check_theta_motion(fmu_api *api)
     int following = 0;
     for (;;) {
         if (!y.flowing && following) {
-            printf("theta's motion, avalanche %ld: over %.4f s theta moved by %.9f rad; minus the integral of theta_dot "
-                   "%+.3e rad (bound %.3e, of which quadrature %.3e); integral of Q(0) dt %.4e m2, so a source c Q(0) "
-                   "shows from c = %.2g /m2\n", cur, t_end - t_a, dth_end, r_end, b_end, bq, qint, b_end / qint);
+            printf(
+                "theta's motion, avalanche %ld: over %.4f s theta moved by %.9f rad; minus the integral of theta_dot "
+                "%+.3e rad (bound %.3e, of which quadrature %.3e); integral of Q(0) dt %.4e m2, so a source c Q(0) "
+                "shows from c = %.2g /m2\n",
+                cur, t_end - t_a, dth_end, r_end, b_end, bq, qint, b_end / qint);
             following = 0;
         }
         if (y.flowing && y.avalanches != cur) {
@@ -151,9 +153,12 @@ static void check_theta_motion(fmu_api *api)
                 if (fabs(r) / b > worst) worst = fabs(r) / b, t_worst = s.t;
                 r_end = r, b_end = b, dth_end = y.theta - th_a, t_end = s.t;
                 if (fabs(r) > b && bad++ < 5)
-                    fprintf(stderr, "t = %.4f (avalanche %ld, %.4f s after its first flowing sample): theta moved by %.10g "
-                            "rad, the integral of theta_dot is %.10g, they differ by %.3g (bound %.3g: quadrature %.3g, "
-                            "solver %.3g)\n", s.t, cur, s.t - t_a, y.theta - th_a, trap, r, b, bq, b_theta + b_dot);
+                    fprintf(
+                        stderr,
+                        "t = %.4f (avalanche %ld, %.4f s after its first flowing sample): theta moved by %.10g "
+                        "rad, the integral of theta_dot is %.10g, they differ by %.3g (bound %.3g: quadrature %.3g, "
+                        "solver %.3g)\n",
+                        s.t, cur, s.t - t_a, y.theta - th_a, trap, r, b, bq, b_theta + b_dot);
             }
             f2 = f1, f1 = f, q1 = y.flux;
         }
@@ -167,7 +172,8 @@ static void check_theta_motion(fmu_api *api)
     CHECK_MSG(bad == 0, "theta's motion: at %d of %ld flowing points theta has not moved by the integral of theta_dot",
               bad, points);
     printf("theta's motion: %ld points in %ld avalanches, max |residual| %.3g rad (max quadrature bound %.3g), worst "
-           "at %.2f of the bound (t = %.4f s)\n", points, y.avalanches, max_res, max_bq, worst, t_worst);
+           "at %.2f of the bound (t = %.4f s)\n",
+           points, y.avalanches, max_res, max_bq, worst, t_worst);
     phys_close(&s);
 }
 
@@ -218,8 +224,8 @@ int main(int argc, char **argv)
            "(tolerance %.0f u R^2), at rest %.3g m2 = %.3f u R^2 (tolerance %.0f u R^2); max |moment| = %.3g m3 = "
            "%.1f u R^3 (tolerance %.2g m3)\n",
            y.avalanches, s.t, y.steps, max_mass_flow, max_mass_flow / (U * R * R), tol_flow / (U * R * R),
-           max_mass_rest, max_mass_rest / (U * R * R), tol_rest / (U * R * R), max_moment,
-           max_moment / (U * R * R * R), tol_moment);
+           max_mass_rest, max_mass_rest / (U * R * R), tol_rest / (U * R * R), max_moment, max_moment / (U * R * R * R),
+           tol_moment);
     phys_close(&s);
     check_theta_motion(&api);
     fmu_api_unload(&api);

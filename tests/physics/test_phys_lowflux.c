@@ -108,8 +108,9 @@ int main(int argc, char **argv)
     }
     const double e200 = (th200 - tss) * DEG, e400 = (th400 - tss) * DEG;
     const double extrapolated = (2.0 * th400 - th200 - tss) * DEG;
-    printf("Omega = %.2f rad/s: low-flux least-squares angle theta_TSS = %.6f deg (docs/model.md section 2 (the TSS model))\n", OMEGA,
-           tss * DEG);
+    printf(
+        "Omega = %.2f rad/s: low-flux least-squares angle theta_TSS = %.6f deg (docs/model.md section 2 (the TSS model))\n",
+        OMEGA, tss * DEG);
     printf("  N = 200: theta = %.6f deg, error %+.6f deg, drift over the last 10 s %.2e deg, %ld CVODE steps\n",
            th200 * DEG, e200, dr200 * DEG, st200);
     printf("  N = 400: theta = %.6f deg, error %+.6f deg, drift over the last 10 s %.2e deg, %ld CVODE steps\n",
@@ -124,7 +125,8 @@ int main(int argc, char **argv)
     const double rD200 = (D200 - Dtss) / Dtss, rD400 = (D400 - Dtss) / Dtss;
     const double bD200 = 2.0 * tan(tss) / 7.0 * (0.91 / 200.0) / DEG, bD400 = bD200 / 2.0;
     printf("  depth at the centre: low-flux %.9g mm; N = 200: %.9g mm (relative %+.3e, bound %.2e); N = 400: %.9g "
-           "mm (%+.3e, bound %.2e)\n", Dtss * 1e3, D200 * 1e3, rD200, bD200, D400 * 1e3, rD400, bD400);
+           "mm (%+.3e, bound %.2e)\n",
+           Dtss * 1e3, D200 * 1e3, rD200, bD200, D400 * 1e3, rD400, bD400);
     CHECK_MSG(fabs(rD200) <= bD200 && fabs(rD400) <= bD400,
               "the steady depth at the centre is not the low-flux depth: %+.3e, %+.3e relative", rD200, rD400);
     CHECK_MSG(dr200 * DEG < 1e-6 && dr400 * DEG < 1e-6, "not steady: drifts %.2e and %.2e deg", dr200 * DEG,

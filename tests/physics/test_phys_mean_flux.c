@@ -44,8 +44,8 @@
 #include <stdlib.h>
 
 typedef struct {
-    int k_first;           /* first release of the window */
-    long i_a, i_b;         /* sample indices of the window ends */
+    int k_first;   /* first release of the window */
+    long i_a, i_b; /* sample indices of the window ends */
     double t_a, t_b;
 } window;
 
@@ -59,7 +59,8 @@ int main(int argc, char **argv)
     enum { CYCLES = 20, LAST_WINDOW = 11, MAX_SAMPLES = 420001 };
     phys_inst s;
     const double solver = argc > 2 ? atof(argv[2]) : 1.0;
-    if (phys_open(&s, &api, "mean_flux", "Omega", OMEGA, "solver", solver, NULL)) return test_done("test_phys_mean_flux");
+    if (phys_open(&s, &api, "mean_flux", "Omega", OMEGA, "solver", solver, NULL))
+        return test_done("test_phys_mean_flux");
     const double R = phys_param(&s, "R");
     const double q_ref = OMEGA * R * R / 2.0;
     double *q = malloc(sizeof(double) * MAX_SAMPLES);
@@ -78,7 +79,8 @@ int main(int argc, char **argv)
             CHECK(y.avalanches == aval_prev + 1);
             if (y.avalanches <= LAST_WINDOW + CYCLES) release_idx[y.avalanches] = n - 1;
             CHECK(q[n - 1] == 0.0); /* at rest before the release */
-            if (y.avalanches >= 2 && y.avalanches <= LAST_WINDOW + CYCLES + 1) theta_stop[y.avalanches - 1] = y.theta_stop;
+            if (y.avalanches >= 2 && y.avalanches <= LAST_WINDOW + CYCLES + 1)
+                theta_stop[y.avalanches - 1] = y.theta_stop;
             aval_prev = y.avalanches;
         }
         n++;

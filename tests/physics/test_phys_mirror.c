@@ -72,22 +72,24 @@ int main(int argc, char **argv)
         qmax = fmax(qmax, fabs(yp.flux));
         tdmax = fmax(tdmax, fabs(yp.theta_dot));
         if (d > TOL && bad++ < 5)
-            fprintf(stderr, "t = %.2f: theta_pos = %.17g, theta_neg = %.17g (sum %.3g rad)\n", p.t, yp.theta,
-                    ym.theta, ym.theta + yp.theta);
+            fprintf(stderr, "t = %.2f: theta_pos = %.17g, theta_neg = %.17g (sum %.3g rad)\n", p.t, yp.theta, ym.theta,
+                    ym.theta + yp.theta);
         if ((ym.flowing != yp.flowing || ym.avalanches != yp.avalanches) && discrete_bad++ < 5)
             fprintf(stderr, "t = %.2f: flowing %d / %d, avalanches %ld / %ld\n", p.t, yp.flowing, ym.flowing,
                     yp.avalanches, ym.avalanches);
         if (yp.avalanches >= 1 && yp.avalanches <= 3) stop_pos[yp.avalanches] = yp.theta_stop;
         if (ym.avalanches >= 1 && ym.avalanches <= 3) stop_neg[ym.avalanches] = ym.theta_stop;
     }
-    CHECK_MSG(bad == 0, "%d points where |theta_neg + theta_pos| > %.0e rad (first at t = %.2f s, max %.3g at "
-              "%.2f s)", bad, TOL, t_part, max_theta, t_max);
+    CHECK_MSG(bad == 0,
+              "%d points where |theta_neg + theta_pos| > %.0e rad (first at t = %.2f s, max %.3g at "
+              "%.2f s)",
+              bad, TOL, t_part, max_theta, t_max);
     CHECK_MSG(discrete_bad == 0, "%d points where flowing or avalanches differ", discrete_bad);
     /* theta_dot and flux: the same gap argument, relative to their own size */
     CHECK_MSG(max_td <= TOL * tdmax, "theta_dot mirrored only to %.3g rad/s (peak %.3g)", max_td, tdmax);
     CHECK_MSG(max_q <= TOL * qmax, "flux mirrored only to %.3g m2/s (peak %.3g)", max_q, qmax);
-    CHECK_MSG(yp.avalanches == 3 && ym.avalanches == 3, "expected 3 releases in 30 s, got %ld and %ld",
-              yp.avalanches, ym.avalanches);
+    CHECK_MSG(yp.avalanches == 3 && ym.avalanches == 3, "expected 3 releases in 30 s, got %ld and %ld", yp.avalanches,
+              ym.avalanches);
     /* theta_stop of avalanche k is held until the next stop: read at the last point of each */
     for (int k = 1; k <= 2; k++)
         CHECK_MSG(fabs(stop_neg[k] + stop_pos[k]) <= TOL, "avalanche %d: theta_stop %+.12f / %+.12f deg", k,

@@ -87,8 +87,10 @@ int main(int argc, char **argv)
         if (!a.flowing && !b.flowing && a.theta != b.theta) rest_same = 0;
         if (a.flowing != b.flowing && a.avalanches == 0) released_same = 0;
         if (b.flowing) {
-            if (qs_steps0 < 0) qs_steps0 = b.steps;
-            else nsteps_flow++;
+            if (qs_steps0 < 0)
+                qs_steps0 = b.steps;
+            else
+                nsteps_flow++;
         }
         if (qs.t > 50.0 - 0.5 * H) {
             const double q = OMEGA * R * R / 2;
@@ -101,10 +103,11 @@ int main(int argc, char **argv)
         }
     }
     printf("1. Omega = %.2f rad/s, last 10 s: theta inertial %.6f, quasi_steady %.6f deg (low-flux TSS %.6f): "
-           "apart %.2e deg (limit 6.8e-3); quasi_steady - TSS %.1e rad\n", OMEGA, a.theta * DEG, b.theta * DEG,
-           tss.theta * DEG, dth * DEG, qs_tss);
+           "apart %.2e deg (limit 6.8e-3); quasi_steady - TSS %.1e rad\n",
+           OMEGA, a.theta * DEG, b.theta * DEG, tss.theta * DEG, dth * DEG, qs_tss);
     printf("   flux - Omega R^2/2: inertial %.1e, quasi_steady %.1e relative; torque apart beyond cot dtheta %.1e; "
-           "depth apart %.1e\n", dq_in, dq_qs, dT, dD);
+           "depth apart %.1e\n",
+           dq_in, dq_qs, dT, dD);
     CHECK_MSG(a.flowing && b.flowing && a.avalanches == 1 && b.avalanches == 1, "both must flow continuously");
     CHECK_MSG(dth * DEG <= 1.5 * 0.91 / 200, "the levels disagree by %.3e deg", dth * DEG);
     CHECK_MSG(qs_tss <= 1e-12, "quasi_steady is %.3e rad off the TSS angle", qs_tss);
@@ -115,8 +118,8 @@ int main(int argc, char **argv)
            released_same ? "yes" : "no");
     CHECK(rest_same && released_same);
     /* 5. */
-    printf("5. quasi_steady: %ld advances for %ld doSteps while flowing, %ld flux evaluations\n",
-           b.steps - qs_steps0, nsteps_flow, b.rhs_evals);
+    printf("5. quasi_steady: %ld advances for %ld doSteps while flowing, %ld flux evaluations\n", b.steps - qs_steps0,
+           nsteps_flow, b.rhs_evals);
     CHECK(b.steps - qs_steps0 == nsteps_flow && b.rhs_evals == 0);
 
     /* 2. */
@@ -143,7 +146,8 @@ int main(int argc, char **argv)
     }
     const double tau_in = envelope_time(e_in, NREL, H);
     printf("2. Omega 0.3 -> 0.33 rad/s: quasi_steady tau %.4f s (log-slope constant to %.1e), inertial envelope "
-           "%.4f s: ratio %.3f\n", tau_qs, worst_slope, tau_in, tau_in / tau_qs);
+           "%.4f s: ratio %.3f\n",
+           tau_qs, worst_slope, tau_in, tau_in / tau_qs);
     CHECK_MSG(worst_slope <= 1e-9, "quasi_steady does not relax exponentially: %.3e", worst_slope);
     CHECK_MSG(fabs(tau_in / tau_qs - 1.0) <= 0.15, "relaxation times %.4f and %.4f s", tau_in, tau_qs);
 
@@ -169,7 +173,8 @@ int main(int argc, char **argv)
     CHECK(api.SetReal(qs.c, &vr_om, 1, &om) == fmi2Warning && strstr(qs.log.all, "Omega = 0 is outside"));
     CHECK(!phys_step(&qs, H));
     phys_read(&qs, &b);
-    CHECK_MSG(b.theta_dot == 0.0 && b.flux == 0.0, "at Omega = 0 a flowing pile keeps its angle: theta_dot %g", b.theta_dot);
+    CHECK_MSG(b.theta_dot == 0.0 && b.flux == 0.0, "at Omega = 0 a flowing pile keeps its angle: theta_dot %g",
+              b.theta_dot);
 
     phys_inst nar;
     if (phys_open(&nar, &api, "narrow", "Omega", 0.05, "model", 2.0, "W", 0.017, NULL))

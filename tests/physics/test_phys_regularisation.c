@@ -85,7 +85,8 @@ int main(int argc, char **argv)
     const double w0 = phys_wall();
     const double TOL_DEG = 0.01;
     run_result a = {0}, b = {0}, c = {0};
-    if (run(&api, 1e-4, &a) || run(&api, 5e-5, &b) || run(&api, 2.5e-5, &c)) return test_done("test_phys_regularisation");
+    if (run(&api, 1e-4, &a) || run(&api, 5e-5, &b) || run(&api, 2.5e-5, &c))
+        return test_done("test_phys_regularisation");
     double worst = 0.0;
     for (int k = 1; k <= NAV; k++) {
         const double d = (b.theta_stop[k] - a.theta_stop[k]) * DEG;
@@ -108,10 +109,11 @@ int main(int argc, char **argv)
     for (int k = 2; k <= NAV; k++) {
         const double d1 = b.theta_stop[k] - a.theta_stop[k], d2 = c.theta_stop[k] - b.theta_stop[k];
         printf("avalanche %d: u_reg 2.5e-5 gives %.6f deg; successive differences %+.2e, %+.2e deg, observed order "
-               "%.2f\n", k, c.theta_stop[k] * DEG, d1 * DEG, d2 * DEG, log(fabs(d1 / d2)) / log(2.0));
+               "%.2f\n",
+               k, c.theta_stop[k] * DEG, d1 * DEG, d2 * DEG, log(fabs(d1 / d2)) / log(2.0));
     }
-    printf("period (release 2 to 3): %.4f s vs %.4f s; CVODE steps %ld vs %ld (%ld at 2.5e-5)\n", a.t_rel[3] - a.t_rel[2],
-           b.t_rel[3] - b.t_rel[2], a.steps, b.steps, c.steps);
+    printf("period (release 2 to 3): %.4f s vs %.4f s; CVODE steps %ld vs %ld (%ld at 2.5e-5)\n",
+           a.t_rel[3] - a.t_rel[2], b.t_rel[3] - b.t_rel[2], a.steps, b.steps, c.steps);
     printf("largest |theta_stop difference| over avalanches 2 and 3: %.2e deg (bound %.2g deg)\n", worst, TOL_DEG);
     fmu_api_unload(&api);
     printf("wall time %.2f s\n", phys_wall() - w0);

@@ -57,7 +57,8 @@ static void release_case(fmu_api *api, double theta_start_deg, double theta_0_de
            name, theta_start_deg, theta_0_deg, omega, solver, t_rel, before, y.avalanches, y.flowing, after, BOUND);
     CHECK_MSG(y.avalanches == 1 && y.flowing && after <= BOUND,
               "%s: released between %.9f and %.9f s? avalanches %ld, flowing %d, theta %.15f deg, theta_start %.15f "
-              "deg (off by %.3g rad)", name, t_before, s.t, y.avalanches, y.flowing, y.theta * DEG, target * DEG, after);
+              "deg (off by %.3g rad)",
+              name, t_before, s.t, y.avalanches, y.flowing, y.theta * DEG, target * DEG, after);
     phys_close(&s);
 }
 

@@ -35,8 +35,8 @@ typedef struct {
 } rest_stats;
 
 /* One rest point: theta advanced from (t_ref, theta_ref) at exactly Omega. */
-static void check_rest_point(const phys_out *y, double t, double t_ref, double theta_ref, long steps_ref,
-                             long rhs_ref, long jac_ref, rest_stats *st)
+static void check_rest_point(const phys_out *y, double t, double t_ref, double theta_ref, long steps_ref, long rhs_ref,
+                             long jac_ref, rest_stats *st)
 {
     const double want = OMEGA * (t - t_ref);
     const double rel = fabs((y->theta - theta_ref) - want) / want;
@@ -75,7 +75,8 @@ int main(int argc, char **argv)
     }
     CHECK(fabs(s.t - 4.0) < 1e-9 && a.points == 400);
     printf("before the first release: %d points up to t = %.2f s, worst relative error of theta - theta_0 "
-           "against Omega t: %.3g (tolerance %.0e), steps = %ld\n", a.points, s.t, a.worst_rel, REL_TOL, y.steps);
+           "against Omega t: %.3g (tolerance %.0e), steps = %ld\n",
+           a.points, s.t, a.worst_rel, REL_TOL, y.steps);
 
     /* The release happens in the step that contains t_rel = (theta_start - theta_0) / Omega
      * (a flat pile releases at theta_start exactly). */

@@ -49,7 +49,7 @@ int main(int argc, char **argv)
     phys_out y;
     double t_flow = -1.0, max_dev_q = 0.0, max_dev_td = 0.0, tol_q = 0.0, tol_td = 0.0;
     double worst_q = 0.0, worst_td = 0.0; /* max deviation / tolerance over the last 10 s */
-    double t_within = -1.0; /* since when flux and theta_dot stay within tolerance */
+    double t_within = -1.0;               /* since when flux and theta_dot stay within tolerance */
     int stopped = 0;
     while (s.t < T_END - 0.5 * H) {
         if (phys_step(&s, H)) break;
@@ -86,7 +86,8 @@ int main(int argc, char **argv)
      * has no regularisation, its depth is eq. 82's of the flux itself */
     const int qs = phys_param(&s, "model") == 2.0;
     const double delta = phys_param(&s, "mu_w") / phys_param(&s, "W"), u_reg = qs ? 0.0 : phys_param(&s, "u_reg");
-    const double K = delta * phys_param(&s, "I0") * sqrt(phys_param(&s, "g") * cos(y.theta)) / (phys_param(&s, "d") * dmu);
+    const double K =
+        delta * phys_param(&s, "I0") * sqrt(phys_param(&s, "g") * cos(y.theta)) / (phys_param(&s, "d") * dmu);
     const double dcoef = pow(35.0 / (4.0 * K), 0.4);
     double U = q_ref / (dcoef * pow(q_ref / dcoef, 2.0 / 7.0)); /* the unregularised root, a start */
     for (int k = 0; k < 50; k++) {
@@ -95,8 +96,9 @@ int main(int argc, char **argv)
         U -= f / df;
     }
     const double D_ss = dcoef * pow(U, 0.4), dD = fabs(y.depth - D_ss) / D_ss;
-    printf("depth at the centre %.12g m, eq. 82 at the steady flux %.12g m (U = %.9g m/s): relative %.3g, bound 1e-10\n",
-           y.depth, D_ss, U, dD);
+    printf(
+        "depth at the centre %.12g m, eq. 82 at the steady flux %.12g m (U = %.9g m/s): relative %.3g, bound 1e-10\n",
+        y.depth, D_ss, U, dD);
     CHECK_MSG(dD <= 1e-10, "the depth at the centre %.12g m is not the steady flux's %.12g m (relative %.3g)", y.depth,
               D_ss, dD);
     printf("Omega = %.2f rad/s: released at t = %.2f s, flowing since, %ld CVODE steps; at t = %.0f s flux = %.9g m2/s "

@@ -85,21 +85,34 @@ typedef struct {
     double t;
     fmi2Status init_status, worst;
     long dosteps;
-    int allow_fail;         /* cvode_fail: a Discard/Error ends the run without a CHECK */
-    int failed;             /* a DoStep returned Discard/Error */
-    double cpu;             /* CPU seconds inside fmi2DoStep */
+    int allow_fail; /* cvode_fail: a Discard/Error ends the run without a CHECK */
+    int failed;     /* a DoStep returned Discard/Error */
+    double cpu;     /* CPU seconds inside fmi2DoStep */
     double max_mass, max_moment, th_min, th_max, max_depth;
-    double th_min_flowing;  /* smallest theta seen while flowing */
+    double th_min_flowing; /* smallest theta seen while flowing */
     double last_av;
-    int inv_fail;           /* invariant failures, the first few printed */
-    double y[13];           /* last outputs, in the order of out_names */
+    int inv_fail; /* invariant failures, the first few printed */
+    double y[13]; /* last outputs, in the order of out_names */
 } sim;
 
-static const char *const out_names[13] = {"theta", "flux", "torque", "theta_dot", "flowing", "avalanches",
-                                          "theta_stop", "depth", "mass", "moment", "steps", "rhs_evals",
-                                          "jac_evals"};
-enum { Y_theta, Y_flux, Y_torque, Y_theta_dot, Y_flowing, Y_avalanches, Y_theta_stop, Y_depth, Y_mass,
-       Y_moment, Y_steps, Y_rhs, Y_jac };
+static const char *const out_names[13] = {"theta",      "flux",       "torque",   "theta_dot", "flowing",
+                                          "avalanches", "theta_stop", "depth",    "mass",      "moment",
+                                          "steps",      "rhs_evals",  "jac_evals"};
+enum {
+    Y_theta,
+    Y_flux,
+    Y_torque,
+    Y_theta_dot,
+    Y_flowing,
+    Y_avalanches,
+    Y_theta_stop,
+    Y_depth,
+    Y_mass,
+    Y_moment,
+    Y_steps,
+    Y_rhs,
+    Y_jac
+};
 
 static void inv_failure(sim *s, const char *fmt, double a, double b)
 {
@@ -160,12 +173,14 @@ static void observe(sim *s)
     if (!(fabs(y[Y_mass]) <= mass_tol)) inv_failure(s, "|mass| = %.3g m2 exceeds %.3g m2", fabs(y[Y_mass]), mass_tol);
     if (!(fabs(y[Y_moment]) <= mom_tol))
         inv_failure(s, "|moment| = %.3g m3 exceeds %.3g m3", fabs(y[Y_moment]), mom_tol);
-    if (!(fabs(y[Y_theta]) < M_PI / 2)) inv_failure(s, "theta = %.9g deg outside (-90, 90) deg%.0f", y[Y_theta] / DEG, 0);
+    if (!(fabs(y[Y_theta]) < M_PI / 2))
+        inv_failure(s, "theta = %.9g deg outside (-90, 90) deg%.0f", y[Y_theta] / DEG, 0);
     if (!(fabs(y[Y_theta_stop]) < M_PI / 2))
         inv_failure(s, "theta_stop = %.9g deg outside (-90, 90) deg%.0f", y[Y_theta_stop] / DEG, 0);
     if (!(y[Y_depth] >= 0.0)) inv_failure(s, "depth = %g m < 0%.0f", y[Y_depth], 0);
     if (!(y[Y_flowing] == 0.0 || y[Y_flowing] == 1.0)) inv_failure(s, "flowing = %g%.0f", y[Y_flowing], 0);
-    if (!(y[Y_avalanches] >= s->last_av)) inv_failure(s, "avalanches went from %.0f to %.0f", s->last_av, y[Y_avalanches]);
+    if (!(y[Y_avalanches] >= s->last_av))
+        inv_failure(s, "avalanches went from %.0f to %.0f", s->last_av, y[Y_avalanches]);
     if (y[Y_flowing] == 0.0 && y[Y_theta_dot] != s->omega)
         inv_failure(s, "at rest, theta_dot = %.17g but Omega = %.17g", y[Y_theta_dot], s->omega);
     s->last_av = y[Y_avalanches];
@@ -364,7 +379,8 @@ static void case_omega_tiny(void)
     printf("NOTE omega_tiny: expected release at t = %.4f s; avalanches = %.0f at the last step before it "
            "(solver steps %.0f), %.0f at 9000 s; theta_stop = %.4f deg, flowing at the end = %.0f\n",
            t_rel, av_before, steps_before, s.y[Y_avalanches], s.y[Y_theta_stop] / DEG, s.y[Y_flowing]);
-    CHECK_MSG(av_before == 0 && steps_before == 0, "before the release: %g avalanches, %g steps", av_before, steps_before);
+    CHECK_MSG(av_before == 0 && steps_before == 0, "before the release: %g avalanches, %g steps", av_before,
+              steps_before);
     CHECK_MSG(s.y[Y_avalanches] == 1, "avalanches = %g, expected exactly 1", s.y[Y_avalanches]);
     CHECK_MSG(s.y[Y_flowing] == 0, "still flowing at 9000 s, 273 s after the release");
     CHECK_MSG(s.y[Y_theta_stop] < THETA_START, "theta_stop = %g deg", s.y[Y_theta_stop] / DEG);
@@ -422,8 +438,8 @@ static void case_reversal(void)
            "at 60 s: avalanches %.0f, flowing %.0f, theta_stop %.4f deg\n",
            t_rel, t_sw, flowing_at_switch, av_at_switch, first_stop / DEG, second_rel_t, second_rel_theta / DEG,
            s.y[Y_avalanches], s.y[Y_flowing], s.y[Y_theta_stop] / DEG);
-    CHECK_MSG(flowing_at_switch == 1 && av_at_switch == 1, "not mid-avalanche at the reversal: flowing %g, avalanches %g",
-              flowing_at_switch, av_at_switch);
+    CHECK_MSG(flowing_at_switch == 1 && av_at_switch == 1,
+              "not mid-avalanche at the reversal: flowing %g, avalanches %g", flowing_at_switch, av_at_switch);
     CHECK_MSG(!isnan(first_stop), "the reversed avalanche never stopped");
     CHECK_MSG(s.y[Y_avalanches] == 2, "avalanches = %g by 60 s, expected 2 (the mirrored release)", s.y[Y_avalanches]);
     CHECK_MSG(second_rel_theta < -(THETA_START - 1.0 * DEG), "second release at theta = %g deg, expected at -35 deg",
@@ -452,9 +468,9 @@ static void case_omega_steps(void)
 /* What a run's avalanches did, from its logEvents lines (log_events_only): a communication
  * step may hold many avalanches (step_100), and the log is the one record of each stop. */
 typedef struct {
-    int stops;          /* "pile at rest" lines */
-    double worst_deg;   /* largest |theta_stop| among them, as logged (6 decimals of a degree) */
-    int complete;       /* the log had room for every line */
+    int stops;        /* "pile at rest" lines */
+    double worst_deg; /* largest |theta_stop| among them, as logged (6 decimals of a degree) */
+    int complete;     /* the log had room for every line */
 } stop_tally;
 
 static stop_tally tally_stops(const sim *s)
@@ -503,12 +519,12 @@ static void check_avalanching(const sim *s)
            "theta_min %.6f deg\n",
            s->label, av, st.stops, fl, ts / DEG, st.worst_deg, theta1 / DEG, slack, theta_start / DEG, s->th_min / DEG);
     CHECK_MSG(st.complete, "[%s] the log filled up (%zu bytes): stops may be missing", s->label, s->log.all_len);
-    CHECK_MSG(st.stops >= 1 && st.stops == av - fl, "[%s] %d stop(s) logged for %.0f release(s), flowing %.0f at the end",
-              s->label, st.stops, av, fl);
+    CHECK_MSG(st.stops >= 1 && st.stops == av - fl,
+              "[%s] %d stop(s) logged for %.0f release(s), flowing %.0f at the end", s->label, st.stops, av, fl);
     CHECK_MSG(tan(fabs(ts)) <= tan(theta1) + slack, "[%s] theta_stop = %.9f deg, above theta1 = %.9f deg", s->label,
               ts / DEG, theta1 / DEG);
-    CHECK_MSG(st.worst_deg <= theta1 / DEG + 5e-7 + slack / DEG, "[%s] a logged |theta_stop| = %.6f deg > theta1 = %.6f deg",
-              s->label, st.worst_deg, theta1 / DEG);
+    CHECK_MSG(st.worst_deg <= theta1 / DEG + 5e-7 + slack / DEG,
+              "[%s] a logged |theta_stop| = %.6f deg > theta1 = %.6f deg", s->label, st.worst_deg, theta1 / DEG);
     /* no release below theta_start: a pile is released at max(theta_start, atan(mu1 + its smallest
      * slope)) (the log prints the angle to 1e-6 deg) */
     int releases = 0;
@@ -608,8 +624,10 @@ static void case_param(const char *label, const setting *set, int n, double t_en
     printf("NOTE %s: %.0f avalanche(s) by %g s, flowing at the end %.0f, theta_stop %.4f deg, max depth %.4g m\n",
            label, s.y[Y_avalanches], s.t, s.y[Y_flowing], s.y[Y_theta_stop] / DEG, s.max_depth);
     CHECK_MSG(s.y[Y_avalanches] >= 1, "[%s] no release by %g s", label, s.t);
-    if (kind == AVALANCHING) check_avalanching(&s);
-    else check_continuous(&s);
+    if (kind == AVALANCHING)
+        check_avalanching(&s);
+    else
+        check_continuous(&s);
     if (kind == STEADY) check_steady(&s);
     sim_close(&s);
 }
@@ -632,8 +650,8 @@ static void case_W_2mm(void)
            (s.y[Y_theta] - theta_start) / DEG, s.y[Y_theta_dot] / s.omega);
     CHECK_MSG(s.y[Y_theta] > theta_start, "[W_2mm] theta %.6f deg fell back below theta_start %.6f deg",
               s.y[Y_theta] / DEG, theta_start / DEG);
-    CHECK_MSG(s.y[Y_theta_dot] > 0.0 && s.y[Y_theta_dot] < s.omega, "[W_2mm] theta_dot %.9g rad/s not in (0, Omega = %g)",
-              s.y[Y_theta_dot], s.omega);
+    CHECK_MSG(s.y[Y_theta_dot] > 0.0 && s.y[Y_theta_dot] < s.omega,
+              "[W_2mm] theta_dot %.9g rad/s not in (0, Omega = %g)", s.y[Y_theta_dot], s.omega);
     sim_close(&s);
 }
 static void case_W_R(void)
@@ -764,8 +782,10 @@ static int compare(const char *label, const sample *a, int na, const sample *ref
            worst_shift, worst_shift * OMEGA0);
     CHECK_MSG(compared > 0, "[%s] no common times", label);
     CHECK_MSG(bad == 0, "[%s] %d of %d common times outside the bound", label, bad, compared);
-    CHECK_MSG(off_roundoff == 0, "[%s] %d of %d common times differ by more than round-off: the run depends on the "
-              "communication grid", label, off_roundoff, compared);
+    CHECK_MSG(off_roundoff == 0,
+              "[%s] %d of %d common times differ by more than round-off: the run depends on the "
+              "communication grid",
+              label, off_roundoff, compared);
     return bad;
 }
 
@@ -808,8 +828,8 @@ static void case_step_tiny(void)
     }
     sim_report(&s);
     printf("NOTE step_1e-6: reference run CPU %.4f s\n", cpu_ref);
-    CHECK_MSG(s.y[Y_avalanches] == 1 && s.y[Y_flowing] == 1, "expected mid-avalanche at 4.40 s: avalanches %g flowing %g",
-              s.y[Y_avalanches], s.y[Y_flowing]);
+    CHECK_MSG(s.y[Y_avalanches] == 1 && s.y[Y_flowing] == 1,
+              "expected mid-avalanche at 4.40 s: avalanches %g flowing %g", s.y[Y_avalanches], s.y[Y_flowing]);
     compare("step_1e-6", a, na, ref, nref, 1e-6);
     /* The reference is this FMU too, so agreeing with it says nothing of the physics. 37 ms
      * after the release the layer runs: flux at the centre, and the pile falling faster than
@@ -817,8 +837,8 @@ static void case_step_tiny(void)
      * hence below theta_start. A pile that is not integrated stays at theta_start with
      * theta_dot = Omega and no flux. */
     const double theta_start = test_get(&api, s.c, "theta_start");
-    printf("NOTE step_1e-6: at %g s theta %.6f deg (theta_start %.6f deg), theta_dot %.6g rad/s, flux %.6g m2/s\n",
-           s.t, s.y[Y_theta] / DEG, theta_start / DEG, s.y[Y_theta_dot], s.y[Y_flux]);
+    printf("NOTE step_1e-6: at %g s theta %.6f deg (theta_start %.6f deg), theta_dot %.6g rad/s, flux %.6g m2/s\n", s.t,
+           s.y[Y_theta] / DEG, theta_start / DEG, s.y[Y_theta_dot], s.y[Y_flux]);
     CHECK_MSG(s.y[Y_flux] > 0.0 && s.y[Y_theta_dot] < 0.0 && s.y[Y_theta] < theta_start,
               "[step_1e-6] mid-avalanche: flux %g m2/s, theta_dot %g rad/s, theta %.9f deg (theta_start %.9f deg)",
               s.y[Y_flux], s.y[Y_theta_dot], s.y[Y_theta] / DEG, theta_start / DEG);
@@ -961,7 +981,8 @@ static void case_cvode_fail(void)
     log_events_only(&s);
     CHECK(api.SetupExperiment(s.c, fmi2False, 0.0, 0.0, fmi2False, 0.0) == fmi2OK);
     CHECK(api.EnterInitializationMode(s.c) == fmi2OK);
-    CHECK_MSG(test_get(&api, s.c, "max_steps") == 500000, "max_steps after reset = %g", test_get(&api, s.c, "max_steps"));
+    CHECK_MSG(test_get(&api, s.c, "max_steps") == 500000, "max_steps after reset = %g",
+              test_get(&api, s.c, "max_steps"));
     CHECK(api.ExitInitializationMode(s.c) == fmi2OK);
     s.t = 0.0;
     s.allow_fail = 0;
@@ -1060,14 +1081,14 @@ static int run_all(const char *so, int timeout_s)
         struct rusage ru;
         memset(&ru, 0, sizeof ru);
         wait4(pid, &wst, 0, &ru);
-        const double proc_cpu = ru.ru_utime.tv_sec + 1e-6 * ru.ru_utime.tv_usec + ru.ru_stime.tv_sec +
-                                1e-6 * ru.ru_stime.tv_usec;
+        const double proc_cpu =
+            ru.ru_utime.tv_sec + 1e-6 * ru.ru_utime.tv_usec + ru.ru_stime.tv_sec + 1e-6 * ru.ru_stime.tv_usec;
         clock_gettime(CLOCK_MONOTONIC, &w1);
         const double wall = (w1.tv_sec - w0.tv_sec) + 1e-9 * (w1.tv_nsec - w0.tv_nsec);
-        const char *res = WIFEXITED(wst) && WEXITSTATUS(wst) == 0 ? "pass"
+        const char *res = WIFEXITED(wst) && WEXITSTATUS(wst) == 0        ? "pass"
                           : WIFSIGNALED(wst) && WTERMSIG(wst) == SIGALRM ? "HANG"
-                          : WIFSIGNALED(wst) ? "CRASH"
-                                             : "FAIL";
+                          : WIFSIGNALED(wst)                             ? "CRASH"
+                                                                         : "FAIL";
         failed += strcmp(res, "pass") != 0;
         /* sum the CPU and the warnings over the case's instances; the main instance's line
          * (label == case name) gives the status columns */
@@ -1080,8 +1101,9 @@ static int run_all(const char *so, int timeout_s)
             double c, sst, a;
             long ds;
             double st;
-            if (sscanf(p, "RESULT label=%63s init=%31s worst=%31s warnings=%d errors=%d cpu_s=%lf sim_s=%lf dosteps=%ld "
-                          "cvode_steps=%lf rhs=%*f jac=%*f avalanches=%lf",
+            if (sscanf(p,
+                       "RESULT label=%63s init=%31s worst=%31s warnings=%d errors=%d cpu_s=%lf sim_s=%lf dosteps=%ld "
+                       "cvode_steps=%lf rhs=%*f jac=%*f avalanches=%lf",
                        lab, in, wo, &wn, &en, &c, &sst, &ds, &st, &a) == 10) {
                 cpu += c;
                 warn += wn;
@@ -1094,8 +1116,8 @@ static int run_all(const char *so, int timeout_s)
                 }
             }
         }
-        printf("| %s | %s | %s | %s | %d | %d | %.3f | %.3f | %.2f | %.0f | %.0f | %s |\n", cases[i].name, cases[i].what,
-               init, worst, warn, err, cpu, proc_cpu, wall, steps, av, res);
+        printf("| %s | %s | %s | %s | %d | %d | %.3f | %.3f | %.2f | %.0f | %.0f | %s |\n", cases[i].name,
+               cases[i].what, init, worst, warn, err, cpu, proc_cpu, wall, steps, av, res);
         fflush(stdout);
         int n = snprintf(details + dlen, (1 << 20) - dlen, "### %s\n\n```\n%s```\n\n", cases[i].name, buf);
         if (n > 0 && dlen + (size_t)n < (1 << 20)) dlen += (size_t)n;

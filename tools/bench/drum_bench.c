@@ -29,7 +29,8 @@ static void on_log(void *ctx, drum_log_kind kind, const char *msg)
     double t, th, theta, dx;
     if (kind == DRUM_LOG_EVENT && the_model) {
         if (m_state(the_model, &n, &h, &U, &theta, &dx) != 0) theta = NAN;
-        if (sscanf(msg, "release %ld at t = %lf", &k, &t) == 2) br_release(drum_time(the_model), theta);
+        if (sscanf(msg, "release %ld at t = %lf", &k, &t) == 2)
+            br_release(drum_time(the_model), theta);
         else if (sscanf(msg, "pile at rest at t = %lf s, theta_stop = %lf", &t, &th) == 2)
             br_stop(drum_time(the_model), theta);
     } else if (kind != DRUM_LOG_SOLVER) {
@@ -59,7 +60,10 @@ static int m_state(void *ctx, int *N, const double **h, const double **U, double
     memcpy(st_h, q + 8, 8 * (size_t)n);
     st_U[0] = st_U[n] = 0.0;
     memcpy(st_U + 1, q + 8 + 8 * (size_t)n, 8 * (size_t)(n - 1));
-    *N = (int)n; *h = st_h; *U = st_U; *dx = 2.0 * R / n;
+    *N = (int)n;
+    *h = st_h;
+    *U = st_U;
+    *dx = 2.0 * R / n;
     return 0;
 }
 
@@ -103,6 +107,8 @@ int main(int argc, char **argv)
              p[DRUM_P_order], p[DRUM_P_cfl], variant);
     const int st = br_run(&mdl, &o, p, extra, m_counters);
     drum_free(m);
-    free(st_buf); free(st_h); free(st_U);
+    free(st_buf);
+    free(st_h);
+    free(st_U);
     return st;
 }

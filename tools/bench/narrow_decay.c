@@ -21,7 +21,8 @@ int main(int argc, char **argv)
     if (drum_advance(m, 4.5) != DRUM_OK) return 1;
     drum_set_omega(m, 0.0);
     const double ts[] = {5, 10, 20, 50, 100, 200, 500, 1000, 2000, 5000};
-    printf("| t [s] | flowing | D at x = 0 [mm] | flux at x = 0 [mm2/s] | t x flux | theta [deg] |\n|---|---|---|---|---|---|\n");
+    printf(
+        "| t [s] | flowing | D at x = 0 [mm] | flux at x = 0 [mm2/s] | t x flux | theta [deg] |\n|---|---|---|---|---|---|\n");
     for (size_t k = 0; k < sizeof ts / sizeof ts[0]; k++) {
         if (drum_advance(m, ts[k]) != DRUM_OK) return 1;
         double y[DRUM_Y_COUNT];

@@ -15,7 +15,12 @@
 #include <stdlib.h>
 #include <string.h>
 
-static void quiet(void *ctx, drum_log_kind kind, const char *msg) { (void)ctx; (void)kind; (void)msg; }
+static void quiet(void *ctx, drum_log_kind kind, const char *msg)
+{
+    (void)ctx;
+    (void)kind;
+    (void)msg;
+}
 
 static int slowest_below(const drum *m, double *umax)
 {
@@ -54,8 +59,7 @@ static void error_map(drum *m, double t_err)
     CVodeGetLastOrder(m->cvode, &q);
     const double *e = N_VGetArrayPointer(ele), *w = N_VGetArrayPointer(ewt);
     const int N = m->c.N, B = N / 20;
-    printf("error map at t = %.4f s after the release: step %.3g s, order %d\n", (double)(tr - t0),
-           (double)hlast, q);
+    printf("error map at t = %.4f s after the release: step %.3g s, order %d\n", (double)(tr - t0), (double)hlast, q);
     printf("| x [m] | weighted error of g, rms | of U, rms |\n|---|---|---|\n");
     for (int b = 0; b < 20; b++) {
         double sg = 0.0, su = 0.0;
@@ -81,11 +85,16 @@ int main(int argc, char **argv)
     double t_err = 0.15;
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i];
-        if (!strncmp(a, "N=", 2)) p[DRUM_P_N] = atof(a + 2);
-        else if (!strncmp(a, "rtol=", 5)) p[DRUM_P_rtol] = atof(a + 5);
-        else if (!strncmp(a, "avalanches=", 11)) avalanches = atoi(a + 11);
-        else if (!strncmp(a, "errmap=", 7)) errmap = atoi(a + 7);
-        else if (!strncmp(a, "t_err=", 6)) t_err = atof(a + 6);
+        if (!strncmp(a, "N=", 2))
+            p[DRUM_P_N] = atof(a + 2);
+        else if (!strncmp(a, "rtol=", 5))
+            p[DRUM_P_rtol] = atof(a + 5);
+        else if (!strncmp(a, "avalanches=", 11))
+            avalanches = atoi(a + 11);
+        else if (!strncmp(a, "errmap=", 7))
+            errmap = atoi(a + 7);
+        else if (!strncmp(a, "t_err=", 6))
+            t_err = atof(a + 6);
         else {
             fprintf(stderr, "phase_steps: unknown argument '%s'\n", a);
             return 2;

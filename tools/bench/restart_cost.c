@@ -14,7 +14,12 @@
 
 #define SPAN 0.36 /* s after the release: the stop phase starts about here */
 
-static void quiet(void *ctx, drum_log_kind kind, const char *msg) { (void)ctx; (void)kind; (void)msg; }
+static void quiet(void *ctx, drum_log_kind kind, const char *msg)
+{
+    (void)ctx;
+    (void)kind;
+    (void)msg;
+}
 
 /* Releases the first avalanche, then counts the steps of its first SPAN seconds. */
 static long segments(drum *m, double interval, int mode)
@@ -30,8 +35,7 @@ static long segments(drum *m, double interval, int mode)
     for (long k = 1; k <= k_max; k++) {
         const double t = k == k_max ? t_end : t0 + k * interval;
         const int flag = CVode(m->cvode, t, m->y, &tr, CV_NORMAL);
-        if (flag < 0 || CVodeGetNumSteps(m->cvode, &n) != CV_SUCCESS ||
-            CVodeGetLastStep(m->cvode, &h) != CV_SUCCESS) {
+        if (flag < 0 || CVodeGetNumSteps(m->cvode, &n) != CV_SUCCESS || CVodeGetLastStep(m->cvode, &h) != CV_SUCCESS) {
             fprintf(stderr, "restart_cost: CVode failed (%d) at t = %.9g\n", flag, tr);
             return -1;
         }

@@ -35,8 +35,8 @@ static void report(const char *what, double *v, long n, long most_steps, long mo
     }
     qsort(v, (size_t)n, sizeof *v, cmp);
     printf("%s: %ld steps, median %.2f us, 99.9%% %.2f us, worst %.2f us; most in one: %ld integrator steps, %ld "
-           "evaluations\n", what, n, 1e6 * v[n / 2], 1e6 * v[(long)(0.999 * (double)(n - 1))], 1e6 * v[n - 1],
-           most_steps, most_evals);
+           "evaluations\n",
+           what, n, 1e6 * v[n / 2], 1e6 * v[(long)(0.999 * (double)(n - 1))], 1e6 * v[n - 1], most_steps, most_evals);
 }
 
 int main(int argc, char **argv)
@@ -53,10 +53,14 @@ int main(int argc, char **argv)
         int k = -1;
         for (int j = 0; j < DRUM_P_COUNT; j++)
             if (!strcmp(drum_param_table()[j].name, name)) k = j;
-        if (!strcmp(name, "T")) T = v;
-        else if (!strcmp(name, "h")) h = v;
-        else if (!strcmp(name, "Omega")) omega = v;
-        else if (k >= 0) p[k] = v;
+        if (!strcmp(name, "T"))
+            T = v;
+        else if (!strcmp(name, "h"))
+            h = v;
+        else if (!strcmp(name, "Omega"))
+            omega = v;
+        else if (k >= 0)
+            p[k] = v;
         else {
             fprintf(stderr, "step_cost: unknown name '%s'\n", name);
             return 2;

@@ -55,9 +55,33 @@ static const char usage[] =
     "        input; --algorithm gauss-seidel (default) or jacobi; --stats (wall time, each FMU's share)\n";
 
 enum {
-    O_SCENE = 256, O_START, O_STOP, O_STEP, O_OI, O_SET, O_INPUT, O_OUTPUT, O_OUTFILE, O_TOL, O_NOSTOP,
-    O_LOGCALLS, O_LOG, O_PRELOAD, O_NOPROGRESS, O_REF, O_TOLBOTH, O_RTOL, O_ATOL, O_XSD, O_NOXSD, O_HELP,
-    O_DISPLAY, O_REFINE, O_REFINE_ON, O_ALGORITHM, O_STATS
+    O_SCENE = 256,
+    O_START,
+    O_STOP,
+    O_STEP,
+    O_OI,
+    O_SET,
+    O_INPUT,
+    O_OUTPUT,
+    O_OUTFILE,
+    O_TOL,
+    O_NOSTOP,
+    O_LOGCALLS,
+    O_LOG,
+    O_PRELOAD,
+    O_NOPROGRESS,
+    O_REF,
+    O_TOLBOTH,
+    O_RTOL,
+    O_ATOL,
+    O_XSD,
+    O_NOXSD,
+    O_HELP,
+    O_DISPLAY,
+    O_REFINE,
+    O_REFINE_ON,
+    O_ALGORITHM,
+    O_STATS
 };
 
 static const struct option long_opts[] = {
@@ -137,8 +161,10 @@ int main(int argc, char **argv)
     if (strcmp(cmd, "steady") == 0) return ds_cmd_steady(argc - 1, argv + 1);
     if (strcmp(cmd, "validate") && strcmp(cmd, "info") && strcmp(cmd, "run") && strcmp(cmd, "verify") &&
         strcmp(cmd, "system")) {
-        fprintf(stderr, "drumsim: unknown command '%s': expected validate, info, run, verify, system or steady "
-                "(drumsim help)\n", cmd);
+        fprintf(stderr,
+                "drumsim: unknown command '%s': expected validate, info, run, verify, system or steady "
+                "(drumsim help)\n",
+                cmd);
         return 2;
     }
     ds_options o;
@@ -153,8 +179,12 @@ int main(int argc, char **argv)
     while ((c = getopt_long(argc, argv, ":h", long_opts, NULL)) != -1) {
         switch (c) {
         case O_SCENE: o.scene = optarg; break;
-        case O_START: if (time_opt("start-time", optarg, &o.overrides.start_time, &o.overrides.has_start)) goto out; break;
-        case O_STOP: if (time_opt("stop-time", optarg, &o.overrides.stop_time, &o.overrides.has_stop)) goto out; break;
+        case O_START:
+            if (time_opt("start-time", optarg, &o.overrides.start_time, &o.overrides.has_start)) goto out;
+            break;
+        case O_STOP:
+            if (time_opt("stop-time", optarg, &o.overrides.stop_time, &o.overrides.has_stop)) goto out;
+            break;
         case O_STEP:
             if (time_opt("step", optarg, &o.overrides.step, &o.overrides.has_step)) goto out;
             if (!(o.overrides.step > 0)) {
@@ -163,7 +193,8 @@ int main(int argc, char **argv)
             }
             break;
         case O_OI:
-            if (time_opt("output-interval", optarg, &o.overrides.output_interval, &o.overrides.has_output_interval)) goto out;
+            if (time_opt("output-interval", optarg, &o.overrides.output_interval, &o.overrides.has_output_interval))
+                goto out;
             if (!(o.overrides.output_interval > 0)) {
                 fprintf(stderr, "drumsim: --output-interval %s: expected a positive time\n", optarg);
                 goto out;
@@ -198,7 +229,8 @@ int main(int argc, char **argv)
         case O_REFINE:
             if (time_opt("refine", optarg, &o.overrides.refine, &o.overrides.has_refine)) goto out;
             if (!(o.overrides.refine > 0)) {
-                fprintf(stderr, "drumsim: --refine %s: expected a positive time, the step over a whole number\n", optarg);
+                fprintf(stderr, "drumsim: --refine %s: expected a positive time, the step over a whole number\n",
+                        optarg);
                 goto out;
             }
             break;
@@ -207,8 +239,10 @@ int main(int argc, char **argv)
             o.overrides.refine_on = ds_strdup(optarg);
             break;
         case O_ALGORITHM:
-            if (strcmp(optarg, "jacobi") == 0) o.jacobi = 1;
-            else if (strcmp(optarg, "gauss-seidel") == 0) o.jacobi = 0;
+            if (strcmp(optarg, "jacobi") == 0)
+                o.jacobi = 1;
+            else if (strcmp(optarg, "gauss-seidel") == 0)
+                o.jacobi = 0;
             else {
                 fprintf(stderr, "drumsim: --algorithm %s: expected gauss-seidel or jacobi\n", optarg);
                 goto out;
@@ -229,14 +263,23 @@ int main(int argc, char **argv)
             if (positive_opt("tol", optarg, &o.rtol)) goto out;
             o.atol = o.rtol;
             break;
-        case O_RTOL: if (positive_opt("rtol", optarg, &o.rtol)) goto out; break;
-        case O_ATOL: if (positive_opt("atol", optarg, &o.atol)) goto out; break;
+        case O_RTOL:
+            if (positive_opt("rtol", optarg, &o.rtol)) goto out;
+            break;
+        case O_ATOL:
+            if (positive_opt("atol", optarg, &o.atol)) goto out;
+            break;
         case O_XSD: o.xsd = optarg; break;
         case O_NOXSD: o.no_xsd = 1; break;
         case 'h':
-        case O_HELP: fputs(usage, stdout); status = 0; goto out;
+        case O_HELP:
+            fputs(usage, stdout);
+            status = 0;
+            goto out;
         case ':': fprintf(stderr, "drumsim: option %s needs a value (drumsim help)\n", argv[optind - 1]); goto out;
-        default: fprintf(stderr, "drumsim: unknown option '%s' (drumsim help lists the options)\n", argv[optind - 1]); goto out;
+        default:
+            fprintf(stderr, "drumsim: unknown option '%s' (drumsim help lists the options)\n", argv[optind - 1]);
+            goto out;
         }
     }
     if (optind >= argc) {
@@ -260,11 +303,16 @@ int main(int argc, char **argv)
 #ifndef DS_ASAN
     fmu_archive_cleanup_on_crash(); /* sanitizers keep their own crash reports */
 #endif
-    if (strcmp(cmd, "validate") == 0) status = ds_cmd_validate(&o, stdout);
-    else if (strcmp(cmd, "info") == 0) status = ds_cmd_info(&o, stdout);
-    else if (strcmp(cmd, "run") == 0) status = ds_cmd_run(&o);
-    else if (strcmp(cmd, "system") == 0) status = ds_cmd_system(&o);
-    else status = ds_cmd_verify(&o, stdout);
+    if (strcmp(cmd, "validate") == 0)
+        status = ds_cmd_validate(&o, stdout);
+    else if (strcmp(cmd, "info") == 0)
+        status = ds_cmd_info(&o, stdout);
+    else if (strcmp(cmd, "run") == 0)
+        status = ds_cmd_run(&o);
+    else if (strcmp(cmd, "system") == 0)
+        status = ds_cmd_system(&o);
+    else
+        status = ds_cmd_verify(&o, stdout);
 out:
     ds_scene_free(&o.overrides);
     return status;

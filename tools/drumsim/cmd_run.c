@@ -38,14 +38,17 @@ int ds_build_scene(const ds_options *o, const char *scene_path, ds_scene *sc, ch
     if (ov->noutputs) {
         for (size_t i = 0; i < sc->noutputs; i++) free(sc->outputs[i]);
         sc->noutputs = 0;
-        for (size_t i = 0; i < ov->noutputs; i++) *DS_PUSH(sc->outputs, sc->noutputs, sc->cap_outputs) = ds_strdup(ov->outputs[i]);
+        for (size_t i = 0; i < ov->noutputs; i++)
+            *DS_PUSH(sc->outputs, sc->noutputs, sc->cap_outputs) = ds_strdup(ov->outputs[i]);
     }
     if (ov->input_file) {
         free(sc->input_file);
-        if (ov->input_file[0] == '/') sc->input_file = ds_strdup(ov->input_file);
+        if (ov->input_file[0] == '/')
+            sc->input_file = ds_strdup(ov->input_file);
         else {
             char cwd[4096];
-            sc->input_file = getcwd(cwd, sizeof cwd) ? ds_sprintf("%s/%s", cwd, ov->input_file) : ds_strdup(ov->input_file);
+            sc->input_file =
+                getcwd(cwd, sizeof cwd) ? ds_sprintf("%s/%s", cwd, ov->input_file) : ds_strdup(ov->input_file);
         }
     }
     if (sc->has_start && sc->has_stop && !(sc->stop_time > sc->start_time)) {

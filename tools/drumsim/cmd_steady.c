@@ -52,8 +52,13 @@ static const unit_factor NONE[] = {{NULL, 0}};
 static const unit_factor *param_units(int id)
 {
     switch (id) {
-    case DRUM_P_R: case DRUM_P_W: case DRUM_P_d: return LENGTH;
-    case DRUM_P_theta1: case DRUM_P_theta2: case DRUM_P_theta_start: case DRUM_P_theta_0: return ANGLE;
+    case DRUM_P_R:
+    case DRUM_P_W:
+    case DRUM_P_d: return LENGTH;
+    case DRUM_P_theta1:
+    case DRUM_P_theta2:
+    case DRUM_P_theta_start:
+    case DRUM_P_theta_0: return ANGLE;
     case DRUM_P_g: return ACCEL;
     case DRUM_P_rho_b: return DENSITY;
     case DRUM_P_u_reg: return SPEED;
@@ -147,8 +152,8 @@ static int set_param(double p[DRUM_P_COUNT], const char *arg, char *err)
 }
 
 /* One solution on n + 1 points across the drum; 0, or 2 with err. */
-static int write_profile(const double *p0, double W, double Q, drum_tss_angle angle, drum_tss_closure closure,
-                         long n, int display, const char *out_path, char *err)
+static int write_profile(const double *p0, double W, double Q, drum_tss_angle angle, drum_tss_closure closure, long n,
+                         int display, const char *out_path, char *err)
 {
     double p[DRUM_P_COUNT];
     memcpy(p, p0, sizeof p);
@@ -173,11 +178,12 @@ static int write_profile(const double *p0, double W, double Q, drum_tss_angle an
         return ds_fail(err, "--output-file %s: cannot open for writing", ds_clip(out_path, 200)), 2;
     }
     const double k = display ? 1e3 : 1.0, k_th = display ? 180.0 / M_PI : 1.0;
-    fprintf(out, display ? "x [mm],s,h [mm],Y [mm],D [mm],u_surface [mm/s],theta [deg]\n" : "x,s,h,Y,D,u_surface,theta\n");
+    fprintf(out,
+            display ? "x [mm],s,h [mm],Y [mm],D [mm],u_surface [mm/s],theta [deg]\n" : "x,s,h,Y,D,u_surface,theta\n");
     for (long i = 0; i <= n; i++) {
         const double *r = rows + 6 * i;
-        fprintf(out, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", r[0] * k, r[1], r[2] * k, r[3] * k, r[4] * k, r[5] * k,
-                t.theta * k_th);
+        fprintf(out, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", r[0] * k, r[1], r[2] * k, r[3] * k, r[4] * k,
+                r[5] * k, t.theta * k_th);
     }
     free(rows);
     const int bad = fflush(out) != 0 || ferror(out);
@@ -189,11 +195,16 @@ static int write_profile(const double *p0, double W, double Q, drum_tss_angle an
 enum { S_WIDTH = 300, S_FLUX, S_COLLAPSE, S_ANGLE, S_CLOSURE, S_SET, S_OUT, S_DISPLAY, S_PROFILE, S_HELP };
 
 static const struct option steady_opts[] = {
-    {"width", required_argument, 0, S_WIDTH},      {"flux", required_argument, 0, S_FLUX},
-    {"collapse", required_argument, 0, S_COLLAPSE}, {"angle", required_argument, 0, S_ANGLE},
-    {"closure", required_argument, 0, S_CLOSURE},  {"set", required_argument, 0, S_SET},
-    {"output-file", required_argument, 0, S_OUT},  {"display", no_argument, 0, S_DISPLAY},
-    {"profile", required_argument, 0, S_PROFILE},  {"help", no_argument, 0, S_HELP},
+    {"width", required_argument, 0, S_WIDTH},
+    {"flux", required_argument, 0, S_FLUX},
+    {"collapse", required_argument, 0, S_COLLAPSE},
+    {"angle", required_argument, 0, S_ANGLE},
+    {"closure", required_argument, 0, S_CLOSURE},
+    {"set", required_argument, 0, S_SET},
+    {"output-file", required_argument, 0, S_OUT},
+    {"display", no_argument, 0, S_DISPLAY},
+    {"profile", required_argument, 0, S_PROFILE},
+    {"help", no_argument, 0, S_HELP},
     {0, 0, 0, 0},
 };
 
@@ -202,7 +213,8 @@ int ds_cmd_steady(int argc, char **argv)
     double p[DRUM_P_COUNT];
     drum_params_default(p);
     dlist widths = {0}, values = {0};
-    int collapse = 0, display = 0, angles = 3, angle_given = 0, status = 2, c; /* angles: bit 0 mean slope, bit 1 least squares */
+    int collapse = 0, display = 0, angles = 3, angle_given = 0, status = 2,
+        c; /* angles: bit 0 mean slope, bit 1 least squares */
     long profile = 0;
     drum_tss_closure closure = DRUM_TSS_FULL;
     const char *out_path = NULL;
@@ -215,13 +227,24 @@ int ds_cmd_steady(int argc, char **argv)
     opterr = 0;
     while ((c = getopt_long(argc, argv, ":h", steady_opts, NULL)) != -1) {
         switch (c) {
-        case S_WIDTH: if (parse_list("--width", optarg, LENGTH, &widths, err)) goto fail; break;
-        case S_FLUX: if (parse_list("--flux", optarg, FLUX, &values, err)) goto fail; collapse = 0; break;
-        case S_COLLAPSE: if (parse_list("--collapse", optarg, NONE, &values, err)) goto fail; collapse = 1; break;
+        case S_WIDTH:
+            if (parse_list("--width", optarg, LENGTH, &widths, err)) goto fail;
+            break;
+        case S_FLUX:
+            if (parse_list("--flux", optarg, FLUX, &values, err)) goto fail;
+            collapse = 0;
+            break;
+        case S_COLLAPSE:
+            if (parse_list("--collapse", optarg, NONE, &values, err)) goto fail;
+            collapse = 1;
+            break;
         case S_ANGLE:
-            if (strcmp(optarg, "mean-slope") == 0) angles = 1;
-            else if (strcmp(optarg, "least-squares") == 0) angles = 2;
-            else if (strcmp(optarg, "both") == 0) angles = 3;
+            if (strcmp(optarg, "mean-slope") == 0)
+                angles = 1;
+            else if (strcmp(optarg, "least-squares") == 0)
+                angles = 2;
+            else if (strcmp(optarg, "both") == 0)
+                angles = 3;
             else {
                 ds_fail(err, "--angle '%s': expected mean-slope, least-squares or both", ds_clip(optarg, 40));
                 goto fail;
@@ -230,23 +253,31 @@ int ds_cmd_steady(int argc, char **argv)
             break;
         case S_PROFILE:
             if (ds_parse_long(optarg, &profile) || profile < 2 || profile > 1000000) {
-                ds_fail(err, "--profile '%s': expected a whole number of intervals in [2, 1000000]", ds_clip(optarg, 40));
+                ds_fail(err, "--profile '%s': expected a whole number of intervals in [2, 1000000]",
+                        ds_clip(optarg, 40));
                 goto fail;
             }
             break;
         case S_CLOSURE:
-            if (strcmp(optarg, "full") == 0) closure = DRUM_TSS_FULL;
-            else if (strcmp(optarg, "low-flux") == 0) closure = DRUM_TSS_LOW_FLUX;
+            if (strcmp(optarg, "full") == 0)
+                closure = DRUM_TSS_FULL;
+            else if (strcmp(optarg, "low-flux") == 0)
+                closure = DRUM_TSS_LOW_FLUX;
             else {
                 ds_fail(err, "--closure '%s': expected full or low-flux", ds_clip(optarg, 40));
                 goto fail;
             }
             break;
-        case S_SET: if (set_param(p, optarg, err)) goto fail; break;
+        case S_SET:
+            if (set_param(p, optarg, err)) goto fail;
+            break;
         case S_OUT: out_path = optarg; break;
         case S_DISPLAY: display = 1; break;
         case 'h':
-        case S_HELP: fputs(steady_usage, stdout); status = 0; goto done;
+        case S_HELP:
+            fputs(steady_usage, stdout);
+            status = 0;
+            goto done;
         case ':': ds_fail(err, "option %s needs a value (drumsim steady --help)", argv[optind - 1]); goto fail;
         default: ds_fail(err, "unknown option '%s' (drumsim steady --help lists them)", argv[optind - 1]); goto fail;
         }
@@ -268,9 +299,10 @@ int ds_cmd_steady(int argc, char **argv)
     if (profile) {
         if (!angle_given) angles = 1;
         if (angles == 3 || widths.n != 1 || values.n != 1 || collapse) {
-            ds_fail(err, "--profile needs one --width, one --flux and one --angle (mean-slope or least-squares); "
-                    "got %zu width(s), %zu flux(es)%s%s", widths.n, values.n, angles == 3 ? ", both angles" : "",
-                    collapse ? ", --collapse" : "");
+            ds_fail(err,
+                    "--profile needs one --width, one --flux and one --angle (mean-slope or least-squares); "
+                    "got %zu width(s), %zu flux(es)%s%s",
+                    widths.n, values.n, angles == 3 ? ", both angles" : "", collapse ? ", --collapse" : "");
             goto fail;
         }
         status = write_profile(p, widths.v[0], values.v[0], angles == 1 ? DRUM_TSS_MEAN_SLOPE : DRUM_TSS_LEAST_SQUARES,

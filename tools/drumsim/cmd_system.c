@@ -22,10 +22,12 @@ static void to_display(const ds_system *s, const ds_sys_plan *sp, ds_table *t)
         ds_port p = sp->cols[c - 1];
         const ds_port q = p.comp >= 0 ? p : (ds_port){-1, 0};
         const model_description *md = NULL;
-        if (q.comp >= 0) md = &s->comps[q.comp].f.md;
+        if (q.comp >= 0)
+            md = &s->comps[q.comp].f.md;
         else
             for (size_t i = 0; i < s->nlinks && !md; i++)
-                if (s->links[i].from.comp == -1 && s->links[i].from.conn == p.conn) md = &s->comps[s->links[i].to.comp].f.md;
+                if (s->links[i].from.comp == -1 && s->links[i].from.conn == p.conn)
+                    md = &s->comps[s->links[i].to.comp].f.md;
                 else if (s->links[i].to.comp == -1 && s->links[i].to.conn == p.conn && s->links[i].from.comp >= 0)
                     md = &s->comps[s->links[i].from.comp].f.md;
         const md_variable *v = ds_port_var(s, p);
@@ -81,8 +83,8 @@ int ds_cmd_system(const ds_options *o)
     ds_table_init(&out, sp.plan.nouts + 1, names);
     free(names);
     ds_sysim m;
-    int rc = ds_sysim_start(&m, &sys, &sp, o->jacobi ? DS_JACOBI : DS_GAUSS_SEIDEL, o->log_calls, o->logging_on, &out,
-                            err);
+    int rc =
+        ds_sysim_start(&m, &sys, &sp, o->jacobi ? DS_JACOBI : DS_GAUSS_SEIDEL, o->log_calls, o->logging_on, &out, err);
     double wall1 = ds_now();
     if (!rc) {
         m.progress = o->progress;
@@ -96,8 +98,10 @@ int ds_cmd_system(const ds_options *o)
     char err2[DS_ERRLEN];
     int rc_end = ds_sysim_end(&m, err2);
     int status = 0;
-    if (rc) fprintf(stderr, "drumsim: %s\n", err), status = 1;
-    else if (rc_end) fprintf(stderr, "drumsim: %s\n", err2), status = 1;
+    if (rc)
+        fprintf(stderr, "drumsim: %s\n", err), status = 1;
+    else if (rc_end)
+        fprintf(stderr, "drumsim: %s\n", err2), status = 1;
     if (o->display) to_display(&sys, &sp, &out);
     if (o->output_file) {
         if (ds_csv_write_file(o->output_file, &out, err)) {

@@ -42,14 +42,16 @@ int ds_cmd_validate(const ds_options *o, FILE *out)
         if (!f->present || !f->model_identifier) continue;
         char *so = ds_sprintf("%s/binaries/" DS_PLATFORM "/%s.so", ar.dir, f->model_identifier);
         if (access(so, R_OK) != 0)
-            ds_diag_add(&d, DS_WARNING, 0, f->line, "no binaries/" DS_PLATFORM "/%s.so: the FMU cannot run on this platform",
-                        f->model_identifier);
+            ds_diag_add(&d, DS_WARNING, 0, f->line,
+                        "no binaries/" DS_PLATFORM "/%s.so: the FMU cannot run on this platform", f->model_identifier);
         free(so);
     }
     char schema_note[DS_ERRLEN + 64];
     char *xsd = o->no_xsd ? NULL : o->xsd ? ds_strdup(o->xsd) : ds_find_xsd_dir();
-    if (o->no_xsd) snprintf(schema_note, sizeof schema_note, "schema check skipped (--no-xsd)");
-    else if (!xsd) snprintf(schema_note, sizeof schema_note, "schema check skipped: no FMI 2.0 XSD found (give --xsd DIR)");
+    if (o->no_xsd)
+        snprintf(schema_note, sizeof schema_note, "schema check skipped (--no-xsd)");
+    else if (!xsd)
+        snprintf(schema_note, sizeof schema_note, "schema check skipped: no FMI 2.0 XSD found (give --xsd DIR)");
     else if (ds_validate_xsd(xml, len, xsd, &d, err)) {
         fprintf(stderr, "drumsim: %s\n", err);
         if (o->xsd) {
@@ -63,8 +65,7 @@ int ds_cmd_validate(const ds_options *o, FILE *out)
         snprintf(schema_note, sizeof schema_note, "schema check skipped: %s", err);
     } else
         snprintf(schema_note, sizeof schema_note, "checked against the XSD in %s", xsd);
-    for (size_t i = 0; i < d.n; i++)
-        fprintf(out, "%s: %s: %s\n", o->fmu, sev_name(d.items[i].sev), d.items[i].msg);
+    for (size_t i = 0; i < d.n; i++) fprintf(out, "%s: %s: %s\n", o->fmu, sev_name(d.items[i].sev), d.items[i].msg);
     size_t ne = ds_diag_count(&d, DS_ERROR), nw = ds_diag_count(&d, DS_WARNING);
     fprintf(out, "%s: %zu error%s, %zu warning%s; %s\n", o->fmu, ne, ne == 1 ? "" : "s", nw, nw == 1 ? "" : "s",
             schema_note);

@@ -31,9 +31,12 @@ static void say(tally *t, int ok, const char *fmt, ...)
     vfprintf(t->out, fmt, ap);
     fprintf(t->out, "\n");
     va_end(ap);
-    if (ok > 0) t->passed++;
-    else if (ok == 0) t->failed++;
-    else t->skipped++;
+    if (ok > 0)
+        t->passed++;
+    else if (ok == 0)
+        t->failed++;
+    else
+        t->skipped++;
 }
 
 static char *scene_beside(const char *ref)
@@ -58,8 +61,8 @@ static int identical(const ds_table *a, const ds_table *b, char *why, size_t n)
     for (size_t r = 0; r < a->nrow; r++)
         for (size_t c = 0; c < a->ncol; c++)
             if (!same_bits(DS_CELL(a, r, c), DS_CELL(b, r, c))) {
-                snprintf(why, n, "%s at t = %.17g s: %.17g against %.17g", a->names[c], DS_CELL(a, r, 0), DS_CELL(b, r, c),
-                         DS_CELL(a, r, c));
+                snprintf(why, n, "%s at t = %.17g s: %.17g against %.17g", a->names[c], DS_CELL(a, r, 0),
+                         DS_CELL(b, r, c), DS_CELL(a, r, c));
                 return 0;
             }
     return 1;
@@ -74,8 +77,10 @@ static int sample_at(const ds_table *sim, size_t c, double t, double *v, int *ex
     size_t lo = 0, hi = n;
     while (lo < hi) {
         size_t mid = lo + (hi - lo) / 2;
-        if (DS_CELL(sim, mid, 0) < t - tol) lo = mid + 1;
-        else hi = mid;
+        if (DS_CELL(sim, mid, 0) < t - tol)
+            lo = mid + 1;
+        else
+            hi = mid;
     }
     if (lo < n && fabs(DS_CELL(sim, lo, 0) - t) <= tol) {
         *v = DS_CELL(sim, lo, c);
@@ -95,7 +100,8 @@ static void compare_reference(tally *ty, const ds_table *ref, const ds_table *si
     size_t inexact = 0;
     /* Without this a time-only reference compared nothing and verify said PASSED. */
     if (ref->ncol < 2)
-        say(ty, 0, "the reference has only a time column: nothing to compare, expected time and at least one output column");
+        say(ty, 0,
+            "the reference has only a time column: nothing to compare, expected time and at least one output column");
     for (size_t c = 1; c < ref->ncol; c++) {
         int sc = ds_table_column(sim, ref->names[c]);
         if (sc < 0) {
@@ -114,23 +120,27 @@ static void compare_reference(tally *ty, const ds_table *ref, const ds_table *si
             if (!exact && c == 1) inexact++;
             double d = fabs(got - want);
             double allowed = atol + rtol * fabs(want);
-            double ratio = isnan(got) || isnan(want) ? (isnan(got) && isnan(want) ? 0 : INFINITY) : d / (allowed > 0 ? allowed : 1e-300);
+            double ratio = isnan(got) || isnan(want) ? (isnan(got) && isnan(want) ? 0 : INFINITY)
+                                                     : d / (allowed > 0 ? allowed : 1e-300);
             if (ratio > 1) bad++;
             if (ratio > worst) worst = ratio, wt = t, ws = got, wr = want, wd = d;
         }
         if (outside)
-            say(ty, 0, "%s: %zu reference times lie outside the simulated interval %.17g..%.17g s", ref->names[c], outside,
-                sim->nrow ? DS_CELL(sim, 0, 0) : 0.0, sim->nrow ? DS_CELL(sim, sim->nrow - 1, 0) : 0.0);
+            say(ty, 0, "%s: %zu reference times lie outside the simulated interval %.17g..%.17g s", ref->names[c],
+                outside, sim->nrow ? DS_CELL(sim, 0, 0) : 0.0, sim->nrow ? DS_CELL(sim, sim->nrow - 1, 0) : 0.0);
         else if (worst < 0)
             say(ty, 0, "%s: no samples to compare", ref->names[c]);
         else
-            say(ty, bad == 0, "%s: worst |diff| %.3g at t = %.17g s (drumsim %.17g, reference %.17g)%s%zu of %zu samples "
+            say(ty, bad == 0,
+                "%s: worst |diff| %.3g at t = %.17g s (drumsim %.17g, reference %.17g)%s%zu of %zu samples "
                 "beyond atol %g + rtol %g*|ref|",
                 ref->names[c], wd, wt, ws, wr, bad ? ": " : "; ", bad, ref->nrow, atol, rtol);
     }
     if (inexact)
-        fprintf(ty->out, "verify: note  %zu reference times are not communication points; compared with linear "
-                "interpolation\n", inexact);
+        fprintf(ty->out,
+                "verify: note  %zu reference times are not communication points; compared with linear "
+                "interpolation\n",
+                inexact);
 }
 
 typedef struct {
@@ -157,9 +167,12 @@ static void check_reset(tally *ty, ctx *x, ds_sim *a, const ds_table *first)
     int rc = st > fmi2Warning ? ds_inst_fail(a->in, err, "fmi2Reset", st) : 0;
     if (!rc) rc = ds_sim_init(a, err);
     if (!rc) rc = ds_sim_run(a, -1, err);
-    if (rc) say(ty, 0, "fmi2Reset and a second run: %s", err);
-    else if (!identical(first, &again, why, sizeof why)) say(ty, 0, "fmi2Reset and a second run differ: %s", why);
-    else say(ty, 1, "fmi2Reset and a second run: bit-identical (%zu rows)", again.nrow);
+    if (rc)
+        say(ty, 0, "fmi2Reset and a second run: %s", err);
+    else if (!identical(first, &again, why, sizeof why))
+        say(ty, 0, "fmi2Reset and a second run differ: %s", why);
+    else
+        say(ty, 1, "fmi2Reset and a second run: bit-identical (%zu rows)", again.nrow);
     ds_table_free(&again);
 }
 
@@ -173,17 +186,23 @@ static void check_two_instances(tally *ty, ctx *x, const ds_table *first)
     ds_sim s1, s2;
     ds_table t1, t2;
     int rc = start(x, &s1, "instance1", &t1, err);
-    if (!rc) rc = start(x, &s2, "instance2", &t2, err);
-    else memset(&s2, 0, sizeof s2), ds_sim_table(x->p, &t2);
+    if (!rc)
+        rc = start(x, &s2, "instance2", &t2, err);
+    else
+        memset(&s2, 0, sizeof s2), ds_sim_table(x->p, &t2);
     long total = ds_plan_steps(x->p);
     while (!rc && s1.n < total) {
         rc = ds_sim_step(&s1, err);
         if (!rc) rc = ds_sim_step(&s2, err);
     }
-    if (rc) say(ty, 0, "two instances side by side: %s", err);
-    else if (!identical(first, &t1, why, sizeof why)) say(ty, 0, "two instances side by side: the first differs: %s", why);
-    else if (!identical(first, &t2, why, sizeof why)) say(ty, 0, "two instances side by side: the second differs: %s", why);
-    else say(ty, 1, "two instances stepped in turn: both bit-identical to the single run");
+    if (rc)
+        say(ty, 0, "two instances side by side: %s", err);
+    else if (!identical(first, &t1, why, sizeof why))
+        say(ty, 0, "two instances side by side: the first differs: %s", why);
+    else if (!identical(first, &t2, why, sizeof why))
+        say(ty, 0, "two instances side by side: the second differs: %s", why);
+    else
+        say(ty, 1, "two instances stepped in turn: both bit-identical to the single run");
     ds_sim_end(&s1, err);
     ds_sim_end(&s2, err);
     ds_table_free(&t1);
@@ -238,14 +257,17 @@ static void check_states(tally *ty, ctx *x, const ds_table *first)
         }
     }
     if (!rc) say(ty, 1, "fmi2GetFMUstate at t = %.17g s, restored and continued twice: bit-identical", tm);
-    if (!rc && !cs->can_serialize_state) say(ty, -1, "serialized FMU state: canSerializeFMUstate is false");
+    if (!rc && !cs->can_serialize_state)
+        say(ty, -1, "serialized FMU state: canSerializeFMUstate is false");
     else if (!rc) {
         size_t size = 0;
         char *buf = NULL;
-        if ((r = ds_serialized_size(s.in, st, &size)) > fmi2Warning) rc = ds_inst_fail(s.in, err, "fmi2SerializedFMUstateSize", r);
+        if ((r = ds_serialized_size(s.in, st, &size)) > fmi2Warning)
+            rc = ds_inst_fail(s.in, err, "fmi2SerializedFMUstateSize", r);
         if (!rc) {
             buf = ds_malloc(size);
-            if ((r = ds_serialize(s.in, st, buf, size)) > fmi2Warning) rc = ds_inst_fail(s.in, err, "fmi2SerializeFMUstate", r);
+            if ((r = ds_serialize(s.in, st, buf, size)) > fmi2Warning)
+                rc = ds_inst_fail(s.in, err, "fmi2SerializeFMUstate", r);
         }
         if (!rc && (r = ds_deserialize(s.in, buf, size, &st2)) > fmi2Warning)
             rc = ds_inst_fail(s.in, err, "fmi2DeSerializeFMUstate", r);
@@ -288,7 +310,8 @@ int ds_cmd_verify(const ds_options *o, FILE *out)
         return 2;
     }
     if (!sc.noutputs)
-        for (size_t c = 1; c < ref.ncol; c++) *DS_PUSH(sc.outputs, sc.noutputs, sc.cap_outputs) = ds_strdup(ref.names[c]);
+        for (size_t c = 1; c < ref.ncol; c++)
+            *DS_PUSH(sc.outputs, sc.noutputs, sc.cap_outputs) = ds_strdup(ref.names[c]);
     ds_fmu f;
     ds_plan p;
     int status = 2;
@@ -304,7 +327,8 @@ int ds_cmd_verify(const ds_options *o, FILE *out)
     p.stop_defined = 0; /* as masters that do not know the end in advance */
     tally ty = {out, 0, 0, 0};
     ctx x = {&f, &p, o->log_calls};
-    fprintf(out, "verify: %s against %s (scene %s), %ld steps of %.17g s\n", o->fmu, o->reference, scene, ds_plan_steps(&p), p.h);
+    fprintf(out, "verify: %s against %s (scene %s), %ld steps of %.17g s\n", o->fmu, o->reference, scene,
+            ds_plan_steps(&p), p.h);
     ds_sim a;
     ds_table first;
     int rc = start(&x, &a, "first", &first, err);
@@ -323,8 +347,8 @@ int ds_cmd_verify(const ds_options *o, FILE *out)
         check_two_instances(&ty, &x, &first);
         check_states(&ty, &x, &first);
     }
-    fprintf(out, "verify: %s: %d passed, %d failed, %d skipped\n", ty.failed ? "FAILED" : "PASSED", ty.passed, ty.failed,
-            ty.skipped);
+    fprintf(out, "verify: %s: %d passed, %d failed, %d skipped\n", ty.failed ? "FAILED" : "PASSED", ty.passed,
+            ty.failed, ty.skipped);
     status = ty.failed ? 1 : 0;
     ds_table_free(&first);
     ds_plan_free(&p);

@@ -67,7 +67,8 @@ static int split_line(const char *s, size_t len, fields *fs, const char *what, l
             int closed = 0;
             while (i < len) {
                 if (s[i] == '"') {
-                    if (i + 1 < len && s[i + 1] == '"') i++;
+                    if (i + 1 < len && s[i + 1] == '"')
+                        i++;
                     else {
                         closed = 1;
                         i++;
@@ -85,7 +86,8 @@ static int split_line(const char *s, size_t len, fields *fs, const char *what, l
             while (i < len && (s[i] == ' ' || s[i] == '\t')) i++;
             if (i < len && s[i] != ',') {
                 free(val);
-                return ds_fail(err, "%s line %ld: text after a quoted field, expected ',' or the end of the line", what, line);
+                return ds_fail(err, "%s line %ld: text after a quoted field, expected ',' or the end of the line", what,
+                               line);
             }
         } else {
             size_t j = i;
@@ -134,8 +136,11 @@ int ds_csv_parse(const char *text, size_t len, const char *what, ds_table *t, ch
             ds_table_init(t, fs.n, (const char *const *)fs.f);
             have_header = 1;
             for (size_t c = 0; c < fs.n && !rc; c++)
-                if (!fs.f[c][0]) rc = ds_fail(err, "%s line %ld: column %zu has an empty name, expected a variable name", what, line, c + 1);
-            if (!rc && fs.n < 1) rc = ds_fail(err, "%s line %ld: no columns, expected time and at least one more", what, line);
+                if (!fs.f[c][0])
+                    rc = ds_fail(err, "%s line %ld: column %zu has an empty name, expected a variable name", what, line,
+                                 c + 1);
+            if (!rc && fs.n < 1)
+                rc = ds_fail(err, "%s line %ld: no columns, expected time and at least one more", what, line);
             continue;
         }
         if (fs.n != t->ncol) {
@@ -147,8 +152,9 @@ int ds_csv_parse(const char *text, size_t len, const char *what, ds_table *t, ch
         t->lines[t->nrow - 1] = line;
         for (size_t c = 0; c < fs.n; c++)
             if (ds_parse_double(fs.f[c], &row[c], 0) != 0) {
-                rc = ds_fail(err, "%s line %ld, column '%s': '%s' is not a number (expected a finite decimal like 0.25)",
-                             what, line, ds_clip(t->names[c], 40), ds_clip(fs.f[c], 40));
+                rc =
+                    ds_fail(err, "%s line %ld, column '%s': '%s' is not a number (expected a finite decimal like 0.25)",
+                            what, line, ds_clip(t->names[c], 40), ds_clip(fs.f[c], 40));
                 break;
             }
     }
@@ -176,10 +182,12 @@ int ds_csv_check_time(const ds_table *t, const char *what, char *err)
     for (size_t r = 1; r < t->nrow; r++) {
         double a = DS_CELL(t, r - 1, 0), b = DS_CELL(t, r, 0);
         if (b < a)
-            return ds_fail(err, "%s line %ld: time %.17g is before the previous row's %.17g: expected non-decreasing times",
+            return ds_fail(err,
+                           "%s line %ld: time %.17g is before the previous row's %.17g: expected non-decreasing times",
                            what, t->lines ? t->lines[r] : (long)r + 2, b, a);
         if (r >= 2 && b == a && DS_CELL(t, r - 2, 0) == a)
-            return ds_fail(err, "%s line %ld: time %.17g appears three times: expected at most two rows (a jump) per time",
+            return ds_fail(err,
+                           "%s line %ld: time %.17g appears three times: expected at most two rows (a jump) per time",
                            what, t->lines ? t->lines[r] : (long)r + 2, b);
     }
     return 0;

@@ -85,6 +85,6 @@ void ds_fmu_warn_findings(const ds_fmu *f)
     size_t n = ds_diag_count(&f->findings, DS_ERROR);
     const ds_finding *first = ds_diag_first_error(&f->findings, 0);
     if (!n || !first) return;
-    fprintf(stderr, "drumsim: warning: %s breaks %zu FMI 2.0 rule%s (first: %s); 'drumsim validate' lists them\n", f->path,
-            n, n > 1 ? "s" : "", first->msg);
+    fprintf(stderr, "drumsim: warning: %s breaks %zu FMI 2.0 rule%s (first: %s); 'drumsim validate' lists them\n",
+            f->path, n, n > 1 ? "s" : "", first->msg);
 }

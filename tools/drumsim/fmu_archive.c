@@ -43,7 +43,8 @@ int fmu_archive_check_name(const char *name, char *err)
     }
     for (const unsigned char *c = (const unsigned char *)name; *c; c++)
         if (*c < 0x20)
-            return ds_fail(err, "entry '%s' has a control character in its name, expected a plain path", ds_clip(name, 80));
+            return ds_fail(err, "entry '%s' has a control character in its name, expected a plain path",
+                           ds_clip(name, 80));
     return 0;
 }
 
@@ -253,7 +254,8 @@ static int check_entries(zip_t *za, zip_int64_t n, char *err)
             return ds_fail(err, "entry '%s' is encrypted, expected plain entries", ds_clip(st.name, 80));
         if (st.size > DS_ZIP_MAX_ENTRY_SIZE)
             return ds_fail(err, "entry '%s' declares %llu bytes, an absurd size: expected at most %llu",
-                           ds_clip(st.name, 80), (unsigned long long)st.size, (unsigned long long)DS_ZIP_MAX_ENTRY_SIZE);
+                           ds_clip(st.name, 80), (unsigned long long)st.size,
+                           (unsigned long long)DS_ZIP_MAX_ENTRY_SIZE);
         total += st.size;
         if (total > DS_ZIP_MAX_TOTAL_SIZE)
             return ds_fail(err, "the entries declare more than %llu bytes in all, an absurd size for an FMU",
@@ -329,13 +331,14 @@ static int archive_open(const char *path, const char *top, const char *kind, fmu
         char *md = ds_sprintf("%s/%s", path, top);
         int ok = access(md, R_OK) == 0;
         free(md);
-        if (!ok) return ds_fail(err, "folder '%s' has no %s: expected an .%s file or an unpacked %s", path, top, kind, kind);
+        if (!ok)
+            return ds_fail(err, "folder '%s' has no %s: expected an .%s file or an unpacked %s", path, top, kind, kind);
         a->dir = ds_strdup(path);
         return 0;
     }
     if (!S_ISREG(st.st_mode)) /* a FIFO or a device: libzip would refuse it, zip_cdir block on it */
-        return ds_fail(err, "'%s' is neither a regular file nor a folder: expected an .%s file or an unpacked %s",
-                       path, kind, kind);
+        return ds_fail(err, "'%s' is neither a regular file nor a folder: expected an .%s file or an unpacked %s", path,
+                       kind, kind);
     int code = 0;
     /* No ZIP_CHECKCONS: it refuses valid archives (Info-ZIP's streamed ones, with data
      * descriptors), and does not check what check_cdir checks (entries that overlap). A truncated
@@ -347,8 +350,10 @@ static int archive_open(const char *path, const char *top, const char *kind, fmu
     zip_int64_t n = zip_get_num_entries(za, 0);
     char e2[DS_ERRLEN];
     if (n < 0 || check_entries(za, n, e2) != 0 || check_cdir(path, za, e2) != 0) {
-        if (n < 0) ds_fail(err, "'%s': cannot count the archive's entries", path);
-        else ds_fail(err, "%s: %s", path, e2);
+        if (n < 0)
+            ds_fail(err, "'%s': cannot count the archive's entries", path);
+        else
+            ds_fail(err, "%s: %s", path, e2);
         zip_discard(za);
         return -1;
     }

@@ -11,7 +11,6 @@
 #include <string.h>
 #include <unistd.h>
 
-
 static void list_platforms(const char *dir, char *buf, size_t n)
 {
     buf[0] = '\0';
@@ -61,8 +60,10 @@ static int venv_python(const char *venv, py_runtime *py)
     for (char *line = strtok(text, "\n"); line; line = strtok(NULL, "\n")) {
         char key[32], val[1024];
         if (sscanf(line, " %31[a-z_] = %1023[^\r\n]", key, val) != 2) continue;
-        if (strcmp(key, "home") == 0) snprintf(home, sizeof home, "%s", val);
-        else if (strcmp(key, "version") == 0 || strcmp(key, "version_info") == 0) sscanf(val, "%d.%d", &major, &minor);
+        if (strcmp(key, "home") == 0)
+            snprintf(home, sizeof home, "%s", val);
+        else if (strcmp(key, "version") == 0 || strcmp(key, "version_info") == 0)
+            sscanf(val, "%d.%d", &major, &minor);
     }
     free(text);
     char *slash = strrchr(home, '/');
@@ -140,17 +141,20 @@ int fmu_binary_load(const char *dir, const char *model_identifier, fmi2_api *api
         py_runtime py;
         const char *sym = strstr(first_why, "undefined symbol: ");
         if (!load_python(&py)) {
-            int rc = ds_fail(err,
-                             "binaries/" DS_PLATFORM "/%s.so needs the Python runtime (%s) and drumsim found no libpython%s%s%s: "
-                             "expected --preload LIB, LIB the file that python3 -c 'import sysconfig, os; "
-                             "print(os.path.join(sysconfig.get_config_var(\"LIBDIR\"), sysconfig.get_config_var(\"INSTSONAME\")))' "
-                             "prints, for the Python that has pythonfmu",
-                             model_identifier, sym ? sym : first_why, py.lib[0] ? " (not at " : "", py.lib, py.lib[0] ? ")" : "");
+            int rc = ds_fail(
+                err,
+                "binaries/" DS_PLATFORM "/%s.so needs the Python runtime (%s) and drumsim found no libpython%s%s%s: "
+                "expected --preload LIB, LIB the file that python3 -c 'import sysconfig, os; "
+                "print(os.path.join(sysconfig.get_config_var(\"LIBDIR\"), sysconfig.get_config_var(\"INSTSONAME\")))' "
+                "prints, for the Python that has pythonfmu",
+                model_identifier, sym ? sym : first_why, py.lib[0] ? " (not at " : "", py.lib, py.lib[0] ? ")" : "");
             free(path);
             return rc;
         }
-        fprintf(stderr, "drumsim: note: binaries/" DS_PLATFORM "/%s.so needs the Python runtime (%s): loaded %s "
-                "(--preload LIB loads another)\n", model_identifier, sym ? sym : first_why, py.lib);
+        fprintf(stderr,
+                "drumsim: note: binaries/" DS_PLATFORM "/%s.so needs the Python runtime (%s): loaded %s "
+                "(--preload LIB loads another)\n",
+                model_identifier, sym ? sym : first_why, py.lib);
         set_python_env(&py);
         dlerror();
         h = dlopen(path, RTLD_NOW | RTLD_LOCAL);
@@ -161,7 +165,8 @@ int fmu_binary_load(const char *dir, const char *model_identifier, fmi2_api *api
     }
     if (!h) {
         const char *why = first_why;
-        int rc = ds_fail(err, "cannot load binaries/" DS_PLATFORM "/%s.so: %s%s", model_identifier, why ? why : "dlopen failed",
+        int rc = ds_fail(err, "cannot load binaries/" DS_PLATFORM "/%s.so: %s%s", model_identifier,
+                         why ? why : "dlopen failed",
                          why && strstr(why, "undefined symbol")
                              ? " (if the FMU relies on a runtime such as libpython, load it first with --preload LIB)"
                              : "");
@@ -179,21 +184,25 @@ int fmu_binary_load(const char *dir, const char *model_identifier, fmi2_api *api
         memcpy(&api->name, &sym, sizeof sym);                                                                          \
         if (!sym) {                                                                                                    \
             nmissing++;                                                                                                \
-            if (k < sizeof missing) k += (size_t)snprintf(missing + k, sizeof missing - k, "%sfmi2" #name, k ? ", " : ""); \
+            if (k < sizeof missing)                                                                                    \
+                k += (size_t)snprintf(missing + k, sizeof missing - k, "%sfmi2" #name, k ? ", " : "");                 \
         }                                                                                                              \
     } while (0);
     FMI2_COMMON_FUNCTIONS(DS_RESOLVE)
     FMI2_CS_FUNCTIONS(DS_RESOLVE)
 #undef DS_RESOLVE
     if (nmissing) {
-        int rc = ds_fail(err, "binaries/" DS_PLATFORM "/%s.so lacks %d fmi2 function%s: %s (a Co-Simulation FMU must export all of them)",
+        int rc = ds_fail(err,
+                         "binaries/" DS_PLATFORM
+                         "/%s.so lacks %d fmi2 function%s: %s (a Co-Simulation FMU must export all of them)",
                          model_identifier, nmissing, nmissing > 1 ? "s" : "", missing);
         fmu_binary_unload(api);
         return rc;
     }
     const char *ver = api->GetVersion();
     if (!ver || strcmp(ver, fmi2Version) != 0) {
-        int rc = ds_fail(err, "fmi2GetVersion() returns \"%s\", expected \"" fmi2Version "\"", ver ? ds_clip(ver, 40) : "(null)");
+        int rc = ds_fail(err, "fmi2GetVersion() returns \"%s\", expected \"" fmi2Version "\"",
+                         ver ? ds_clip(ver, 40) : "(null)");
         fmu_binary_unload(api);
         return rc;
     }

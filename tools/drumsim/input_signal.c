@@ -17,14 +17,20 @@ int ds_parse_time(const char *text, double *seconds, char *err)
     if (ds_parse_quantity(text, &q, e2))
         return ds_fail(err, "time '%s' is not a number: expected seconds like 60 or 60s", ds_clip(text, 40));
     double f;
-    if (!q.unit[0] || strcmp(q.unit, "s") == 0) f = 1;
-    else if (strcmp(q.unit, "min") == 0) f = 60;
-    else if (strcmp(q.unit, "h") == 0) f = 3600;
-    else return ds_fail(err, "time '%s' has unit '%s', expected s, min or h (or none: seconds)", ds_clip(text, 40), q.unit);
+    if (!q.unit[0] || strcmp(q.unit, "s") == 0)
+        f = 1;
+    else if (strcmp(q.unit, "min") == 0)
+        f = 60;
+    else if (strcmp(q.unit, "h") == 0)
+        f = 3600;
+    else
+        return ds_fail(err, "time '%s' has unit '%s', expected s, min or h (or none: seconds)", ds_clip(text, 40),
+                       q.unit);
     /* 1e308h is a finite number of hours but no double number of seconds: refused here, it
      * reached fmi2DoStep as NaN. */
     if (!isfinite(q.num * f))
-        return ds_fail(err, "time '%s' is too large to hold in seconds: expected a finite time, at most %.6g s in magnitude",
+        return ds_fail(err,
+                       "time '%s' is too large to hold in seconds: expected a finite time, at most %.6g s in magnitude",
                        ds_clip(text, 40), DBL_MAX);
     *seconds = q.num * f;
     return 0;
@@ -35,10 +41,14 @@ static int parse_phase(const char *text, double *rad, char *err)
     ds_quantity q;
     char e2[DS_ERRLEN];
     if (ds_parse_quantity(text, &q, e2))
-        return ds_fail(err, "phase '%s' is not a number: expected an angle like 0.5, 0.5rad or 30deg", ds_clip(text, 40));
-    if (!q.unit[0] || strcmp(q.unit, "rad") == 0) *rad = q.num;
-    else if (strcmp(q.unit, "deg") == 0) *rad = q.num * (M_PI / 180.0);
-    else return ds_fail(err, "phase '%s' has unit '%s', expected rad or deg", ds_clip(text, 40), q.unit);
+        return ds_fail(err, "phase '%s' is not a number: expected an angle like 0.5, 0.5rad or 30deg",
+                       ds_clip(text, 40));
+    if (!q.unit[0] || strcmp(q.unit, "rad") == 0)
+        *rad = q.num;
+    else if (strcmp(q.unit, "deg") == 0)
+        *rad = q.num * (M_PI / 180.0);
+    else
+        return ds_fail(err, "phase '%s' has unit '%s', expected rad or deg", ds_clip(text, 40), q.unit);
     return 0;
 }
 
@@ -67,7 +77,8 @@ static int parse_point(const char *piece, int need_time, ds_sig_point *pt, const
     char e2[DS_ERRLEN];
     if (!colon) {
         if (need_time)
-            return ds_fail(err, "%s point '%s' has no time: expected TIME: VALUE, like 30: 0.02", form, ds_clip(piece, 40));
+            return ds_fail(err, "%s point '%s' has no time: expected TIME: VALUE, like 30: 0.02", form,
+                           ds_clip(piece, 40));
         pt->t = -INFINITY;
         if (ds_parse_quantity(piece, &pt->v, e2)) return ds_fail(err, "%s value: %s", form, e2);
         return 0;
@@ -76,7 +87,8 @@ static int parse_point(const char *piece, int need_time, ds_sig_point *pt, const
     int rc = ds_parse_time(tt, &pt->t, e2);
     free(tt);
     if (rc) return ds_fail(err, "%s point '%s': %s", form, ds_clip(piece, 40), e2);
-    if (ds_parse_quantity(colon + 1, &pt->v, e2)) return ds_fail(err, "%s point '%s': %s", form, ds_clip(piece, 40), e2);
+    if (ds_parse_quantity(colon + 1, &pt->v, e2))
+        return ds_fail(err, "%s point '%s': %s", form, ds_clip(piece, 40), e2);
     return 0;
 }
 
@@ -102,7 +114,9 @@ static int parse_sine(ds_sigspec *s, char **parts, size_t n, char *err)
     static const char *const keys[4] = {"mean", "amplitude", "period", "phase"};
     for (size_t i = 0; i < n; i++) {
         char *eq = strchr(parts[i], '=');
-        if (!eq) return ds_fail(err, "sine: '%s' is not KEY=VALUE, expected mean=, amplitude=, period=, phase=", ds_clip(parts[i], 40));
+        if (!eq)
+            return ds_fail(
+                err, "sine: '%s' is not KEY=VALUE, expected mean=, amplitude=, period=, phase=", ds_clip(parts[i], 40));
         *eq = '\0';
         char *key = parts[i], *val = eq + 1;
         char *ke = key + strlen(key);
@@ -110,15 +124,20 @@ static int parse_sine(ds_sigspec *s, char **parts, size_t n, char *err)
         int k = -1;
         for (int j = 0; j < 4; j++)
             if (strcmp(key, keys[j]) == 0) k = j;
-        if (k < 0) return ds_fail(err, "sine: unknown key '%s', expected mean, amplitude, period or phase", ds_clip(key, 40));
+        if (k < 0)
+            return ds_fail(err, "sine: unknown key '%s', expected mean, amplitude, period or phase", ds_clip(key, 40));
         if (have[k]) return ds_fail(err, "sine: %s is given twice, expected it once", keys[k]);
         have[k] = 1;
         char e2[DS_ERRLEN];
         int rc = 0;
-        if (k == 0) rc = ds_parse_quantity(val, &s->mean, e2);
-        else if (k == 1) rc = ds_parse_quantity(val, &s->amplitude, e2);
-        else if (k == 2) rc = ds_parse_time(val, &s->period, e2);
-        else rc = parse_phase(val, &s->phase, e2);
+        if (k == 0)
+            rc = ds_parse_quantity(val, &s->mean, e2);
+        else if (k == 1)
+            rc = ds_parse_quantity(val, &s->amplitude, e2);
+        else if (k == 2)
+            rc = ds_parse_time(val, &s->period, e2);
+        else
+            rc = parse_phase(val, &s->phase, e2);
         if (rc) return ds_fail(err, "sine %s: %s", keys[k], e2);
     }
     if (!have[1] || !have[2]) return ds_fail(err, "sine needs amplitude= and period= (mean= and phase= default to 0)");
@@ -158,7 +177,8 @@ int ds_sigspec_parse(const char *text, ds_sigspec *s, char *err)
         ds_sig_point pt = {-INFINITY, {0, ""}};
         char e2[DS_ERRLEN];
         if (wl > 0 || ds_parse_quantity(text, &pt.v, e2))
-            return ds_fail(err, "input signal '%s': expected constant, steps, ramp, table or sine followed by its values",
+            return ds_fail(err,
+                           "input signal '%s': expected constant, steps, ramp, table or sine followed by its values",
                            ds_clip(text, 50));
         *DS_PUSH(s->pts, s->n, s->cap) = pt;
         return 0;
@@ -180,12 +200,16 @@ int ds_sigspec_parse(const char *text, ds_sigspec *s, char *err)
         split_commas(rest, parts, np);
     }
     int rc = 0;
-    if (np == 1 && !parts[0][0]) rc = ds_fail(err, "%s has no values, expected some after the word %s", s->form, s->form);
+    if (np == 1 && !parts[0][0])
+        rc = ds_fail(err, "%s has no values, expected some after the word %s", s->form, s->form);
     else if (form == 0) {
         s->kind = DS_SIG_TABLE;
-        if (np != 1) rc = ds_fail(err, "constant takes one value, got %zu", np);
-        else rc = parse_points(s, parts, 1, 1, err);
-        if (!rc && strchr(parts[0], ':')) rc = ds_fail(err, "constant '%s': expected a value without a time", ds_clip(parts[0], 40));
+        if (np != 1)
+            rc = ds_fail(err, "constant takes one value, got %zu", np);
+        else
+            rc = parse_points(s, parts, 1, 1, err);
+        if (!rc && strchr(parts[0], ':'))
+            rc = ds_fail(err, "constant '%s': expected a value without a time", ds_clip(parts[0], 40));
     } else if (form == 1) {
         rc = parse_points(s, parts, np, 1, err) || check_times(s, 1, err);
         if (!rc && s->n >= 2 && !(s->pts[1].t > -INFINITY)) rc = ds_fail(err, "steps: a step needs a time");
@@ -287,8 +311,10 @@ double ds_signal_eval(const ds_signal *s, double t)
     size_t lo = 0, hi = s->n; /* invariant: t_lo <= t, t_hi > t (hi may be n) */
     while (hi - lo > 1) {
         size_t mid = lo + (hi - lo) / 2;
-        if (s->t[mid] <= t) lo = mid;
-        else hi = mid;
+        if (s->t[mid] <= t)
+            lo = mid;
+        else
+            hi = mid;
     }
     if (lo == s->n - 1 || s->hold) return s->v[lo];
     double t0 = s->t[lo], t1 = s->t[lo + 1];

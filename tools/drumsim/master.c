@@ -34,8 +34,8 @@ static int set_one(ds_sim *s, const md_variable *v, double num, const char *str,
     case MD_ENUMERATION:
         /* The plan checked the range; a cast of a value beyond it would be undefined. */
         if (!(num >= INT_MIN && num <= INT_MAX))
-            return ds_fail(err, "%s '%s' = %.17g is outside the 32-bit range: expected %d <= %s <= %d", what, v->name, num,
-                           INT_MIN, v->name, INT_MAX);
+            return ds_fail(err, "%s '%s' = %.17g is outside the 32-bit range: expected %d <= %s <= %d", what, v->name,
+                           num, INT_MIN, v->name, INT_MAX);
         iv = (int)num;
         st = ds_set_integer(s->in, &vr, 1, &iv);
         break;
@@ -69,9 +69,12 @@ static int read_value(ds_sim *s, const md_variable *v, double t, double *out, ch
     fmi2Status st;
     int iv = 0;
     double dv = 0;
-    if (v->type == MD_REAL) st = ds_get_real(s->in, &vr, 1, &dv);
-    else if (v->type == MD_BOOLEAN) st = ds_get_boolean(s->in, &vr, 1, &iv), dv = iv;
-    else st = ds_get_integer(s->in, &vr, 1, &iv), dv = iv;
+    if (v->type == MD_REAL)
+        st = ds_get_real(s->in, &vr, 1, &dv);
+    else if (v->type == MD_BOOLEAN)
+        st = ds_get_boolean(s->in, &vr, 1, &iv), dv = iv;
+    else
+        st = ds_get_integer(s->in, &vr, 1, &iv), dv = iv;
     if (st > fmi2Warning) {
         char call[300];
         snprintf(call, sizeof call, "reading '%s' (vr %u) at t=%.17g", v->name, vr, t);
@@ -105,8 +108,8 @@ int ds_sim_init(ds_sim *s, char *err)
     return record(s, p->t0, err);
 }
 
-int ds_sim_start(ds_sim *s, ds_fmu *f, const ds_plan *p, const char *name, int log_calls, int logging_on,
-                 ds_table *out, char *err)
+int ds_sim_start(ds_sim *s, ds_fmu *f, const ds_plan *p, const char *name, int log_calls, int logging_on, ds_table *out,
+                 char *err)
 {
     memset(s, 0, sizeof *s);
     s->f = f;

@@ -16,9 +16,9 @@ typedef struct {
     ds_fmu *f;
     const ds_plan *p;
     ds_inst *in;
-    long n;        /* steps done */
-    ds_table *out; /* recorded rows: time, then one column per plan output */
-    int progress;  /* draw a progress bar when slow and stderr is a terminal */
+    long n;                    /* steps done */
+    ds_table *out;             /* recorded rows: time, then one column per plan output */
+    int progress;              /* draw a progress bar when slow and stderr is a terminal */
     fmi2FMUstate refine_state; /* the last coarse point at rest, to take its step again finely */
 } ds_sim;
 
@@ -32,8 +32,8 @@ extern volatile sig_atomic_t ds_stepping;
 void ds_sim_table(const ds_plan *p, ds_table *out);
 
 /* Instantiates (log_calls and logging_on as for ds_inst_new) and initializes. */
-int ds_sim_start(ds_sim *s, ds_fmu *f, const ds_plan *p, const char *name, int log_calls, int logging_on,
-                 ds_table *out, char *err);
+int ds_sim_start(ds_sim *s, ds_fmu *f, const ds_plan *p, const char *name, int log_calls, int logging_on, ds_table *out,
+                 char *err);
 /* Sets parameters and inputs, fmi2SetupExperiment, initialization, records t0. Used after
  * fmi2Instantiate and after fmi2Reset. */
 int ds_sim_init(ds_sim *s, char *err);

@@ -49,8 +49,8 @@ static int req_attr(reader *r, const xmlNode *n, const char *name, char **out)
 {
     *out = attr(n, name);
     if (*out) return 0;
-    return ds_fail(r->err, "modelDescription.xml line %ld: <%s> lacks the required attribute %s",
-                   (long)xmlGetLineNo(n), elem_name(n), name);
+    return ds_fail(r->err, "modelDescription.xml line %ld: <%s> lacks the required attribute %s", (long)xmlGetLineNo(n),
+                   elem_name(n), name);
 }
 
 static int get_double(reader *r, const xmlNode *n, const char *name, int *has, double *out)
@@ -59,7 +59,8 @@ static int get_double(reader *r, const xmlNode *n, const char *name, int *has, d
     if (!s) return 0;
     double v;
     int rc = ds_parse_double(s, &v, 1);
-    if (rc != 0) rc = fail_attr(r, n, name, s, "a number such as 0.5 or 1e-6");
+    if (rc != 0)
+        rc = fail_attr(r, n, name, s, "a number such as 0.5 or 1e-6");
     else {
         *out = v;
         if (has) *has = 1;
@@ -75,7 +76,8 @@ static int get_long(reader *r, const xmlNode *n, const char *name, int *has, lon
     long v;
     int rc = ds_parse_long(s, &v);
     if (rc == 0 && (v < -2147483648L || v > 2147483647L)) rc = -1;
-    if (rc != 0) rc = fail_attr(r, n, name, s, "a 32-bit integer");
+    if (rc != 0)
+        rc = fail_attr(r, n, name, s, "a 32-bit integer");
     else {
         *out = v;
         if (has) *has = 1;
@@ -90,7 +92,8 @@ static int get_uint(reader *r, const xmlNode *n, const char *name, int *has, uns
     if (!s) return 0;
     unsigned v;
     int rc = ds_parse_uint(s, &v);
-    if (rc != 0) rc = fail_attr(r, n, name, s, "a non-negative integer below 2^32");
+    if (rc != 0)
+        rc = fail_attr(r, n, name, s, "a non-negative integer below 2^32");
     else {
         *out = v;
         if (has) *has = 1;
@@ -138,8 +141,8 @@ static int get_enum(reader *r, const xmlNode *n, const char *name, const char *c
 }
 
 static const char *const type_words[] = {"Real", "Integer", "Boolean", "String", "Enumeration"};
-static const char *const causality_words[] = {"parameter", "calculatedParameter", "input",
-                                              "output",    "local",               "independent"};
+static const char *const causality_words[] = {"parameter", "calculatedParameter", "input", "output",
+                                              "local",     "independent"};
 static const char *const variability_words[] = {"constant", "fixed", "tunable", "discrete", "continuous"};
 static const char *const initial_words[] = {"", "exact", "approx", "calculated"};
 
@@ -260,7 +263,8 @@ static int read_types(reader *r, const xmlNode *list)
             if (req_attr(r, c, "name", &it->name) || get_long(r, c, "value", &has, &it->value)) return -1;
             it->description = attr(c, "description");
             if (!has)
-                return ds_fail(r->err, "modelDescription.xml line %ld: <Item name=\"%s\"> lacks the required attribute value",
+                return ds_fail(r->err,
+                               "modelDescription.xml line %ld: <Item name=\"%s\"> lacks the required attribute value",
                                (long)xmlGetLineNo(c), ds_clip(it->name, 60));
         }
     }
@@ -311,8 +315,10 @@ static int read_variable(reader *r, const xmlNode *n)
     int c = MD_LOCAL, var = MD_CONTINUOUS, ini = MD_INITIAL_NONE, has_vr = 0;
     if (req_attr(r, n, "name", &v->name) || get_uint(r, n, "valueReference", &has_vr, &v->vr)) return -1;
     if (!has_vr)
-        return ds_fail(r->err, "modelDescription.xml line %ld: <ScalarVariable name=\"%s\"> lacks the required attribute valueReference",
-                       v->line, ds_clip(v->name, 60));
+        return ds_fail(
+            r->err,
+            "modelDescription.xml line %ld: <ScalarVariable name=\"%s\"> lacks the required attribute valueReference",
+            v->line, ds_clip(v->name, 60));
     v->description = attr(n, "description");
     if (get_enum(r, n, "causality", causality_words, 6,
                  "parameter, calculatedParameter, input, output, local or independent", &c, NULL) ||
@@ -337,10 +343,11 @@ static int read_variable(reader *r, const xmlNode *n)
         }
     }
     if (ntype != 1)
-        return ds_fail(r->err,
-                       "modelDescription.xml line %ld: <ScalarVariable name=\"%s\"> has %d type elements, expected exactly "
-                       "one of <Real>, <Integer>, <Boolean>, <String>, <Enumeration>",
-                       v->line, ds_clip(v->name, 60), ntype);
+        return ds_fail(
+            r->err,
+            "modelDescription.xml line %ld: <ScalarVariable name=\"%s\"> has %d type elements, expected exactly "
+            "one of <Real>, <Integer>, <Boolean>, <String>, <Enumeration>",
+            v->line, ds_clip(v->name, 60), ntype);
     /* The declared type's attributes first, then the variable's own ones over them. */
     v->declared_type = attr(te, "declaredType");
     if (v->declared_type) {
@@ -389,7 +396,8 @@ static int read_unknowns(reader *r, const xmlNode *list, md_unknown **arr, size_
         int has = 0;
         if (get_uint(r, u, "index", &has, &k->index)) return -1;
         if (!has)
-            return ds_fail(r->err, "modelDescription.xml line %ld: <Unknown> in <%s> lacks the required attribute index",
+            return ds_fail(r->err,
+                           "modelDescription.xml line %ld: <Unknown> in <%s> lacks the required attribute index",
                            k->line, elem_name(list));
         char *deps = attr(u, "dependencies");
         if (deps) {
@@ -497,16 +505,18 @@ static int read_root(reader *r, const xmlNode *root)
     int have_vars = 0;
     /* The schema allows each of these once; a second one would silently replace (and leak) or
      * extend the first. */
-    static const char *const single[] = {"CoSimulation", "ModelExchange", "UnitDefinitions", "TypeDefinitions",
-                                         "LogCategories", "DefaultExperiment", "ModelVariables", "ModelStructure"};
+    static const char *const single[] = {"CoSimulation",  "ModelExchange",     "UnitDefinitions", "TypeDefinitions",
+                                         "LogCategories", "DefaultExperiment", "ModelVariables",  "ModelStructure"};
     long first_line[sizeof single / sizeof single[0]] = {0};
     for (const xmlNode *n = root->children; n; n = n->next) {
         if (n->type != XML_ELEMENT_NODE) continue;
         for (size_t k = 0; k < sizeof single / sizeof single[0]; k++) {
             if (!is_elem(n, single[k])) continue;
             if (first_line[k])
-                return ds_fail(r->err, "modelDescription.xml line %ld: a second <%s> (the first is on line %ld): expected at most one",
-                               (long)xmlGetLineNo(n), single[k], first_line[k]);
+                return ds_fail(
+                    r->err,
+                    "modelDescription.xml line %ld: a second <%s> (the first is on line %ld): expected at most one",
+                    (long)xmlGetLineNo(n), single[k], first_line[k]);
             first_line[k] = xmlGetLineNo(n) > 0 ? xmlGetLineNo(n) : 1;
         }
         if (is_elem(n, "CoSimulation")) {
@@ -556,9 +566,8 @@ static int read_root(reader *r, const xmlNode *root)
     if (!have_vars)
         return ds_fail(r->err, "modelDescription.xml: element <ModelVariables> is missing (FMI 2.0 requires it)");
     if (!md->has_model_structure)
-        return ds_fail(r->err,
-                       "modelDescription.xml: element <ModelStructure> is missing (FMI 2.0 requires it after "
-                       "<ModelVariables>)");
+        return ds_fail(r->err, "modelDescription.xml: element <ModelStructure> is missing (FMI 2.0 requires it after "
+                               "<ModelVariables>)");
     return 0;
 }
 
@@ -572,7 +581,8 @@ static void quiet_errors(void *ctx, const char *msg, ...)
 int md_parse(const char *xml, size_t len, model_description *md, char *err)
 {
     memset(md, 0, sizeof *md);
-    if (len > MD_FILE_LIMIT) return ds_fail(err, "modelDescription.xml is %zu bytes, expected at most %u", len, MD_FILE_LIMIT);
+    if (len > MD_FILE_LIMIT)
+        return ds_fail(err, "modelDescription.xml is %zu bytes, expected at most %u", len, MD_FILE_LIMIT);
     if (len > 2147483647u) return ds_fail(err, "modelDescription.xml is too large");
     xmlParserCtxtPtr ctxt = xmlNewParserCtxt();
     if (!ctxt) return ds_fail(err, "libxml2 cannot create a parser context");
@@ -587,7 +597,8 @@ int md_parse(const char *xml, size_t len, model_description *md, char *err)
             size_t n = strlen(msg);
             while (n && (msg[n - 1] == '\n' || msg[n - 1] == ' ')) msg[--n] = '\0';
         }
-        ds_fail(err, "modelDescription.xml line %d: malformed XML: %s (expected a well-formed FMI 2.0 model description)",
+        ds_fail(err,
+                "modelDescription.xml line %d: malformed XML: %s (expected a well-formed FMI 2.0 model description)",
                 e ? e->line : 0, msg);
         if (doc) xmlFreeDoc(doc);
         xmlFreeParserCtxt(ctxt);
@@ -595,7 +606,8 @@ int md_parse(const char *xml, size_t len, model_description *md, char *err)
     }
     xmlDtdPtr dtd = doc->intSubset ? doc->intSubset : doc->extSubset;
     if (dtd) {
-        ds_fail(err, "modelDescription.xml has a document type declaration <!DOCTYPE %s ...>: expected none "
+        ds_fail(err,
+                "modelDescription.xml has a document type declaration <!DOCTYPE %s ...>: expected none "
                 "(FMI 2.0 model descriptions have no DTD and no entity declarations)",
                 dtd->name ? ds_clip((const char *)dtd->name, 40) : "");
         xmlFreeDoc(doc);
@@ -623,10 +635,19 @@ int md_parse_file(const char *path, model_description *md, char *err)
 
 void md_free(model_description *md)
 {
-    char **strs[] = {&md->fmi_version,     &md->model_name, &md->guid,    &md->description,
-                     &md->author,          &md->version,    &md->copyright, &md->license,
-                     &md->generation_tool, &md->generation_date, &md->naming_convention,
-                     &md->cs.model_identifier, &md->me.model_identifier};
+    char **strs[] = {&md->fmi_version,
+                     &md->model_name,
+                     &md->guid,
+                     &md->description,
+                     &md->author,
+                     &md->version,
+                     &md->copyright,
+                     &md->license,
+                     &md->generation_tool,
+                     &md->generation_date,
+                     &md->naming_convention,
+                     &md->cs.model_identifier,
+                     &md->me.model_identifier};
     for (size_t i = 0; i < sizeof strs / sizeof strs[0]; i++) free(*strs[i]);
     for (size_t i = 0; i < md->nunits; i++) {
         md_unit *u = &md->units[i];

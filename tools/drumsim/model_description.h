@@ -48,7 +48,7 @@ typedef struct {
     md_type_attrs a;
     md_item *items;
     size_t nitems, cap_items;
-    long *sorted_values; /* the items' values in ascending order, for md_enum_has_value */
+    long *sorted_values;           /* the items' values in ascending order, for md_enum_has_value */
     struct ds_name_ref *item_refs; /* sorted, for md_enum_find_item */
     long line;
 } md_simple_type;
@@ -84,17 +84,17 @@ typedef struct {
 typedef struct {
     int present;
     char *model_identifier;
-    int needs_execution_tool, can_handle_variable_step, can_interpolate_inputs,
-        can_run_asynchronuously, can_be_instantiated_only_once, can_not_use_memory_management,
-        can_get_and_set_state, can_serialize_state, provides_directional_derivative;
+    int needs_execution_tool, can_handle_variable_step, can_interpolate_inputs, can_run_asynchronuously,
+        can_be_instantiated_only_once, can_not_use_memory_management, can_get_and_set_state, can_serialize_state,
+        provides_directional_derivative;
     unsigned max_output_derivative_order;
     int completed_integrator_step_not_needed; /* ModelExchange only */
     long line;
 } md_interface;
 
 typedef struct {
-    char *fmi_version, *model_name, *guid, *description, *author, *version, *copyright, *license,
-        *generation_tool, *generation_date, *naming_convention;
+    char *fmi_version, *model_name, *guid, *description, *author, *version, *copyright, *license, *generation_tool,
+        *generation_date, *naming_convention;
     unsigned number_of_event_indicators;
     md_interface cs, me;
     md_unit *units;

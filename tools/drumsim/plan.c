@@ -39,7 +39,8 @@ static void list_names(const model_description *md, int (*want)(const md_variabl
 static int is_settable(const md_variable *v)
 {
     if (v->variability == MD_CONSTANT) return 0;
-    return v->causality == MD_PARAMETER || v->causality == MD_INPUT || v->initial == MD_EXACT || v->initial == MD_APPROX;
+    return v->causality == MD_PARAMETER || v->causality == MD_INPUT || v->initial == MD_EXACT ||
+           v->initial == MD_APPROX;
 }
 
 static int is_input(const md_variable *v) { return v->causality == MD_INPUT; }
@@ -50,9 +51,12 @@ static void range_text(const model_description *md, const md_variable *v, char *
     char lo[64] = "", hi[64] = "";
     if (v->a.has_min) ds_format_display(md, v, v->a.min, lo, sizeof lo);
     if (v->a.has_max) ds_format_display(md, v, v->a.max, hi, sizeof hi);
-    if (v->a.has_min && v->a.has_max) snprintf(buf, n, "%s <= %s <= %s", lo, v->name, hi);
-    else if (v->a.has_min) snprintf(buf, n, "%s >= %s", v->name, lo);
-    else snprintf(buf, n, "%s <= %s", v->name, hi);
+    if (v->a.has_min && v->a.has_max)
+        snprintf(buf, n, "%s <= %s <= %s", lo, v->name, hi);
+    else if (v->a.has_min)
+        snprintf(buf, n, "%s >= %s", v->name, lo);
+    else
+        snprintf(buf, n, "%s <= %s", v->name, hi);
 }
 
 int ds_resolve_setting(const model_description *md, const char *name, const char *value, const char *origin,
@@ -66,7 +70,8 @@ int ds_resolve_setting(const model_description *md, const char *name, const char
     }
     if (!is_settable(v)) {
         list_names(md, is_settable, list, sizeof list);
-        return ds_fail(err, "%s: '%s' (causality %s, variability %s, initial %s) cannot be set: expected a parameter, "
+        return ds_fail(err,
+                       "%s: '%s' (causality %s, variability %s, initial %s) cannot be set: expected a parameter, "
                        "an input or a variable with initial exact or approx, such as %s",
                        origin, v->name, md_causality_name(v->causality), md_variability_name(v->variability),
                        md_initial_name(v->initial), list);
@@ -77,9 +82,12 @@ int ds_resolve_setting(const model_description *md, const char *name, const char
     switch (v->type) {
     case MD_STRING: out->str = value; return 0;
     case MD_BOOLEAN:
-        if (strcmp(value, "true") == 0 || strcmp(value, "1") == 0) out->num = 1;
-        else if (strcmp(value, "false") == 0 || strcmp(value, "0") == 0) out->num = 0;
-        else return ds_fail(err, "%s: %s = '%s': expected true or false", origin, v->name, ds_clip(value, 40));
+        if (strcmp(value, "true") == 0 || strcmp(value, "1") == 0)
+            out->num = 1;
+        else if (strcmp(value, "false") == 0 || strcmp(value, "0") == 0)
+            out->num = 0;
+        else
+            return ds_fail(err, "%s: %s = '%s': expected true or false", origin, v->name, ds_clip(value, 40));
         return 0;
     case MD_ENUMERATION: {
         const md_simple_type *t = md_var_type(md, v);
@@ -89,12 +97,15 @@ int ds_resolve_setting(const model_description *md, const char *name, const char
         if (item) out->num = (double)item->value;
         if (!found && ds_parse_long(value, &l) == 0) {
             if (!fits_int32((double)l))
-                return ds_fail(err, "%s: %s = '%s' is outside the 32-bit range: expected an item name of enumeration %s "
-                               "or a value -2147483648..2147483647", origin, v->name, ds_clip(value, 40), t ? t->name : "?");
+                return ds_fail(err,
+                               "%s: %s = '%s' is outside the 32-bit range: expected an item name of enumeration %s "
+                               "or a value -2147483648..2147483647",
+                               origin, v->name, ds_clip(value, 40), t ? t->name : "?");
             out->num = (double)l, found = 1;
         }
-        if (!found) return ds_fail(err, "%s: %s = '%s': expected an item name or value of enumeration %s", origin, v->name,
-                                   ds_clip(value, 40), t ? t->name : "?");
+        if (!found)
+            return ds_fail(err, "%s: %s = '%s': expected an item name or value of enumeration %s", origin, v->name,
+                           ds_clip(value, 40), t ? t->name : "?");
         break;
     }
     case MD_INTEGER: {
@@ -126,10 +137,11 @@ static int check_input_value(const model_description *md, const md_variable *v, 
     if (!isfinite(x)) return ds_fail(err, "%s: %s = %.17g, expected a finite number", where, v->name, x);
     if (v->type == MD_BOOLEAN && x != 0 && x != 1)
         return ds_fail(err, "%s: %s = %.17g, expected 0 or 1 for a Boolean input", where, v->name, x);
-    if (v->type != MD_REAL && x != floor(x)) return ds_fail(err, "%s: %s = %.17g, expected an integer", where, v->name, x);
+    if (v->type != MD_REAL && x != floor(x))
+        return ds_fail(err, "%s: %s = %.17g, expected an integer", where, v->name, x);
     if (v->type != MD_REAL && !fits_int32(x))
-        return ds_fail(err, "%s: %s = %.17g is outside the 32-bit range: expected -2147483648 <= %s <= 2147483647", where,
-                       v->name, x, v->name);
+        return ds_fail(err, "%s: %s = %.17g is outside the 32-bit range: expected -2147483648 <= %s <= 2147483647",
+                       where, v->name, x, v->name);
     if ((v->a.has_min && x < v->a.min) || (v->a.has_max && x > v->a.max)) {
         char range[200];
         range_text(md, v, range, sizeof range);
@@ -195,11 +207,14 @@ static int add_input(const model_description *md, ds_plan *p, const char *name, 
     const md_variable *v = md_find(md, name);
     char list[400];
     if (!v || v->causality != MD_INPUT) list_names(md, is_input, list, sizeof list);
-    if (!v) return ds_fail(err, "%s: the FMU has no variable '%s': expected an input, one of %s", origin, ds_clip(name, 60), list);
+    if (!v)
+        return ds_fail(err, "%s: the FMU has no variable '%s': expected an input, one of %s", origin, ds_clip(name, 60),
+                       list);
     if (v->causality != MD_INPUT)
         return ds_fail(err, "%s: '%s' is not an input (causality %s): expected one of %s", origin, v->name,
                        md_causality_name(v->causality), list);
-    if (v->type == MD_STRING) return ds_fail(err, "%s: input '%s' is a String: expected a numeric input", origin, v->name);
+    if (v->type == MD_STRING)
+        return ds_fail(err, "%s: input '%s' is a String: expected a numeric input", origin, v->name);
     size_t *at = slot_of(md, ps->input_at, v);
     if (*at != (size_t)-1)
         return ds_fail(err, "%s: input '%s' is already driven by %s: expected one signal per input", origin, v->name,
@@ -213,8 +228,8 @@ static int add_input(const model_description *md, ds_plan *p, const char *name, 
     return 0;
 }
 
-static int read_input_file(const model_description *md, ds_plan *p, const char *path, size_t *cap,
-                           const plan_slots *ps, char *err)
+static int read_input_file(const model_description *md, ds_plan *p, const char *path, size_t *cap, const plan_slots *ps,
+                           char *err)
 {
     ds_table t;
     if (ds_csv_read(path, &t, err) || ds_csv_check_time(&t, path, err)) {
@@ -238,7 +253,9 @@ static int read_input_file(const model_description *md, ds_plan *p, const char *
             snprintf(where, sizeof where, "%s line %ld", path, t.lines[r]);
             rc = check_input_value(md, v, DS_CELL(&t, r, c), where, err);
         }
-        if (!rc) ds_signal_from_table(&DS_CELL(&t, 0, 0), &DS_CELL(&t, 0, c), t.nrow, t.ncol, hold, &p->inputs[p->ninputs - 1].sig);
+        if (!rc)
+            ds_signal_from_table(&DS_CELL(&t, 0, 0), &DS_CELL(&t, 0, c), t.nrow, t.ncol, hold,
+                                 &p->inputs[p->ninputs - 1].sig);
     }
     ds_table_free(&t);
     return rc;
@@ -254,8 +271,8 @@ static int set_grid(const model_description *md, const ds_scene *sc, ds_plan *p,
         return ds_fail(err, "%s time %.17g s (from %s or the DefaultExperiment) is not finite: expected a finite time",
                        isfinite(p->t0) ? "stop" : "start", isfinite(p->t0) ? p->tstop : p->t0, src);
     if (!(p->tstop > p->t0))
-        return ds_fail(err, "stop time %.17g s is not after start time %.17g s (from %s and the DefaultExperiment)", p->tstop,
-                       p->t0, src);
+        return ds_fail(err, "stop time %.17g s is not after start time %.17g s (from %s and the DefaultExperiment)",
+                       p->tstop, p->t0, src);
     if (!isfinite(p->tstop - p->t0))
         return ds_fail(err, "the run from %.17g s to %.17g s is longer than a double holds: expected at most %.6g s",
                        p->t0, p->tstop, DBL_MAX);
@@ -264,8 +281,8 @@ static int set_grid(const model_description *md, const ds_scene *sc, ds_plan *p,
         return ds_fail(err, "communication step %.17g s: expected a positive finite time", p->h);
     double r = (p->tstop - p->t0) / p->h;
     if (!(r < (double)MAX_STEPS))
-        return ds_fail(err, "%.3g communication steps of %.17g s from %.17g s to %.17g s: expected at most %ld", r, p->h,
-                       p->t0, p->tstop, MAX_STEPS);
+        return ds_fail(err, "%.3g communication steps of %.17g s from %.17g s to %.17g s: expected at most %ld", r,
+                       p->h, p->t0, p->tstop, MAX_STEPS);
     double n = floor(r + 0.5);
     if (fabs(n - r) <= 1e-9 * fmax(1.0, r) && n >= 1) {
         p->nfull = (long)n;
@@ -275,10 +292,14 @@ static int set_grid(const model_description *md, const ds_scene *sc, ds_plan *p,
         p->partial = 1;
         if (!md->cs.can_handle_variable_step) {
             if (p->nfull < 1)
-                return ds_fail(err, "the step %.17g s is longer than the run (%.17g s) and the FMU cannot vary its step: "
-                               "expected a shorter step", p->h, p->tstop - p->t0);
-            fprintf(stderr, "drumsim: warning: stop time %.17g s is not on the grid of %.17g s steps and the FMU cannot "
-                    "vary its step: stopping at %.17g s\n", p->tstop, p->h, p->t0 + (double)p->nfull * p->h);
+                return ds_fail(err,
+                               "the step %.17g s is longer than the run (%.17g s) and the FMU cannot vary its step: "
+                               "expected a shorter step",
+                               p->h, p->tstop - p->t0);
+            fprintf(stderr,
+                    "drumsim: warning: stop time %.17g s is not on the grid of %.17g s steps and the FMU cannot "
+                    "vary its step: stopping at %.17g s\n",
+                    p->tstop, p->h, p->t0 + (double)p->nfull * p->h);
             p->partial = 0;
             p->tstop = p->t0 + (double)p->nfull * p->h;
         }
@@ -286,14 +307,18 @@ static int set_grid(const model_description *md, const ds_scene *sc, ds_plan *p,
     double oi = sc->has_output_interval ? sc->output_interval : p->h;
     double k = floor(oi / p->h + 0.5);
     if (k < 1 || fabs(k * p->h - oi) > 1e-9 * oi)
-        return ds_fail(err, "output interval %.17g s is not a whole multiple of the communication step %.17g s: expected "
-                       "k * step", oi, p->h);
+        return ds_fail(err,
+                       "output interval %.17g s is not a whole multiple of the communication step %.17g s: expected "
+                       "k * step",
+                       oi, p->h);
     /* A run has fewer than MAX_STEPS steps, so a longer interval records the start and the end
      * only, as any interval past the run does; clamped so the cast is defined. */
     p->out_every = k > (double)MAX_STEPS ? MAX_STEPS + 1 : (long)k;
     p->fixed_step = !md->cs.can_handle_variable_step;
-    if (sc->has_tolerance) p->tol_defined = 1, p->tol = sc->tolerance;
-    else if (md->de.has_tolerance) p->tol_defined = 1, p->tol = md->de.tolerance;
+    if (sc->has_tolerance)
+        p->tol_defined = 1, p->tol = sc->tolerance;
+    else if (md->de.has_tolerance)
+        p->tol_defined = 1, p->tol = md->de.tolerance;
     p->stop_defined = 1;
     return 0;
 }
@@ -303,12 +328,16 @@ static int set_refine(const model_description *md, const ds_scene *sc, ds_plan *
     const char *name = sc->refine_on ? sc->refine_on : "flowing";
     if (!sc->has_refine) return 0;
     if (p->fixed_step)
-        return ds_fail(err, "refine %.17g s: the FMU cannot vary its communication step "
-                       "(canHandleVariableCommunicationStepSize=\"false\"): expected no refinement", sc->refine);
+        return ds_fail(err,
+                       "refine %.17g s: the FMU cannot vary its communication step "
+                       "(canHandleVariableCommunicationStepSize=\"false\"): expected no refinement",
+                       sc->refine);
     double k = floor(p->h / sc->refine + 0.5);
     if (!(k >= 1) || fabs(k * sc->refine - p->h) > 1e-9 * p->h || k > 1e6)
-        return ds_fail(err, "refine %.17g s is not the communication step %.17g s over a whole number from 1 to 1e6: "
-                       "expected step / k, like %.17g", sc->refine, p->h, p->h / 10);
+        return ds_fail(err,
+                       "refine %.17g s is not the communication step %.17g s over a whole number from 1 to 1e6: "
+                       "expected step / k, like %.17g",
+                       sc->refine, p->h, p->h / 10);
     const md_variable *v = md_find(md, name);
     if (!v || v->type == MD_STRING) {
         char list[400];
@@ -361,8 +390,8 @@ int ds_plan_build(const model_description *md, const ds_scene *sc, ds_plan *p, c
     for (size_t i = 0; i < p->nsets; i++) {
         size_t j = *slot_of(md, ps.input_at, p->sets[i].v);
         if (j != (size_t)-1) {
-            ds_fail(err, "input '%s' is both set to a value and driven by %s: expected one of the two", p->sets[i].v->name,
-                    p->inputs[j].origin);
+            ds_fail(err, "input '%s' is both set to a value and driven by %s: expected one of the two",
+                    p->sets[i].v->name, p->inputs[j].origin);
             goto fail;
         }
     }
@@ -373,8 +402,8 @@ int ds_plan_build(const model_description *md, const ds_scene *sc, ds_plan *p, c
             char list[400];
             if (!v || v->type == MD_STRING) {
                 list_names(md, is_output, list, sizeof list);
-                ds_fail(err, "output column '%s': %s: expected a numeric variable such as %s", ds_clip(sc->outputs[i], 60),
-                        v ? "it is a String" : "the FMU has no such variable", list);
+                ds_fail(err, "output column '%s': %s: expected a numeric variable such as %s",
+                        ds_clip(sc->outputs[i], 60), v ? "it is a String" : "the FMU has no such variable", list);
                 goto fail;
             }
             *DS_PUSH(p->outs, p->nouts, cap) = v;

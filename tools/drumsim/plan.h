@@ -25,8 +25,8 @@ typedef struct {
 
 typedef struct {
     double t0, tstop, h;
-    long nfull;    /* full steps of h */
-    int partial;   /* one last shorter step to tstop */
+    long nfull;     /* full steps of h */
+    int partial;    /* one last shorter step to tstop */
     long out_every; /* record every out_every steps, and the last */
     int fixed_step; /* the FMU cannot vary its step: pass h itself, not t_{n+1} - t_n */
     int tol_defined;

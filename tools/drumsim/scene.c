@@ -19,9 +19,12 @@ static size_t strip_comment(const char *s, size_t n)
 {
     int quoted = 0;
     for (size_t i = 0; i < n; i++) {
-        if (s[i] == '\\' && quoted && i + 1 < n) i++;
-        else if (s[i] == '"') quoted = !quoted;
-        else if (s[i] == '#' && !quoted) return i;
+        if (s[i] == '\\' && quoted && i + 1 < n)
+            i++;
+        else if (s[i] == '"')
+            quoted = !quoted;
+        else if (s[i] == '#' && !quoted)
+            return i;
     }
     return n;
 }
@@ -42,21 +45,24 @@ static int unquote(const char *v, char **out, const char *where, char *err)
     }
     if (i >= n || i != n - 1) {
         free(o);
-        return ds_fail(err, "%s: the quoted value %s is not closed or has text after it, expected \"...\"", where, ds_clip(v, 40));
+        return ds_fail(err, "%s: the quoted value %s is not closed or has text after it, expected \"...\"", where,
+                       ds_clip(v, 40));
     }
     o[k] = '\0';
     *out = o;
     return 0;
 }
 
-static int set_number(double *dst, int *has, const char *key, const char *val, const char *where, int is_time, char *err)
+static int set_number(double *dst, int *has, const char *key, const char *val, const char *where, int is_time,
+                      char *err)
 {
     char e2[DS_ERRLEN];
     if (*has) return ds_fail(err, "%s: %s is given twice, expected it once", where, key);
     if (is_time) {
         if (ds_parse_time(val, dst, e2)) return ds_fail(err, "%s: %s: %s", where, key, e2);
     } else if (ds_parse_double(val, dst, 0)) {
-        return ds_fail(err, "%s: %s = '%s' is not a number, expected a decimal like 1e-6", where, key, ds_clip(val, 40));
+        return ds_fail(err, "%s: %s = '%s' is not a number, expected a decimal like 1e-6", where, key,
+                       ds_clip(val, 40));
     }
     *has = 1;
     return 0;
@@ -71,7 +77,8 @@ int ds_scene_add_outputs(ds_scene *sc, const char *list, const char *what, char 
         char *name = ds_trim_dup(p, n);
         if (!name[0]) {
             free(name);
-            return ds_fail(err, "%s: an empty name in the output list '%s', expected NAME, NAME, ...", what, ds_clip(list, 60));
+            return ds_fail(err, "%s: an empty name in the output list '%s', expected NAME, NAME, ...", what,
+                           ds_clip(list, 60));
         }
         *DS_PUSH(sc->outputs, sc->noutputs, sc->cap_outputs) = name;
         if (!c) break;
@@ -109,12 +116,17 @@ static int parse_line(ds_scene *sc, int *section, const char *s, size_t n, const
     char where[300];
     snprintf(where, sizeof where, "%s line %ld", what, line);
     if (s[0] == '[') {
-        if (s[n - 1] != ']') return ds_fail(err, "%s: section header '%s' lacks ']', expected [run], [parameters] or [input]", where, ds_clip(s, 40));
+        if (s[n - 1] != ']')
+            return ds_fail(err, "%s: section header '%s' lacks ']', expected [run], [parameters] or [input]", where,
+                           ds_clip(s, 40));
         char *name = ds_trim_dup(s + 1, n - 2);
-        int sec = strcmp(name, "run") == 0 ? SEC_RUN
+        int sec = strcmp(name, "run") == 0          ? SEC_RUN
                   : strcmp(name, "parameters") == 0 ? SEC_PARAMETERS
-                  : strcmp(name, "input") == 0 ? SEC_INPUT : SEC_NONE;
-        int rc = sec == SEC_NONE ? ds_fail(err, "%s: unknown section [%s], expected [run], [parameters] or [input]", where, ds_clip(name, 40)) : 0;
+                  : strcmp(name, "input") == 0      ? SEC_INPUT
+                                                    : SEC_NONE;
+        int rc = sec == SEC_NONE ? ds_fail(err, "%s: unknown section [%s], expected [run], [parameters] or [input]",
+                                           where, ds_clip(name, 40))
+                                 : 0;
         free(name);
         *section = sec;
         return rc;
@@ -124,10 +136,13 @@ static int parse_line(ds_scene *sc, int *section, const char *s, size_t n, const
     char *key = ds_trim_dup(s, (size_t)(eq - s));
     char *val = ds_trim_dup(eq + 1, n - (size_t)(eq + 1 - s));
     int rc = 0;
-    if (!key[0]) rc = ds_fail(err, "%s: '%s' has no name before '='", where, ds_clip(s, 40));
-    else if (!val[0]) rc = ds_fail(err, "%s: '%s' has no value after '='", where, ds_clip(key, 40));
+    if (!key[0])
+        rc = ds_fail(err, "%s: '%s' has no name before '='", where, ds_clip(s, 40));
+    else if (!val[0])
+        rc = ds_fail(err, "%s: '%s' has no value after '='", where, ds_clip(key, 40));
     else if (*section == SEC_NONE)
-        rc = ds_fail(err, "%s: '%s' comes before any section, expected [run], [parameters] or [input] first", where, ds_clip(key, 40));
+        rc = ds_fail(err, "%s: '%s' comes before any section, expected [run], [parameters] or [input] first", where,
+                     ds_clip(key, 40));
     else if (*section == SEC_RUN)
         rc = run_key(sc, key, val, where, err);
     else if (*section == SEC_PARAMETERS) {
@@ -165,7 +180,8 @@ static size_t first_repeat(const void *base, size_t n, size_t stride, size_t nam
     ds_name_ref *refs = ds_names_index(base, n, stride, name_offset);
     size_t best = (size_t)-1;
     for (size_t i = 1; i < n; i++)
-        if (strcmp(refs[i - 1].name, refs[i].name) == 0 && refs[i].at < best) best = refs[i].at, *first = refs[i - 1].at;
+        if (strcmp(refs[i - 1].name, refs[i].name) == 0 && refs[i].at < best)
+            best = refs[i].at, *first = refs[i - 1].at;
     free(refs);
     return best;
 }
@@ -209,7 +225,8 @@ int ds_scene_parse(const char *text, size_t len, const char *what, ds_scene *sc,
     if (!rc) rc = check_repeats(sc, err);
     if (!rc && sc->has_start && sc->has_stop && !(sc->stop_time > sc->start_time))
         rc = ds_fail(err, "%s: stop_time = %g s is not after start_time = %g s", what, sc->stop_time, sc->start_time);
-    if (!rc && sc->has_step && !(sc->step > 0)) rc = ds_fail(err, "%s: step = %g s, expected a positive time", what, sc->step);
+    if (!rc && sc->has_step && !(sc->step > 0))
+        rc = ds_fail(err, "%s: step = %g s, expected a positive time", what, sc->step);
     if (!rc && sc->has_output_interval && !(sc->output_interval > 0))
         rc = ds_fail(err, "%s: output_interval = %g s, expected a positive time", what, sc->output_interval);
     if (!rc && sc->has_refine && !(sc->refine > 0))
@@ -244,7 +261,8 @@ void ds_scene_free(ds_scene *sc)
     free(sc->input_file);
     free(sc->description);
     free(sc->refine_on);
-    for (size_t i = 0; i < sc->nparams; i++) free(sc->params[i].name), free(sc->params[i].value), free(sc->params[i].origin);
+    for (size_t i = 0; i < sc->nparams; i++)
+        free(sc->params[i].name), free(sc->params[i].value), free(sc->params[i].origin);
     free(sc->params);
     for (size_t i = 0; i < sc->ninputs; i++) {
         free(sc->inputs[i].name);

@@ -78,8 +78,8 @@ ds_inst *ds_inst_new(ds_fmu *f, const char *name, int log_calls, int logging_on,
                                logging_on ? fmi2True : fmi2False);
     if (log_calls) fprintf(stderr, "[%s]   -> %p\n", name, in->c);
     if (!in->c) {
-        ds_fail(err, "fmi2Instantiate(\"%s\") returned NULL%s%s", name, in->last_msg[0] ? "; the FMU's last message: " : "",
-                in->last_msg);
+        ds_fail(err, "fmi2Instantiate(\"%s\") returned NULL%s%s", name,
+                in->last_msg[0] ? "; the FMU's last message: " : "", in->last_msg);
         free(in->cb);
         free(in->name);
         free(in);
@@ -126,7 +126,7 @@ int ds_inst_fail(ds_inst *in, char *err, const char *call, fmi2Status s)
 #define RET(expr)                                                                                                      \
     do {                                                                                                               \
         fmi2Status s_ = note(in, (expr));                                                                              \
-        LOG_MORE("-> %s\n", ds_status_name(s_));                                                                      \
+        LOG_MORE("-> %s\n", ds_status_name(s_));                                                                       \
         return s_;                                                                                                     \
     } while (0)
 
@@ -188,7 +188,7 @@ static void log_vrs(ds_inst *in, const char *fn, const fmi2ValueReference *vr, s
     do {                                                                                                               \
         if (in->log_calls) {                                                                                           \
             fprintf(stderr, ", value=[");                                                                              \
-            for (size_t i_ = 0; i_ < (n); i_++) fprintf(stderr, "%s" fmt, i_ ? ", " : "", (v)[i_]);                 \
+            for (size_t i_ = 0; i_ < (n); i_++) fprintf(stderr, "%s" fmt, i_ ? ", " : "", (v)[i_]);                    \
             fprintf(stderr, "]");                                                                                      \
         }                                                                                                              \
     } while (0)

@@ -18,7 +18,7 @@ typedef struct {
     int quiet;           /* print nothing from the FMU (used by verify's repeated runs) */
     char last_msg[1024]; /* the FMU's last logged message */
     fmi2Status last_msg_status;
-    int broken;          /* an fmi2Error or fmi2Fatal was returned */
+    int broken; /* an fmi2Error or fmi2Fatal was returned */
     int fatal;
     fmi2CallbackFunctions *cb;
 } ds_inst;

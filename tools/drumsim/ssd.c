@@ -54,9 +54,14 @@ const char *ssd_kind_name(ssd_kind k)
  * parameter set. */
 static int type_of(const xmlNode *n, md_type *t)
 {
-    static const struct { const char *name; md_type t; } types[] = {
-        {"Real", MD_REAL}, {"Integer", MD_INTEGER}, {"Boolean", MD_BOOLEAN}, {"String", MD_STRING},
-        {"Enumeration", MD_ENUMERATION}};
+    static const struct {
+        const char *name;
+        md_type t;
+    } types[] = {{"Real", MD_REAL},
+                 {"Integer", MD_INTEGER},
+                 {"Boolean", MD_BOOLEAN},
+                 {"String", MD_STRING},
+                 {"Enumeration", MD_ENUMERATION}};
     if (!n || n->type != XML_ELEMENT_NODE) return 0;
     for (size_t i = 0; i < sizeof types / sizeof types[0]; i++)
         if (strcmp((const char *)n->name, types[i].name) == 0) return *t = types[i].t, 1;
@@ -84,9 +89,10 @@ static int read_connectors(const xmlNode *list, ssd_connector **items, size_t *n
         for (int i = 0; i < 5; i++)
             if (strcmp(kind, kinds[i]) == 0) found = i;
         if (found < 0) {
-            int rc = ds_fail(err, "SystemStructure.ssd line %ld: connector '%s' of %s has kind=\"%s\": expected input, "
-                             "output, inout, parameter or calculatedParameter", k->line, ds_clip(k->name, 60), owner,
-                             ds_clip(kind, 40));
+            int rc = ds_fail(err,
+                             "SystemStructure.ssd line %ld: connector '%s' of %s has kind=\"%s\": expected input, "
+                             "output, inout, parameter or calculatedParameter",
+                             k->line, ds_clip(k->name, 60), owner, ds_clip(kind, 40));
             free(kind);
             return rc;
         }
@@ -101,8 +107,10 @@ static int read_connectors(const xmlNode *list, ssd_connector **items, size_t *n
             }
         for (size_t i = 0; i + 1 < *n; i++)
             if (strcmp((*items)[i].name, k->name) == 0)
-                return ds_fail(err, "SystemStructure.ssd line %ld: %s has two connectors named '%s' (the first on line "
-                               "%ld): expected unique names", k->line, owner, ds_clip(k->name, 60), (*items)[i].line);
+                return ds_fail(err,
+                               "SystemStructure.ssd line %ld: %s has two connectors named '%s' (the first on line "
+                               "%ld): expected unique names",
+                               k->line, owner, ds_clip(k->name, 60), (*items)[i].line);
     }
     return 0;
 }
@@ -114,8 +122,10 @@ static int read_bindings(const xmlNode *pbs, ssd_component *comp, char *err)
         char *src = attr(b, "source");
         if (src) {
             free(src);
-            return ds_fail(err, "SystemStructure.ssd line %ld: a ParameterBinding of component '%s' refers to a "
-                           "parameter file: expected the values inline (ssd:ParameterValues)", line_of(b), comp->name);
+            return ds_fail(err,
+                           "SystemStructure.ssd line %ld: a ParameterBinding of component '%s' refers to a "
+                           "parameter file: expected the values inline (ssd:ParameterValues)",
+                           line_of(b), comp->name);
         }
         for (const xmlNode *pv = b->children; pv; pv = pv->next) {
             if (!is(pv, NS_SSD, "ParameterValues")) continue;
@@ -126,8 +136,10 @@ static int read_bindings(const xmlNode *pbs, ssd_component *comp, char *err)
                     for (const xmlNode *p = pl->children; p; p = p->next) {
                         if (!is(p, NS_SSV, "Parameter")) continue;
                         if (comp->nparams >= SSD_MAX_ITEMS)
-                            return ds_fail(err, "SystemStructure.ssd line %ld: component '%s' binds more than %d "
-                                           "parameters", line_of(p), comp->name, SSD_MAX_ITEMS);
+                            return ds_fail(err,
+                                           "SystemStructure.ssd line %ld: component '%s' binds more than %d "
+                                           "parameters",
+                                           line_of(p), comp->name, SSD_MAX_ITEMS);
                         ssd_param *q = DS_PUSH(comp->params, comp->nparams, comp->cap_params);
                         memset(q, 0, sizeof *q);
                         q->line = line_of(p);
@@ -135,7 +147,8 @@ static int read_bindings(const xmlNode *pbs, ssd_component *comp, char *err)
                         const xmlNode *t = p->children;
                         while (t && t->type != XML_ELEMENT_NODE) t = t->next;
                         if (!t || !type_of(t, &q->type))
-                            return ds_fail(err, "SystemStructure.ssd line %ld: parameter '%s' of component '%s' has no "
+                            return ds_fail(err,
+                                           "SystemStructure.ssd line %ld: parameter '%s' of component '%s' has no "
                                            "value: expected ssv:Real, ssv:Integer, ssv:Boolean or ssv:String",
                                            q->line, ds_clip(q->name, 60), comp->name);
                         if (req(t, "value", &q->value, err)) return -1;
@@ -157,21 +170,27 @@ static int read_component(const xmlNode *n, ssd_system *s, char *err)
     if (req(n, "name", &c->name, err) || req(n, "source", &c->source, err)) return -1;
     char *type = attr(n, "type");
     if (type && strcmp(type, "application/x-fmu-sharedlibrary") != 0) {
-        int rc = ds_fail(err, "SystemStructure.ssd line %ld: component '%s' has type=\"%s\": expected "
-                         "application/x-fmu-sharedlibrary (an FMU)", c->line, ds_clip(c->name, 60), ds_clip(type, 60));
+        int rc = ds_fail(err,
+                         "SystemStructure.ssd line %ld: component '%s' has type=\"%s\": expected "
+                         "application/x-fmu-sharedlibrary (an FMU)",
+                         c->line, ds_clip(c->name, 60), ds_clip(type, 60));
         free(type);
         return rc;
     }
     free(type);
     for (size_t i = 0; i + 1 < s->ncomps; i++)
         if (strcmp(s->comps[i].name, c->name) == 0)
-            return ds_fail(err, "SystemStructure.ssd line %ld: two elements named '%s' (the first on line %ld): expected "
-                           "unique names", c->line, ds_clip(c->name, 60), s->comps[i].line);
+            return ds_fail(err,
+                           "SystemStructure.ssd line %ld: two elements named '%s' (the first on line %ld): expected "
+                           "unique names",
+                           c->line, ds_clip(c->name, 60), s->comps[i].line);
     char *owner = ds_sprintf("component '%s'", ds_clip(c->name, 60));
     int rc = 0;
     for (const xmlNode *k = n->children; k && !rc; k = k->next) {
-        if (is(k, NS_SSD, "Connectors")) rc = read_connectors(k, &c->conns, &c->nconns, &c->cap_conns, owner, err);
-        else if (is(k, NS_SSD, "ParameterBindings")) rc = read_bindings(k, c, err);
+        if (is(k, NS_SSD, "Connectors"))
+            rc = read_connectors(k, &c->conns, &c->nconns, &c->cap_conns, owner, err);
+        else if (is(k, NS_SSD, "ParameterBindings"))
+            rc = read_bindings(k, c, err);
     }
     free(owner);
     return rc;
@@ -184,7 +203,8 @@ static int read_elements(const xmlNode *els, ssd_system *s, char *err)
         if (is(e, NS_SSD, "Component")) {
             if (read_component(e, s, err)) return -1;
         } else {
-            return ds_fail(err, "SystemStructure.ssd line %ld: element <%s>: drumsim runs a flat system of FMU "
+            return ds_fail(err,
+                           "SystemStructure.ssd line %ld: element <%s>: drumsim runs a flat system of FMU "
                            "components, expected ssd:Component (no nested ssd:System, no signal dictionaries)",
                            line_of(e), (const char *)e->name);
         }
@@ -207,9 +227,10 @@ static int read_connections(const xmlNode *list, ssd_system *s, char *err)
         for (const xmlNode *t = c->children; t; t = t->next)
             if (is(t, NS_SSC, "LinearTransformation") || is(t, NS_SSC, "BooleanMappingTransformation") ||
                 is(t, NS_SSC, "IntegerMappingTransformation") || is(t, NS_SSC, "EnumerationMappingTransformation"))
-                return ds_fail(err, "SystemStructure.ssd line %ld: connection %s.%s -> %s.%s has a %s: expected a plain "
-                               "connection (drumsim applies no transformation)", k->line,
-                               k->start_elem ? k->start_elem : "(system)", k->start_conn,
+                return ds_fail(err,
+                               "SystemStructure.ssd line %ld: connection %s.%s -> %s.%s has a %s: expected a plain "
+                               "connection (drumsim applies no transformation)",
+                               k->line, k->start_elem ? k->start_elem : "(system)", k->start_conn,
                                k->end_elem ? k->end_elem : "(system)", k->end_conn, (const char *)t->name);
     }
     return 0;
@@ -234,8 +255,10 @@ static int read_units(const xmlNode *list, ssd_system *s, char *err)
                 long l = 0;
                 int bad = v && (ds_parse_long(v, &l) || l < -1000 || l > 1000);
                 if (bad) {
-                    int rc = ds_fail(err, "SystemStructure.ssd line %ld: unit '%s': %s=\"%s\": expected a small integer "
-                                     "exponent", x->line, ds_clip(x->name, 40), base[i], ds_clip(v, 40));
+                    int rc = ds_fail(err,
+                                     "SystemStructure.ssd line %ld: unit '%s': %s=\"%s\": expected a small integer "
+                                     "exponent",
+                                     x->line, ds_clip(x->name, 40), base[i], ds_clip(v, 40));
                     free(v);
                     return rc;
                 }
@@ -247,8 +270,9 @@ static int read_units(const xmlNode *list, ssd_system *s, char *err)
             for (int i = 0; i < 2; i++) {
                 char *v = attr(b, fo[i]);
                 if (v && ds_parse_double(v, dst[i], 0)) {
-                    int rc = ds_fail(err, "SystemStructure.ssd line %ld: unit '%s': %s=\"%s\": expected a finite number",
-                                     x->line, ds_clip(x->name, 40), fo[i], ds_clip(v, 40));
+                    int rc =
+                        ds_fail(err, "SystemStructure.ssd line %ld: unit '%s': %s=\"%s\": expected a finite number",
+                                x->line, ds_clip(x->name, 40), fo[i], ds_clip(v, 40));
                     free(v);
                     return rc;
                 }
@@ -296,8 +320,10 @@ static int check_links(const ssd_system *s, char *err)
             if (elems[e]) {
                 c = ssd_find_component(s, elems[e]);
                 if (!c)
-                    return ds_fail(err, "SystemStructure.ssd line %ld: connection %s %s.%s: the system has no element "
-                                   "'%s'", k->line, e ? "to" : "from", ds_clip(elems[e], 60), ds_clip(conns[e], 60),
+                    return ds_fail(err,
+                                   "SystemStructure.ssd line %ld: connection %s %s.%s: the system has no element "
+                                   "'%s'",
+                                   k->line, e ? "to" : "from", ds_clip(elems[e], 60), ds_clip(conns[e], 60),
                                    ds_clip(elems[e], 60));
             }
             if (!ssd_find_connector(s, c, conns[e]))
@@ -312,8 +338,10 @@ static int check_links(const ssd_system *s, char *err)
 static int read_root(const xmlNode *root, ssd_system *s, char *err)
 {
     if (!is(root, NS_SSD, "SystemStructureDescription"))
-        return ds_fail(err, "SystemStructure.ssd line %ld: root element <%s>: expected ssd:SystemStructureDescription "
-                       "in the namespace " NS_SSD, root ? line_of(root) : 0L, root ? (const char *)root->name : "(none)");
+        return ds_fail(err,
+                       "SystemStructure.ssd line %ld: root element <%s>: expected ssd:SystemStructureDescription "
+                       "in the namespace " NS_SSD,
+                       root ? line_of(root) : 0L, root ? (const char *)root->name : "(none)");
     char *version = attr(root, "version");
     if (!version || strcmp(version, "1.0") != 0) {
         int rc = ds_fail(err, "SystemStructure.ssd line %ld: version=\"%s\": expected \"1.0\" (SSP 1.0)", line_of(root),
@@ -324,36 +352,42 @@ static int read_root(const xmlNode *root, ssd_system *s, char *err)
     free(version);
     const xmlNode *sys = NULL;
     for (const xmlNode *n = root->children; n; n = n->next) {
-        if (is(n, NS_SSD, "System")) sys = n;
-        else if (is(n, NS_SSD, "Units") && read_units(n, s, err)) return -1;
-        else if (is(n, NS_SSD, "DefaultExperiment") && read_experiment(n, s, err)) return -1;
+        if (is(n, NS_SSD, "System"))
+            sys = n;
+        else if (is(n, NS_SSD, "Units") && read_units(n, s, err))
+            return -1;
+        else if (is(n, NS_SSD, "DefaultExperiment") && read_experiment(n, s, err))
+            return -1;
     }
     if (!sys) return ds_fail(err, "SystemStructure.ssd line %ld: no ssd:System element", line_of(root));
     if (req(sys, "name", &s->name, err)) return -1;
     char *owner = ds_sprintf("system '%s'", ds_clip(s->name, 60));
     int rc = 0;
     for (const xmlNode *n = sys->children; n && !rc; n = n->next) {
-        if (is(n, NS_SSD, "Connectors")) rc = read_connectors(n, &s->conns, &s->nconns, &s->cap_conns, owner, err);
-        else if (is(n, NS_SSD, "Elements")) rc = read_elements(n, s, err);
-        else if (is(n, NS_SSD, "Connections")) rc = read_connections(n, s, err);
+        if (is(n, NS_SSD, "Connectors"))
+            rc = read_connectors(n, &s->conns, &s->nconns, &s->cap_conns, owner, err);
+        else if (is(n, NS_SSD, "Elements"))
+            rc = read_elements(n, s, err);
+        else if (is(n, NS_SSD, "Connections"))
+            rc = read_connections(n, s, err);
         else if (is(n, NS_SSD, "ParameterBindings"))
-            rc = ds_fail(err, "SystemStructure.ssd line %ld: parameter bindings on the system: expected them on each "
-                         "component", line_of(n));
+            rc = ds_fail(err,
+                         "SystemStructure.ssd line %ld: parameter bindings on the system: expected them on each "
+                         "component",
+                         line_of(n));
     }
     free(owner);
     if (!rc && s->ncomps == 0) rc = ds_fail(err, "SystemStructure.ssd: system '%s' has no components", s->name);
     return rc ? rc : check_links(s, err);
 }
 
-static void quiet(void *ctx, const char *msg, ...)
-{
-    (void)ctx, (void)msg;
-}
+static void quiet(void *ctx, const char *msg, ...) { (void)ctx, (void)msg; }
 
 int ssd_parse(const char *xml, size_t len, ssd_system *s, char *err)
 {
     memset(s, 0, sizeof *s);
-    if (len > SSD_FILE_LIMIT) return ds_fail(err, "SystemStructure.ssd is %zu bytes, expected at most %u", len, SSD_FILE_LIMIT);
+    if (len > SSD_FILE_LIMIT)
+        return ds_fail(err, "SystemStructure.ssd is %zu bytes, expected at most %u", len, SSD_FILE_LIMIT);
     xmlParserCtxtPtr ctxt = xmlNewParserCtxt();
     if (!ctxt) return ds_fail(err, "libxml2 cannot create a parser context");
     xmlSetGenericErrorFunc(NULL, quiet);
@@ -375,8 +409,11 @@ int ssd_parse(const char *xml, size_t len, ssd_system *s, char *err)
     }
     xmlDtdPtr dtd = doc->intSubset ? doc->intSubset : doc->extSubset;
     int rc;
-    if (dtd) rc = ds_fail(err, "SystemStructure.ssd has a document type declaration: expected none (SSP 1.0 files have no DTD)");
-    else rc = read_root(xmlDocGetRootElement(doc), s, err);
+    if (dtd)
+        rc = ds_fail(err,
+                     "SystemStructure.ssd has a document type declaration: expected none (SSP 1.0 files have no DTD)");
+    else
+        rc = read_root(xmlDocGetRootElement(doc), s, err);
     xmlFreeDoc(doc);
     xmlFreeParserCtxt(ctxt);
     if (rc) ssd_free(s);
@@ -402,7 +439,8 @@ void ssd_free(ssd_system *s)
     }
     free(s->comps);
     for (size_t i = 0; i < s->nlinks; i++)
-        free(s->links[i].start_elem), free(s->links[i].start_conn), free(s->links[i].end_elem), free(s->links[i].end_conn);
+        free(s->links[i].start_elem), free(s->links[i].start_conn), free(s->links[i].end_elem),
+            free(s->links[i].end_conn);
     free(s->links);
     for (size_t i = 0; i < s->nunits; i++) free(s->units[i].name);
     free(s->units);

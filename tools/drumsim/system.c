@@ -28,9 +28,11 @@ const char *ds_port_name(const ds_system *s, ds_port p)
     static char buf[4][300];
     static int k;
     k = (k + 1) & 3;
-    if (p.comp < 0) snprintf(buf[k], sizeof buf[k], "%s", ds_clip(s->ssd.conns[p.conn].name, 120));
-    else snprintf(buf[k], sizeof buf[k], "%s.%s", ds_clip(s->comps[p.comp].sc->name, 80),
-                  ds_clip(s->comps[p.comp].sc->conns[p.conn].name, 120));
+    if (p.comp < 0)
+        snprintf(buf[k], sizeof buf[k], "%s", ds_clip(s->ssd.conns[p.conn].name, 120));
+    else
+        snprintf(buf[k], sizeof buf[k], "%s.%s", ds_clip(s->comps[p.comp].sc->name, 80),
+                 ds_clip(s->comps[p.comp].sc->conns[p.conn].name, 120));
     return buf[k];
 }
 
@@ -50,7 +52,8 @@ static unit_def unit_of(const ds_system *s, const model_description *md, const c
         return d;
     }
     const md_unit *m = md ? md_find_unit(md, name) : NULL;
-    if (m && m->has_base) d.known = 1, memcpy(d.exponent, m->exponent, sizeof d.exponent), d.factor = m->factor, d.offset = m->offset;
+    if (m && m->has_base)
+        d.known = 1, memcpy(d.exponent, m->exponent, sizeof d.exponent), d.factor = m->factor, d.offset = m->offset;
     return d;
 }
 
@@ -95,8 +98,10 @@ static int open_components(ds_system *s, char *err)
         c->sc = &s->ssd.comps[i];
         char e2[DS_ERRLEN];
         if (fmu_archive_check_name(c->sc->source, e2))
-            return ds_fail(err, "SystemStructure.ssd line %ld: component '%s' source=\"%s\": %s (expected a path inside "
-                           "the .ssp, such as resources/NAME.fmu)", c->sc->line, c->sc->name, ds_clip(c->sc->source, 80), e2);
+            return ds_fail(err,
+                           "SystemStructure.ssd line %ld: component '%s' source=\"%s\": %s (expected a path inside "
+                           "the .ssp, such as resources/NAME.fmu)",
+                           c->sc->line, c->sc->name, ds_clip(c->sc->source, 80), e2);
         c->fmu_path = ds_sprintf("%s/%s", s->ar.dir, c->sc->source);
         if (ds_fmu_open(c->fmu_path, 1, &c->f, e2))
             return ds_fail(err, "SystemStructure.ssd line %ld: component '%s' (%s): %s", c->sc->line, c->sc->name,
@@ -127,27 +132,35 @@ static int resolve_connectors(ds_system *s, char *err)
             const ssd_connector *k = &c->sc->conns[j];
             const md_variable *v = md_find(&c->f.md, k->name);
             if (!v)
-                return ds_fail(err, "SystemStructure.ssd line %ld: connector '%s' of component '%s': %s has no variable "
-                               "'%s'", k->line, ds_clip(k->name, 60), c->sc->name, c->f.md.model_name, ds_clip(k->name, 60));
+                return ds_fail(err,
+                               "SystemStructure.ssd line %ld: connector '%s' of component '%s': %s has no variable "
+                               "'%s'",
+                               k->line, ds_clip(k->name, 60), c->sc->name, c->f.md.model_name, ds_clip(k->name, 60));
             if (k->kind == SSD_INOUT || !kind_matches(k->kind, v->causality))
-                return ds_fail(err, "SystemStructure.ssd line %ld: connector '%s.%s' has kind %s but the FMU's variable "
-                               "has causality %s: expected the kind that matches it", k->line, c->sc->name, k->name,
-                               ssd_kind_name(k->kind), md_causality_name(v->causality));
+                return ds_fail(err,
+                               "SystemStructure.ssd line %ld: connector '%s.%s' has kind %s but the FMU's variable "
+                               "has causality %s: expected the kind that matches it",
+                               k->line, c->sc->name, k->name, ssd_kind_name(k->kind), md_causality_name(v->causality));
             if (k->has_type && k->type != v->type)
-                return ds_fail(err, "SystemStructure.ssd line %ld: connector '%s.%s' is declared %s but the FMU's "
-                               "variable is %s: mismatched types", k->line, c->sc->name, k->name, md_type_name(k->type),
-                               md_type_name(v->type));
+                return ds_fail(err,
+                               "SystemStructure.ssd line %ld: connector '%s.%s' is declared %s but the FMU's "
+                               "variable is %s: mismatched types",
+                               k->line, c->sc->name, k->name, md_type_name(k->type), md_type_name(v->type));
             if (k->unit && !same_unit(s, &c->f.md, k->unit, &c->f.md, v->a.unit))
-                return ds_fail(err, "SystemStructure.ssd line %ld: connector '%s.%s' has unit %s but the FMU's variable "
-                               "has %s: mismatched units", k->line, c->sc->name, k->name, k->unit, unit_text(v->a.unit));
+                return ds_fail(err,
+                               "SystemStructure.ssd line %ld: connector '%s.%s' has unit %s but the FMU's variable "
+                               "has %s: mismatched units",
+                               k->line, c->sc->name, k->name, k->unit, unit_text(v->a.unit));
             c->vars[j] = v;
         }
     }
     for (size_t j = 0; j < s->ssd.nconns; j++) {
         const ssd_connector *k = &s->ssd.conns[j];
         if (k->kind != SSD_INPUT && k->kind != SSD_OUTPUT)
-            return ds_fail(err, "SystemStructure.ssd line %ld: system connector '%s' has kind %s: expected input or "
-                           "output", k->line, k->name, ssd_kind_name(k->kind));
+            return ds_fail(err,
+                           "SystemStructure.ssd line %ld: system connector '%s' has kind %s: expected input or "
+                           "output",
+                           k->line, k->name, ssd_kind_name(k->kind));
     }
     return 0;
 }
@@ -180,42 +193,50 @@ static int resolve_links(ds_system *s, char *err)
             find_port(s, l->k->end_elem, l->k->end_conn, &l->to))
             return ds_fail(err, "SystemStructure.ssd line %ld: a connection to an undeclared connector", l->k->line);
         const ssd_connector *a = ds_port_connector(s, l->from), *b = ds_port_connector(s, l->to);
-        int from_ok = l->from.comp < 0 ? a->kind == SSD_INPUT : a->kind == SSD_OUTPUT || a->kind == SSD_CALCULATED_PARAMETER;
+        int from_ok =
+            l->from.comp < 0 ? a->kind == SSD_INPUT : a->kind == SSD_OUTPUT || a->kind == SSD_CALCULATED_PARAMETER;
         int to_ok = l->to.comp < 0 ? b->kind == SSD_OUTPUT : b->kind == SSD_INPUT || b->kind == SSD_PARAMETER;
         if (!from_ok || !to_ok)
-            return ds_fail(err, "SystemStructure.ssd line %ld: connection %s -> %s runs from %s %s to %s %s: expected "
-                           "an output (or a system input) to an input (or a system output)", l->k->line,
-                           ds_port_name(s, l->from), ds_port_name(s, l->to), l->from.comp < 0 ? "system" : "component",
-                           ssd_kind_name(a->kind), l->to.comp < 0 ? "system" : "component", ssd_kind_name(b->kind));
+            return ds_fail(err,
+                           "SystemStructure.ssd line %ld: connection %s -> %s runs from %s %s to %s %s: expected "
+                           "an output (or a system input) to an input (or a system output)",
+                           l->k->line, ds_port_name(s, l->from), ds_port_name(s, l->to),
+                           l->from.comp < 0 ? "system" : "component", ssd_kind_name(a->kind),
+                           l->to.comp < 0 ? "system" : "component", ssd_kind_name(b->kind));
         for (size_t j = 0; j < i; j++)
             if (s->links[j].to.comp == l->to.comp && s->links[j].to.conn == l->to.conn)
-                return ds_fail(err, "SystemStructure.ssd line %ld: %s is already driven by the connection on line %ld: "
-                               "expected one connection into each input", l->k->line, ds_port_name(s, l->to),
-                               s->links[j].k->line);
+                return ds_fail(err,
+                               "SystemStructure.ssd line %ld: %s is already driven by the connection on line %ld: "
+                               "expected one connection into each input",
+                               l->k->line, ds_port_name(s, l->to), s->links[j].k->line);
         /* A system connector takes its variable from the component port it meets. */
         if (l->from.comp < 0 && !s->sys_vars[l->from.conn]) s->sys_vars[l->from.conn] = ds_port_var(s, l->to);
         if (l->to.comp < 0) s->sys_vars[l->to.conn] = ds_port_var(s, l->from);
     }
     for (size_t j = 0; j < s->ssd.nconns; j++)
         if (!s->sys_vars[j])
-            return ds_fail(err, "SystemStructure.ssd line %ld: system connector '%s' is connected to no component: "
-                           "expected a connection to or from it", s->ssd.conns[j].line, s->ssd.conns[j].name);
+            return ds_fail(err,
+                           "SystemStructure.ssd line %ld: system connector '%s' is connected to no component: "
+                           "expected a connection to or from it",
+                           s->ssd.conns[j].line, s->ssd.conns[j].name);
     for (size_t i = 0; i < s->nlinks; i++) {
         const ds_sys_link *l = &s->links[i];
         md_type ta = port_type(s, l->from), tb = port_type(s, l->to);
         int num_a = ta != MD_STRING, num_b = tb != MD_STRING;
         int int_like = (ta == MD_INTEGER || ta == MD_ENUMERATION) && (tb == MD_INTEGER || tb == MD_ENUMERATION);
         if (ta != tb && !int_like)
-            return ds_fail(err, "SystemStructure.ssd line %ld: connection %s (%s) -> %s (%s): mismatched types", l->k->line,
-                           ds_port_name(s, l->from), md_type_name(ta), ds_port_name(s, l->to), md_type_name(tb));
+            return ds_fail(err, "SystemStructure.ssd line %ld: connection %s (%s) -> %s (%s): mismatched types",
+                           l->k->line, ds_port_name(s, l->from), md_type_name(ta), ds_port_name(s, l->to),
+                           md_type_name(tb));
         if (!num_a || !num_b)
             return ds_fail(err, "SystemStructure.ssd line %ld: connection %s -> %s carries a String: expected numbers",
                            l->k->line, ds_port_name(s, l->from), ds_port_name(s, l->to));
         const char *ua = port_unit(s, l->from), *ub = port_unit(s, l->to);
         if (ta == MD_REAL && !same_unit(s, port_md(s, l->from), ua, port_md(s, l->to), ub))
-            return ds_fail(err, "SystemStructure.ssd line %ld: connection %s [%s] -> %s [%s]: mismatched units (drumsim "
-                           "converts no units: expected the same unit at both ends)", l->k->line,
-                           ds_port_name(s, l->from), unit_text(ua), ds_port_name(s, l->to), unit_text(ub));
+            return ds_fail(err,
+                           "SystemStructure.ssd line %ld: connection %s [%s] -> %s [%s]: mismatched units (drumsim "
+                           "converts no units: expected the same unit at both ends)",
+                           l->k->line, ds_port_name(s, l->from), unit_text(ua), ds_port_name(s, l->to), unit_text(ub));
     }
     return 0;
 }
@@ -224,15 +245,12 @@ static int resolve_links(ds_system *s, char *err)
 
 typedef struct {
     size_t nnodes;
-    size_t *base; /* node index of each component's first connector; the system's come first */
+    size_t *base;              /* node index of each component's first connector; the system's come first */
     size_t *head, *next, *dst; /* adjacency lists */
     size_t nedges, cap;
 } graph;
 
-static size_t node_of(const graph *g, ds_port p)
-{
-    return p.comp < 0 ? p.conn : g->base[p.comp] + p.conn;
-}
+static size_t node_of(const graph *g, ds_port p) { return p.comp < 0 ? p.conn : g->base[p.comp] + p.conn; }
 
 static ds_port port_of(const ds_system *s, const graph *g, size_t node)
 {
@@ -279,8 +297,7 @@ static void build_graph(const ds_system *s, int initial, graph *g)
     g->nnodes = n;
     g->head = ds_malloc((n ? n : 1) * sizeof *g->head);
     for (size_t i = 0; i < n; i++) g->head[i] = (size_t)-1;
-    for (size_t i = 0; i < s->nlinks; i++)
-        add_edge(g, node_of(g, s->links[i].from), node_of(g, s->links[i].to));
+    for (size_t i = 0; i < s->nlinks; i++) add_edge(g, node_of(g, s->links[i].from), node_of(g, s->links[i].to));
     for (size_t i = 0; i < s->ncomps; i++) {
         const ds_sys_comp *c = &s->comps[i];
         const model_description *md = &c->f.md;
@@ -296,10 +313,7 @@ static void build_graph(const ds_system *s, int initial, graph *g)
     }
 }
 
-static void free_graph(graph *g)
-{
-    free(g->base), free(g->head), free(g->next), free(g->dst);
-}
+static void free_graph(graph *g) { free(g->base), free(g->head), free(g->next), free(g->dst); }
 
 /* Depth-first search without recursion: the post-order of every node into order (when not
  * NULL), or the first cycle found, as a path of nodes ending where it began. */
@@ -347,16 +361,18 @@ static int loop_error(const ds_system *s, const graph *g, const size_t *cycle, s
     char path[700] = "";
     size_t k = 0;
     for (size_t i = 0; i < n && k < sizeof path - 1; i++)
-        k += (size_t)snprintf(path + k, sizeof path - k, "%s%s", i ? " -> " : "", ds_port_name(s, port_of(s, g, cycle[i])));
+        k += (size_t)snprintf(path + k, sizeof path - k, "%s%s", i ? " -> " : "",
+                              ds_port_name(s, port_of(s, g, cycle[i])));
     long line = 0;
     for (size_t i = 0; i + 1 < n && !line; i++)
         for (size_t j = 0; j < s->nlinks; j++)
             if (node_of(g, s->links[j].from) == cycle[i] && node_of(g, s->links[j].to) == cycle[i + 1])
                 line = s->links[j].k->line;
-    return ds_fail(err, "SystemStructure.ssd line %ld: algebraic loop of direct feedthrough%s: %s (each output "
+    return ds_fail(err,
+                   "SystemStructure.ssd line %ld: algebraic loop of direct feedthrough%s: %s (each output "
                    "depends directly on the input before it, by ModelStructure/%s): expected a connection from an "
-                   "output that does not depend directly on its inputs", line, initial ? " at the start" : "", path,
-                   initial ? "InitialUnknowns" : "Outputs");
+                   "output that does not depend directly on its inputs",
+                   line, initial ? " at the start" : "", path, initial ? "InitialUnknowns" : "Outputs");
 }
 
 static int order_ports(ds_system *s, char *err)

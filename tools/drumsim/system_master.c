@@ -30,8 +30,8 @@ static int set_var(ds_sysim *m, int comp, const md_variable *v, double num, cons
     case MD_INTEGER:
     case MD_ENUMERATION:
         if (!(num >= INT_MIN && num <= INT_MAX))
-            return ds_fail(err, "component '%s': '%s' = %.17g is outside the 32-bit range", m->sys->comps[comp].sc->name,
-                           v->name, num);
+            return ds_fail(err, "component '%s': '%s' = %.17g is outside the 32-bit range",
+                           m->sys->comps[comp].sc->name, v->name, num);
         iv = (int)num;
         st = ds_set_integer(in, &vr, 1, &iv);
         break;
@@ -56,9 +56,12 @@ static int get_var(ds_sysim *m, int comp, const md_variable *v, double *out, cha
     fmi2Status st;
     int iv = 0;
     double dv = 0;
-    if (v->type == MD_REAL) st = ds_get_real(in, &vr, 1, &dv);
-    else if (v->type == MD_BOOLEAN) st = ds_get_boolean(in, &vr, 1, &iv), dv = iv;
-    else st = ds_get_integer(in, &vr, 1, &iv), dv = iv;
+    if (v->type == MD_REAL)
+        st = ds_get_real(in, &vr, 1, &dv);
+    else if (v->type == MD_BOOLEAN)
+        st = ds_get_boolean(in, &vr, 1, &iv), dv = iv;
+    else
+        st = ds_get_integer(in, &vr, 1, &iv), dv = iv;
     if (st > fmi2Warning) {
         char call[300];
         snprintf(call, sizeof call, "reading '%s' (vr %u)", v->name, vr);
@@ -148,7 +151,8 @@ static int initialize(ds_sysim *m, char *err)
         if ((st = ds_setup(m->in[i], p->tol_defined, p->tol, p->t0, p->stop_defined, p->tstop)) > fmi2Warning)
             return fail_in(m, (int)i, err, "fmi2SetupExperiment", st);
     for (size_t i = 0; i < s->ncomps; i++)
-        if ((st = ds_enter_init(m->in[i])) > fmi2Warning) return fail_in(m, (int)i, err, "fmi2EnterInitializationMode", st);
+        if ((st = ds_enter_init(m->in[i])) > fmi2Warning)
+            return fail_in(m, (int)i, err, "fmi2EnterInitializationMode", st);
     system_inputs(m, p->t0);
     for (size_t k = 0; k < s->ninit; k++) {
         ds_port q = s->init_order[k];
@@ -166,7 +170,8 @@ static int initialize(ds_sysim *m, char *err)
         }
     }
     for (size_t i = 0; i < s->ncomps; i++)
-        if ((st = ds_exit_init(m->in[i])) > fmi2Warning) return fail_in(m, (int)i, err, "fmi2ExitInitializationMode", st);
+        if ((st = ds_exit_init(m->in[i])) > fmi2Warning)
+            return fail_in(m, (int)i, err, "fmi2ExitInitializationMode", st);
     m->initialized = 1;
     for (size_t i = 0; i < s->ncomps; i++)
         if (get_outputs(m, (int)i, err)) return -1;

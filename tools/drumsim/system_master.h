@@ -30,12 +30,12 @@ typedef struct {
     long n;
     ds_table *out;
     int progress;
-    double *cpu;    /* per component: seconds spent in its fmi2DoStep (wall clock) */
+    double *cpu;     /* per component: seconds spent in its fmi2DoStep (wall clock) */
     int initialized; /* every component left initialization mode */
 } ds_sysim;
 
-int ds_sysim_start(ds_sysim *m, ds_system *sys, const ds_sys_plan *sp, ds_order order, int log_calls,
-                   int logging_on, ds_table *out, char *err);
+int ds_sysim_start(ds_sysim *m, ds_system *sys, const ds_sys_plan *sp, ds_order order, int log_calls, int logging_on,
+                   ds_table *out, char *err);
 int ds_sysim_run(ds_sysim *m, char *err);
 int ds_sysim_end(ds_sysim *m, char *err);
 

@@ -54,7 +54,8 @@ static void build_md(const ds_system *s, ds_sys_plan *sp)
     for (size_t i = 0; i < s->ncomps; i++) {
         const model_description *c = &s->comps[i].f.md;
         if (!c->cs.can_handle_variable_step) md->cs.can_handle_variable_step = 0;
-        if (c->de.has_step && (!md->de.has_step || c->de.step < md->de.step)) md->de.has_step = 1, md->de.step = c->de.step;
+        if (c->de.has_step && (!md->de.has_step || c->de.step < md->de.step))
+            md->de.has_step = 1, md->de.step = c->de.step;
     }
 }
 
@@ -83,8 +84,10 @@ static int add_comp_setting(const ds_system *s, ds_sys_plan *sp, size_t *cap, in
     if (ds_resolve_setting(&s->comps[comp].f.md, name, value, where, &set, err)) return -1;
     long line;
     if (driven(s, comp, set.v, &line))
-        return ds_fail(err, "%s: %s.%s is driven by the connection on SystemStructure.ssd line %ld: expected a "
-                       "parameter or an unconnected input", origin, s->comps[comp].sc->name, set.v->name, line);
+        return ds_fail(err,
+                       "%s: %s.%s is driven by the connection on SystemStructure.ssd line %ld: expected a "
+                       "parameter or an unconnected input",
+                       origin, s->comps[comp].sc->name, set.v->name, line);
     ds_comp_setting *c = DS_PUSH(sp->sets, sp->nsets, *cap);
     c->comp = comp;
     c->set = set;

@@ -63,7 +63,8 @@ int ds_quantity_to_value(const model_description *md, const md_variable *v, cons
     const md_display_unit *du = md_find_display_unit(u, q->unit);
     if (du) {
         if (du->factor == 0)
-            return ds_fail(err, "display unit '%s' of '%s' has factor 0, expected a non-zero factor", du->name, v->name);
+            return ds_fail(err, "display unit '%s' of '%s' has factor 0, expected a non-zero factor", du->name,
+                           v->name);
         *value = (q->num - du->offset) / du->factor;
         return 0;
     }
@@ -85,6 +86,8 @@ void ds_format_display(const model_description *md, const md_variable *v, double
     ds_display d = ds_display_of(md, v);
     const char *name = d.display ? d.display : d.unit;
     double shown = d.display ? ds_to_display(&d, value) : value;
-    if (name && name[0]) snprintf(buf, n, "%.10g %s", shown, name);
-    else snprintf(buf, n, "%.10g", shown);
+    if (name && name[0])
+        snprintf(buf, n, "%.10g %s", shown, name);
+    else
+        snprintf(buf, n, "%.10g", shown);
 }

@@ -147,8 +147,10 @@ const char *ds_clip(const char *s, size_t max)
         unsigned char c = (unsigned char)s[n];
         b[n] = (c < 0x20 || c == 0x7f) ? '?' : (char)c;
     }
-    if (s[n]) memcpy(b + n, "...", 4);
-    else b[n] = '\0';
+    if (s[n])
+        memcpy(b + n, "...", 4);
+    else
+        b[n] = '\0';
     return b;
 }
 
@@ -177,8 +179,10 @@ size_t ds_names_find(const ds_name_ref *refs, size_t n, const char *name)
     size_t lo = 0, hi = n; /* the first ref whose name is not below name */
     while (lo < hi) {
         size_t mid = lo + (hi - lo) / 2;
-        if (strcmp(refs[mid].name, name) < 0) lo = mid + 1;
-        else hi = mid;
+        if (strcmp(refs[mid].name, name) < 0)
+            lo = mid + 1;
+        else
+            hi = mid;
     }
     return lo < n && strcmp(refs[lo].name, name) == 0 ? refs[lo].at : (size_t)-1;
 }

@@ -22,8 +22,7 @@ char *ds_sprintf(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
 
 /* Grows array *items (element size elem) so that it holds at least need elements. */
 void ds_grow(void **items, size_t *cap, size_t need, size_t elem);
-#define DS_PUSH(arr, n, cap) \
-    (ds_grow((void **)&(arr), &(cap), (n) + 1, sizeof *(arr)), &(arr)[(n)++])
+#define DS_PUSH(arr, n, cap) (ds_grow((void **)&(arr), &(cap), (n) + 1, sizeof *(arr)), &(arr)[(n)++])
 
 /* Whole-file read with a size limit; adds a terminating NUL (not counted in *len). */
 int ds_read_file(const char *path, size_t limit, char **data, size_t *len, char *err);

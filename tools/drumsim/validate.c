@@ -56,7 +56,8 @@ static void check_unique(const model_description *md, ds_diag *d)
     for (size_t i = 1; i < n; i++) {
         const md_variable *a = ix[i - 1], *b = ix[i];
         if (strcmp(a->name, b->name) == 0)
-            ERR(1, b->line, "variable name '%s' (line %ld) is already used by the variable on line %ld: expected unique names",
+            ERR(1, b->line,
+                "variable name '%s' (line %ld) is already used by the variable on line %ld: expected unique names",
                 ds_clip(b->name, 60), b->line, a->line);
     }
     for (size_t i = 0; i < n; i++) ix[i] = &md->vars[i];
@@ -93,12 +94,12 @@ static const char *combination_problem(md_causality c, md_variability v)
 {
     switch (c) {
     case MD_PARAMETER:
-    case MD_CALCULATED_PARAMETER:
-        return (v == MD_FIXED || v == MD_TUNABLE) ? NULL : "parameters are fixed or tunable";
+    case MD_CALCULATED_PARAMETER: return (v == MD_FIXED || v == MD_TUNABLE) ? NULL : "parameters are fixed or tunable";
     case MD_INPUT: return (v == MD_DISCRETE || v == MD_CONTINUOUS) ? NULL : "inputs are discrete or continuous";
     case MD_OUTPUT:
-        return (v == MD_CONSTANT || v == MD_DISCRETE || v == MD_CONTINUOUS) ? NULL
-                                                                              : "outputs are constant, discrete or continuous";
+        return (v == MD_CONSTANT || v == MD_DISCRETE || v == MD_CONTINUOUS)
+                   ? NULL
+                   : "outputs are constant, discrete or continuous";
     case MD_LOCAL: return NULL;
     case MD_INDEPENDENT: return v == MD_CONTINUOUS ? NULL : "the independent variable is continuous";
     }
@@ -135,26 +136,34 @@ static void check_variable(const model_description *md, const md_variable *v, ds
         if (!(ok & (1u << v->initial))) {
             char list[64] = "";
             for (int i = MD_EXACT; i <= MD_CALCULATED; i++)
-                if (ok & (1u << i)) snprintf(list + strlen(list), sizeof list - strlen(list), "%s%s", list[0] ? ", " : "", md_initial_name((md_initial)i));
-            ERR(0, v->line, "variable '%s' (line %ld): initial=\"%s\" is not allowed for causality=\"%s\", variability=\"%s\" (expected %s)",
+                if (ok & (1u << i))
+                    snprintf(list + strlen(list), sizeof list - strlen(list), "%s%s", list[0] ? ", " : "",
+                             md_initial_name((md_initial)i));
+            ERR(0, v->line,
+                "variable '%s' (line %ld): initial=\"%s\" is not allowed for causality=\"%s\", variability=\"%s\" (expected %s)",
                 nm, v->line, md_initial_name(v->initial), md_causality_name(v->causality),
                 md_variability_name(v->variability), list[0] ? list : "no initial attribute");
         }
     }
     if (v->variability == MD_CONTINUOUS && v->type != MD_REAL)
-        ERR(0, v->line, "variable '%s' (line %ld) is %s with variability=\"continuous\" (the default): only Real variables "
-            "may be continuous, expected discrete, fixed, tunable or constant", nm, v->line, md_type_name(v->type));
+        ERR(0, v->line,
+            "variable '%s' (line %ld) is %s with variability=\"continuous\" (the default): only Real variables "
+            "may be continuous, expected discrete, fixed, tunable or constant",
+            nm, v->line, md_type_name(v->type));
     if (v->causality == MD_INDEPENDENT && v->type != MD_REAL)
-        ERR(0, v->line, "independent variable '%s' (line %ld) is %s, expected Real", nm, v->line, md_type_name(v->type));
+        ERR(0, v->line, "independent variable '%s' (line %ld) is %s, expected Real", nm, v->line,
+            md_type_name(v->type));
 
     int needs_start = v->initial == MD_EXACT || v->initial == MD_APPROX || v->causality == MD_INPUT ||
                       v->causality == MD_PARAMETER || v->variability == MD_CONSTANT;
     if (needs_start && !v->start)
-        ERR(0, v->line, "variable '%s' (line %ld, causality=\"%s\", initial=\"%s\") has no start value: expected a start attribute",
+        ERR(0, v->line,
+            "variable '%s' (line %ld, causality=\"%s\", initial=\"%s\") has no start value: expected a start attribute",
             nm, v->line, md_causality_name(v->causality), md_initial_name(v->initial));
     if (v->start && v->initial == MD_CALCULATED)
-        ERR(0, v->line, "variable '%s' (line %ld) has initial=\"calculated\" and a start value: expected no start attribute",
-            nm, v->line);
+        ERR(0, v->line,
+            "variable '%s' (line %ld) has initial=\"calculated\" and a start value: expected no start attribute", nm,
+            v->line);
     if (v->start && v->causality == MD_INDEPENDENT)
         ERR(0, v->line, "independent variable '%s' (line %ld) has a start value: expected none", nm, v->line);
 
@@ -163,32 +172,37 @@ static void check_variable(const model_description *md, const md_variable *v, ds
     snprintf(what, sizeof what, "variable '%s' (line %ld)", nm, v->line);
     check_finite_bounds(d, v->line, what, a);
     if (v->start && v->type == MD_REAL && isnan(v->start_num))
-        ERR(0, v->line, "variable '%s' (line %ld): start=%s, expected a number (not NaN)", nm, v->line, ds_clip(v->start, 30));
+        ERR(0, v->line, "variable '%s' (line %ld): start=%s, expected a number (not NaN)", nm, v->line,
+            ds_clip(v->start, 30));
     if (a->has_min && a->has_max && a->min > a->max)
-        ERR(0, v->line, "variable '%s' (line %ld): min=%.17g exceeds max=%.17g, expected min <= max", nm, v->line, a->min, a->max);
+        ERR(0, v->line, "variable '%s' (line %ld): min=%.17g exceeds max=%.17g, expected min <= max", nm, v->line,
+            a->min, a->max);
     if (v->start && v->type != MD_STRING && v->type != MD_BOOLEAN) {
         if (a->has_min && v->start_num < a->min)
-            ERR(0, v->line, "variable '%s' (line %ld): start=%.17g is below min=%.17g", nm, v->line, v->start_num, a->min);
+            ERR(0, v->line, "variable '%s' (line %ld): start=%.17g is below min=%.17g", nm, v->line, v->start_num,
+                a->min);
         if (a->has_max && v->start_num > a->max)
-            ERR(0, v->line, "variable '%s' (line %ld): start=%.17g is above max=%.17g", nm, v->line, v->start_num, a->max);
+            ERR(0, v->line, "variable '%s' (line %ld): start=%.17g is above max=%.17g", nm, v->line, v->start_num,
+                a->max);
     }
 
     if (v->declared_type) {
         const md_simple_type *t = v->type_index >= 0 ? &md->types[v->type_index] : NULL;
         if (!t)
-            ERR(1, v->line, "variable '%s' (line %ld): declaredType \"%s\" is not defined in <TypeDefinitions>", nm, v->line,
-                ds_clip(v->declared_type, 60));
+            ERR(1, v->line, "variable '%s' (line %ld): declaredType \"%s\" is not defined in <TypeDefinitions>", nm,
+                v->line, ds_clip(v->declared_type, 60));
         else if (t->type != v->type)
-            ERR(1, v->line, "variable '%s' (line %ld) is %s but its declaredType \"%s\" is %s: expected the same type", nm,
-                v->line, md_type_name(v->type), t->name, md_type_name(t->type));
+            ERR(1, v->line, "variable '%s' (line %ld) is %s but its declaredType \"%s\" is %s: expected the same type",
+                nm, v->line, md_type_name(v->type), t->name, md_type_name(t->type));
         else if (v->type == MD_ENUMERATION && v->start) {
             if (!md_enum_has_value(t, (long)v->start_num)) /* read_start checked the 32-bit range */
                 ERR(0, v->line, "variable '%s' (line %ld): start=%s is not a value of enumeration \"%s\"", nm, v->line,
                     ds_clip(v->start, 30), t->name);
         }
     } else if (v->type == MD_ENUMERATION) {
-        ERR(1, v->line, "Enumeration variable '%s' (line %ld) has no declaredType: expected the name of an enumeration type",
-            nm, v->line);
+        ERR(1, v->line,
+            "Enumeration variable '%s' (line %ld) has no declaredType: expected the name of an enumeration type", nm,
+            v->line);
     }
 
     if (v->type == MD_REAL && v->a.unit) {
@@ -198,8 +212,8 @@ static void check_variable(const model_description *md, const md_variable *v, ds
                 ds_clip(v->a.unit, 40));
         else if (v->a.display_unit) {
             if (!md_find_display_unit(u, v->a.display_unit))
-                ERR(0, v->line, "variable '%s' (line %ld): displayUnit \"%s\" is not a <DisplayUnit> of unit \"%s\"", nm,
-                    v->line, ds_clip(v->a.display_unit, 40), u->name);
+                ERR(0, v->line, "variable '%s' (line %ld): displayUnit \"%s\" is not a <DisplayUnit> of unit \"%s\"",
+                    nm, v->line, ds_clip(v->a.display_unit, 40), u->name);
         }
     } else if (v->type == MD_REAL && v->a.display_unit) {
         ERR(0, v->line, "variable '%s' (line %ld) has displayUnit \"%s\" but no unit: expected a unit too", nm, v->line,
@@ -208,11 +222,12 @@ static void check_variable(const model_description *md, const md_variable *v, ds
 
     if (v->derivative) {
         if (v->derivative > md->nvars)
-            ERR(0, v->line, "variable '%s' (line %ld): derivative=%u is not a variable index (expected 1..%zu)", nm, v->line,
-                v->derivative, md->nvars);
+            ERR(0, v->line, "variable '%s' (line %ld): derivative=%u is not a variable index (expected 1..%zu)", nm,
+                v->line, v->derivative, md->nvars);
         else if (md->vars[v->derivative - 1].type != MD_REAL)
-            ERR(0, v->line, "variable '%s' (line %ld): derivative=%u names %s variable '%s', expected a Real one", nm, v->line,
-                v->derivative, md_type_name(md->vars[v->derivative - 1].type), ds_clip(md->vars[v->derivative - 1].name, 60));
+            ERR(0, v->line, "variable '%s' (line %ld): derivative=%u names %s variable '%s', expected a Real one", nm,
+                v->line, v->derivative, md_type_name(md->vars[v->derivative - 1].type),
+                ds_clip(md->vars[v->derivative - 1].name, 60));
     }
 }
 
@@ -260,13 +275,14 @@ static int cmp_value_ref(const void *a, const void *b)
 static void check_items(const md_simple_type *t, ds_diag *d)
 {
     if (!t->nitems) {
-        ERR(0, t->line, "enumeration type \"%s\" (line %ld) has no <Item>: expected at least one", ds_clip(t->name, 40), t->line);
+        ERR(0, t->line, "enumeration type \"%s\" (line %ld) has no <Item>: expected at least one", ds_clip(t->name, 40),
+            t->line);
         return;
     }
     size_t *dup, k = find_duplicates(t->items, t->nitems, sizeof *t->items, offsetof(md_item, name), &dup);
     for (size_t i = 0; i < k; i++)
-        ERR(0, t->line, "enumeration type \"%s\" (line %ld): item name \"%s\" is used twice", ds_clip(t->name, 40), t->line,
-            ds_clip(t->items[dup[i]].name, 40));
+        ERR(0, t->line, "enumeration type \"%s\" (line %ld): item name \"%s\" is used twice", ds_clip(t->name, 40),
+            t->line, ds_clip(t->items[dup[i]].name, 40));
     free(dup);
     value_ref *vals = ds_malloc(t->nitems * sizeof *vals);
     for (size_t i = 0; i < t->nitems; i++) vals[i].value = t->items[i].value, vals[i].at = i;
@@ -283,7 +299,8 @@ static void check_units_and_types(const model_description *md, ds_diag *d)
     size_t *dup, k = find_duplicates(md->units, md->nunits, sizeof *md->units, offsetof(md_unit, name), &dup);
     for (size_t i = 0; i < k; i++) {
         const md_unit *u = &md->units[dup[i]];
-        ERR(0, u->line, "unit \"%s\" (line %ld) is declared twice: expected unique unit names", ds_clip(u->name, 40), u->line);
+        ERR(0, u->line, "unit \"%s\" (line %ld) is declared twice: expected unique unit names", ds_clip(u->name, 40),
+            u->line);
     }
     free(dup);
     for (size_t i = 0; i < md->nunits; i++) {
@@ -293,7 +310,8 @@ static void check_units_and_types(const model_description *md, ds_diag *d)
         check_finite(d, u->line, what, "factor", u->factor);
         check_finite(d, u->line, what, "offset", u->offset);
         if (u->has_base && u->factor == 0)
-            ERR(0, u->line, "unit \"%s\" (line %ld): BaseUnit factor=0, expected a non-zero factor", ds_clip(u->name, 40), u->line);
+            ERR(0, u->line, "unit \"%s\" (line %ld): BaseUnit factor=0, expected a non-zero factor",
+                ds_clip(u->name, 40), u->line);
         for (size_t j = 0; j < u->ndisplay; j++) {
             const md_display_unit *du = &u->display[j];
             snprintf(what, sizeof what, "unit \"%s\" (line %ld): DisplayUnit \"%s\"", ds_clip(u->name, 40), u->line,
@@ -306,14 +324,15 @@ static void check_units_and_types(const model_description *md, ds_diag *d)
         }
         k = find_duplicates(u->display, u->ndisplay, sizeof *u->display, offsetof(md_display_unit, name), &dup);
         for (size_t j = 0; j < k; j++)
-            ERR(0, u->line, "unit \"%s\" (line %ld): DisplayUnit \"%s\" is declared twice", ds_clip(u->name, 40), u->line,
-                ds_clip(u->display[dup[j]].name, 40));
+            ERR(0, u->line, "unit \"%s\" (line %ld): DisplayUnit \"%s\" is declared twice", ds_clip(u->name, 40),
+                u->line, ds_clip(u->display[dup[j]].name, 40));
         free(dup);
     }
     k = find_duplicates(md->types, md->ntypes, sizeof *md->types, offsetof(md_simple_type, name), &dup);
     for (size_t i = 0; i < k; i++) {
         const md_simple_type *t = &md->types[dup[i]];
-        ERR(1, t->line, "type \"%s\" (line %ld) is defined twice: expected unique type names", ds_clip(t->name, 40), t->line);
+        ERR(1, t->line, "type \"%s\" (line %ld) is defined twice: expected unique type names", ds_clip(t->name, 40),
+            t->line);
     }
     free(dup);
     for (size_t i = 0; i < md->ntypes; i++) {
@@ -322,8 +341,8 @@ static void check_units_and_types(const model_description *md, ds_diag *d)
         snprintf(what, sizeof what, "type \"%s\" (line %ld)", ds_clip(t->name, 40), t->line);
         check_finite_bounds(d, t->line, what, &t->a);
         if (t->type == MD_REAL && t->a.unit && !md_find_unit(md, t->a.unit))
-            ERR(0, t->line, "type \"%s\" (line %ld): unit \"%s\" is not declared in <UnitDefinitions>", ds_clip(t->name, 40),
-                t->line, ds_clip(t->a.unit, 40));
+            ERR(0, t->line, "type \"%s\" (line %ld): unit \"%s\" is not declared in <UnitDefinitions>",
+                ds_clip(t->name, 40), t->line, ds_clip(t->a.unit, 40));
         if (t->type == MD_ENUMERATION) check_items(t, d);
     }
 }
@@ -337,22 +356,22 @@ static void check_list(const model_description *md, const char *what, const md_u
     for (size_t i = 0; i < n; i++) {
         const md_unknown *k = &u[i];
         if (k->index < 1 || k->index > md->nvars) {
-            ERR(1, k->line, "ModelStructure/%s line %ld: index=%u is not a variable index (expected 1..%zu)", what, k->line,
-                k->index, md->nvars);
+            ERR(1, k->line, "ModelStructure/%s line %ld: index=%u is not a variable index (expected 1..%zu)", what,
+                k->line, k->index, md->nvars);
             continue;
         }
         if (marks[k->index - 1])
             ERR(0, k->line, "ModelStructure/%s line %ld: index=%u ('%s') is listed twice, expected once", what, k->line,
                 k->index, ds_clip(md->vars[k->index - 1].name, 60));
         else if (k->index < prev)
-            WARN(k->line, "ModelStructure/%s line %ld: index=%u follows index=%u, expected ascending order", what, k->line,
-                 k->index, prev);
+            WARN(k->line, "ModelStructure/%s line %ld: index=%u follows index=%u, expected ascending order", what,
+                 k->line, k->index, prev);
         marks[k->index - 1] = 1;
         prev = k->index;
         for (size_t j = 0; j < k->ndeps; j++)
             if (k->deps[j] < 1 || k->deps[j] > md->nvars)
-                ERR(0, k->line, "ModelStructure/%s line %ld: dependency %u is not a variable index (expected 1..%zu)", what,
-                    k->line, k->deps[j], md->nvars);
+                ERR(0, k->line, "ModelStructure/%s line %ld: dependency %u is not a variable index (expected 1..%zu)",
+                    what, k->line, k->deps[j], md->nvars);
         /* FMI 2.0 section 2.2.8: an output or a derivative depends directly only on inputs and
          * continuous states; the rest of its value comes through the state. */
         if (deps_known)
@@ -362,15 +381,17 @@ static void check_list(const model_description *md, const char *what, const md_u
                 int is_state = 0;
                 for (size_t v = 0; v < md->nvars && !is_state; v++) is_state = md->vars[v].derivative == dj;
                 if (!is_state)
-                    ERR(0, k->line, "ModelStructure/%s line %ld: index=%u ('%s') depends on '%s' (index %u), which is "
-                        "neither an input nor a continuous state: expected only those", what, k->line, k->index,
-                        ds_clip(md->vars[k->index - 1].name, 60), ds_clip(md->vars[dj - 1].name, 60), dj);
+                    ERR(0, k->line,
+                        "ModelStructure/%s line %ld: index=%u ('%s') depends on '%s' (index %u), which is "
+                        "neither an input nor a continuous state: expected only those",
+                        what, k->line, k->index, ds_clip(md->vars[k->index - 1].name, 60),
+                        ds_clip(md->vars[dj - 1].name, 60), dj);
             }
         if (k->kinds_given && !k->deps_given)
             ERR(0, k->line, "ModelStructure/%s line %ld: dependenciesKind without dependencies", what, k->line);
         else if (k->kinds_given && k->nkinds != k->ndeps)
-            ERR(0, k->line, "ModelStructure/%s line %ld: %zu dependenciesKind for %zu dependencies, expected as many", what,
-                k->line, k->nkinds, k->ndeps);
+            ERR(0, k->line, "ModelStructure/%s line %ld: %zu dependenciesKind for %zu dependencies, expected as many",
+                what, k->line, k->nkinds, k->ndeps);
     }
 }
 
@@ -386,13 +407,16 @@ static void check_structure(const model_description *md, ds_diag *d)
         const md_variable *v = &md->vars[i];
         int is_out = v->causality == MD_OUTPUT;
         if (is_out && !out[i])
-            ERR(0, md->line_model_structure, "output '%s' (line %ld) is missing from ModelStructure/Outputs: expected every output listed",
+            ERR(0, md->line_model_structure,
+                "output '%s' (line %ld) is missing from ModelStructure/Outputs: expected every output listed",
                 ds_clip(v->name, 60), v->line);
         if (!is_out && out[i])
-            ERR(0, md->line_model_structure, "ModelStructure/Outputs lists '%s' (line %ld), whose causality is \"%s\": expected outputs only",
+            ERR(0, md->line_model_structure,
+                "ModelStructure/Outputs lists '%s' (line %ld), whose causality is \"%s\": expected outputs only",
                 ds_clip(v->name, 60), v->line, md_causality_name(v->causality));
         if (der[i] && !v->derivative)
-            ERR(0, md->line_model_structure, "ModelStructure/Derivatives lists '%s' (line %ld), which has no derivative attribute",
+            ERR(0, md->line_model_structure,
+                "ModelStructure/Derivatives lists '%s' (line %ld), which has no derivative attribute",
                 ds_clip(v->name, 60), v->line);
         if (is_out && (v->initial == MD_APPROX || v->initial == MD_CALCULATED)) expect_ini[i] = 1;
         if (v->causality == MD_CALCULATED_PARAMETER) expect_ini[i] = 1;
@@ -408,10 +432,12 @@ static void check_structure(const model_description *md, ds_diag *d)
     for (size_t i = 0; i < n; i++) {
         const md_variable *v = &md->vars[i];
         if (expect_ini[i] && !ini[i])
-            ERR(0, md->line_model_structure, "'%s' (line %ld, causality=\"%s\", initial=\"%s\") is missing from ModelStructure/InitialUnknowns",
+            ERR(0, md->line_model_structure,
+                "'%s' (line %ld, causality=\"%s\", initial=\"%s\") is missing from ModelStructure/InitialUnknowns",
                 ds_clip(v->name, 60), v->line, md_causality_name(v->causality), md_initial_name(v->initial));
         if (!expect_ini[i] && ini[i])
-            ERR(0, md->line_model_structure, "ModelStructure/InitialUnknowns lists '%s' (line %ld, causality=\"%s\", initial=\"%s\"), "
+            ERR(0, md->line_model_structure,
+                "ModelStructure/InitialUnknowns lists '%s' (line %ld, causality=\"%s\", initial=\"%s\"), "
                 "expected only outputs and states with initial approx or calculated and calculated parameters",
                 ds_clip(v->name, 60), v->line, md_causality_name(v->causality), md_initial_name(v->initial));
     }
@@ -466,7 +492,9 @@ static void collect_schema_error(void *ctx, xmlErrorPtr e)
     snprintf(msg, sizeof msg, "%s", e->message);
     size_t n = strlen(msg);
     while (n && (msg[n - 1] == '\n' || msg[n - 1] == ' ')) msg[--n] = '\0';
-    if (d->n < 200) ds_diag_add(d, e->level == XML_ERR_WARNING ? DS_WARNING : DS_ERROR, 0, e->line, "XSD line %d: %s", e->line, msg);
+    if (d->n < 200)
+        ds_diag_add(d, e->level == XML_ERR_WARNING ? DS_WARNING : DS_ERROR, 0, e->line, "XSD line %d: %s", e->line,
+                    msg);
 }
 
 static void ignore_error(void *ctx, xmlErrorPtr e)
@@ -492,14 +520,16 @@ int ds_validate_xsd(const char *xml, size_t len, const char *xsd_dir, ds_diag *d
     if (!schema) return ds_fail(err, "the schema in '%s' does not load (expected the FMI 2.0 XSD files)", xsd_dir);
     int rc = 0;
     xmlDocPtr doc = len <= 2147483647u ? xmlReadMemory(xml, (int)len, "modelDescription.xml", NULL,
-                                                      XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING)
+                                                       XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING)
                                        : NULL;
-    if (!doc) rc = ds_fail(err, "modelDescription.xml is not well-formed XML");
+    if (!doc)
+        rc = ds_fail(err, "modelDescription.xml is not well-formed XML");
     else {
         xmlSchemaValidCtxtPtr vc = xmlSchemaNewValidCtxt(schema);
         xmlSchemaSetValidStructuredErrors(vc, collect_schema_error, d);
         int r = xmlSchemaValidateDoc(vc, doc);
-        if (r < 0) rc = ds_fail(err, "libxml2 could not run the schema validation (internal error %d)", r);
+        if (r < 0)
+            rc = ds_fail(err, "libxml2 could not run the schema validation (internal error %d)", r);
         else if (r > 0 && !ds_diag_count(d, DS_ERROR))
             ds_diag_add(d, DS_ERROR, 0, 0, "XSD: modelDescription.xml does not conform to the FMI 2.0 schema");
         xmlSchemaFreeValidCtxt(vc);

@@ -11,12 +11,12 @@
 #include <string.h>
 #include <unistd.h>
 
-#define EOCD_LEN 22     /* end of central directory record, without its comment */
-#define LOC64_LEN 20    /* zip64 end of central directory locator */
-#define EOCD64_LEN 56   /* zip64 end of central directory record, without its extensible data */
-#define CDH_LEN 46      /* central directory header, without name, extra field and comment */
+#define EOCD_LEN 22   /* end of central directory record, without its comment */
+#define LOC64_LEN 20  /* zip64 end of central directory locator */
+#define EOCD64_LEN 56 /* zip64 end of central directory record, without its extensible data */
+#define CDH_LEN 46    /* central directory header, without name, extra field and comment */
 #define MAX_COMMENT 65535u
-#define M16 0xFFFFu     /* the zip64 markers */
+#define M16 0xFFFFu /* the zip64 markers */
 #define M32 0xFFFFFFFFu
 
 static uint16_t le16(const unsigned char *p) { return (uint16_t)(p[0] | p[1] << 8); }
@@ -70,7 +70,8 @@ static int place_cd(int fd, uint64_t pos, const unsigned char *rec, cd_place *c,
         uint64_t at = le64(loc + 8), before = pos - LOC64_LEN;
         if (before < EOCD64_LEN || at > before - EOCD64_LEN || read_at(fd, at, r64, EOCD64_LEN) != 0 ||
             le32(r64) != 0x06064b50)
-            return ds_fail(err, "the zip64 end of central directory locator at offset %llu points to offset %llu, "
+            return ds_fail(err,
+                           "the zip64 end of central directory locator at offset %llu points to offset %llu, "
                            "where there is no zip64 end of central directory record: expected one there",
                            (unsigned long long)before, (unsigned long long)at);
         c->n = le64(r64 + 32);
@@ -83,16 +84,19 @@ static int place_cd(int fd, uint64_t pos, const unsigned char *rec, cd_place *c,
     if (c->size > end || c->offset > end - c->size) {
         int marked = le16(rec + 10) == M16 || le32(rec + 12) == M32 || le32(rec + 16) == M32;
         if (marked && !c->zip64)
-            return ds_fail(err, "the end of central directory record at offset %llu marks its entry count, size or "
+            return ds_fail(err,
+                           "the end of central directory record at offset %llu marks its entry count, size or "
                            "offset as zip64 (0xFFFF, 0xFFFFFFFF) but no zip64 end of central directory locator "
                            "precedes it: expected that locator (drumsim reads intact zip64 archives)",
                            (unsigned long long)pos);
-        return ds_fail(err, "the %s at offset %llu places the central directory's %llu bytes at offset %llu, past "
+        return ds_fail(err,
+                       "the %s at offset %llu places the central directory's %llu bytes at offset %llu, past "
                        "the record: expected the central directory before it",
                        which, (unsigned long long)end, (unsigned long long)c->size, (unsigned long long)c->offset);
     }
     if (c->n > c->size / CDH_LEN)
-        return ds_fail(err, "the %s at offset %llu declares %llu entries, more than its central directory of %llu "
+        return ds_fail(err,
+                       "the %s at offset %llu declares %llu entries, more than its central directory of %llu "
                        "bytes holds: expected at most %llu (%d bytes each at least)",
                        which, (unsigned long long)c->rec, (unsigned long long)c->n, (unsigned long long)c->size,
                        (unsigned long long)(c->size / CDH_LEN), CDH_LEN);
@@ -101,7 +105,8 @@ static int place_cd(int fd, uint64_t pos, const unsigned char *rec, cd_place *c,
                        (unsigned long long)c->rec, (unsigned long long)c->n, DS_ZIP_MAX_ENTRIES);
     unsigned char sig[4];
     if (c->n > 0 && (read_at(fd, c->offset, sig, 4) != 0 || le32(sig) != 0x02014b50))
-        return ds_fail(err, "the %s at offset %llu places the central directory at offset %llu, where no central "
+        return ds_fail(err,
+                       "the %s at offset %llu places the central directory at offset %llu, where no central "
                        "directory header is: expected one there",
                        which, (unsigned long long)c->rec, (unsigned long long)c->offset);
     return 0;
@@ -139,11 +144,13 @@ static int zip64_fields(zcd_entry *e, const char *name, unsigned disk, const uns
         q += 4 + len;
     }
     if (!data)
-        return ds_fail(err, "central directory entry %zu '%s' marks its %s as zip64 (0xFFFFFFFF) but has no zip64 "
+        return ds_fail(err,
+                       "central directory entry %zu '%s' marks its %s as zip64 (0xFFFFFFFF) but has no zip64 "
                        "extra field with %s: expected that field (drumsim reads intact zip64 archives)",
                        i + 1, ds_clip(name, 80), names, k > 1 ? "their values" : "its value");
     if (dl < need)
-        return ds_fail(err, "central directory entry %zu '%s' marks its %s as zip64 (0xFFFFFFFF), so its zip64 "
+        return ds_fail(err,
+                       "central directory entry %zu '%s' marks its %s as zip64 (0xFFFFFFFF), so its zip64 "
                        "extra field should hold %zu bytes, but it holds %zu: expected at least the marked fields",
                        i + 1, ds_clip(name, 80), names, need, dl);
     size_t q = 0;
@@ -178,14 +185,16 @@ static int read_entries(int fd, const cd_place *c, const zcd_listing *listing, z
             if (c->zip64 || end - p < CDH_LEN || i >= DS_ZIP_MAX_ENTRIES) break;
             if (read_at(fd, p, h, CDH_LEN) != 0 || le32(h) != 0x02014b50) break;
         } else if (end - p < CDH_LEN || read_at(fd, p, h, CDH_LEN) != 0 || le32(h) != 0x02014b50) {
-            rc = ds_fail(err, "central directory entry %zu of %llu has no header at offset %llu: expected the "
+            rc = ds_fail(err,
+                         "central directory entry %zu of %llu has no header at offset %llu: expected the "
                          "entries one after the other in the central directory's %llu bytes",
                          i + 1, (unsigned long long)c->n, (unsigned long long)p, (unsigned long long)c->size);
             break;
         }
         size_t nl = le16(h + 28), xl = le16(h + 30), cl = le16(h + 32);
         if (end - p - CDH_LEN < nl + xl + cl) {
-            rc = ds_fail(err, "central directory entry %zu (name, extra field and comment of %zu bytes) runs past "
+            rc = ds_fail(err,
+                         "central directory entry %zu (name, extra field and comment of %zu bytes) runs past "
                          "the central directory's end at offset %llu: expected it to fit",
                          i + 1, nl + xl + cl, (unsigned long long)end);
             break;
@@ -206,23 +215,28 @@ static int read_entries(int fd, const cd_place *c, const zcd_listing *listing, z
         rc = zip64_fields(e, e->name, le16(h + 34), var + nl, xl, i, err);
         if (rc == 0 && listing &&
             (i >= listing->n || !listing->agrees(listing->ctx, i, (const char *)var, nl, e->csize, e->size)))
-            rc = ds_fail(err, "the %s at offset %llu places a central directory whose entry %zu '%s' (%llu "
+            rc = ds_fail(err,
+                         "the %s at offset %llu places a central directory whose entry %zu '%s' (%llu "
                          "compressed bytes, %llu bytes) is not libzip's entry %zu: expected the central "
-                         "directory libzip reads", which, (unsigned long long)c->rec, i + 1, ds_clip(e->name, 80),
-                         (unsigned long long)e->csize, (unsigned long long)e->size, i + 1);
+                         "directory libzip reads",
+                         which, (unsigned long long)c->rec, i + 1, ds_clip(e->name, 80), (unsigned long long)e->csize,
+                         (unsigned long long)e->size, i + 1);
         p += CDH_LEN + nl + xl + cl;
     }
     free(var);
     if (rc == 0 && z->n > c->n && (z->n & 0xFFFFu) != c->n)
-        rc = ds_fail(err, "the %s at offset %llu declares %llu entries and its central directory holds %zu: "
+        rc = ds_fail(err,
+                     "the %s at offset %llu declares %llu entries and its central directory holds %zu: "
                      "expected that count, or the count modulo 65536 for more than 65535 entries",
                      which, (unsigned long long)c->rec, (unsigned long long)c->n, z->n);
     if (rc == 0 && listing && z->n != listing->n)
-        rc = ds_fail(err, "the %s at offset %llu places a central directory of %zu entries, libzip reads %zu: "
-                     "expected the central directory libzip reads", which, (unsigned long long)c->rec, z->n,
-                     listing->n);
+        rc = ds_fail(err,
+                     "the %s at offset %llu places a central directory of %zu entries, libzip reads %zu: "
+                     "expected the central directory libzip reads",
+                     which, (unsigned long long)c->rec, z->n, listing->n);
     if (rc == 0 && !listing && p != end)
-        rc = ds_fail(err, "the %s at offset %llu declares %llu entries in %llu bytes, but they end at offset %llu, "
+        rc = ds_fail(err,
+                     "the %s at offset %llu declares %llu entries in %llu bytes, but they end at offset %llu, "
                      "%llu bytes before the central directory's end: expected the entries to fill it",
                      which, (unsigned long long)c->rec, (unsigned long long)c->n, (unsigned long long)c->size,
                      (unsigned long long)p, (unsigned long long)(end - p));
@@ -235,8 +249,10 @@ static int read_entries(int fd, const cd_place *c, const zcd_listing *listing, z
 static int find_end(int fd, uint64_t file_size, const zcd_listing *listing, zcd_archive *z, char *err)
 {
     if (file_size < EOCD_LEN)
-        return ds_fail(err, "it has %llu bytes, fewer than the %d of an end of central directory record: expected "
-                       "a zip archive", (unsigned long long)file_size, EOCD_LEN);
+        return ds_fail(err,
+                       "it has %llu bytes, fewer than the %d of an end of central directory record: expected "
+                       "a zip archive",
+                       (unsigned long long)file_size, EOCD_LEN);
     size_t tail = file_size < EOCD_LEN + MAX_COMMENT ? (size_t)file_size : EOCD_LEN + MAX_COMMENT;
     uint64_t base = file_size - tail;
     unsigned char *buf = ds_malloc(tail);
@@ -256,8 +272,10 @@ static int find_end(int fd, uint64_t file_size, const zcd_listing *listing, zcd_
         tried = 1;
     }
     if (!tried)
-        ds_fail(err, "no end of central directory record in its last %zu bytes: expected one, since every "
-                "zip archive ends with that record", tail);
+        ds_fail(err,
+                "no end of central directory record in its last %zu bytes: expected one, since every "
+                "zip archive ends with that record",
+                tail);
 done:
     free(buf);
     return rc;
@@ -298,27 +316,34 @@ static int entry_span(int fd, uint64_t file_size, const zcd_archive *z, size_t i
     const char *name = ds_clip(e->name, 80);
     uint64_t cd = z->cd_offset;
     if (e->csize > file_size)
-        return ds_fail(err, "entry '%s' declares %llu compressed bytes, more than the archive's %llu bytes: expected "
-                       "an intact archive", name, (unsigned long long)e->csize, (unsigned long long)file_size);
+        return ds_fail(err,
+                       "entry '%s' declares %llu compressed bytes, more than the archive's %llu bytes: expected "
+                       "an intact archive",
+                       name, (unsigned long long)e->csize, (unsigned long long)file_size);
     if (cd < LOCH_LEN || e->offset > cd - LOCH_LEN)
-        return ds_fail(err, "entry '%s' has its local header at offset %llu, which does not end before the central "
-                       "directory at offset %llu: expected every entry before the central directory", name,
-                       (unsigned long long)e->offset, (unsigned long long)cd);
+        return ds_fail(err,
+                       "entry '%s' has its local header at offset %llu, which does not end before the central "
+                       "directory at offset %llu: expected every entry before the central directory",
+                       name, (unsigned long long)e->offset, (unsigned long long)cd);
     unsigned char h[LOCH_LEN];
     if (read_at(fd, e->offset, h, LOCH_LEN) != 0) return read_fail(err, e->offset, LOCH_LEN);
     if (le32(h) != 0x04034b50)
-        return ds_fail(err, "entry '%s' has no local header at offset %llu, where the central directory places it: "
-                       "expected one there", name, (unsigned long long)e->offset);
+        return ds_fail(err,
+                       "entry '%s' has no local header at offset %llu, where the central directory places it: "
+                       "expected one there",
+                       name, (unsigned long long)e->offset);
     uint64_t data = e->offset + LOCH_LEN + le16(h + 26) + le16(h + 28);
     if (data > cd)
-        return ds_fail(err, "entry '%s' has a local header at offset %llu whose name and extra field run to offset "
+        return ds_fail(err,
+                       "entry '%s' has a local header at offset %llu whose name and extra field run to offset "
                        "%llu, past the central directory at offset %llu: expected every entry before the central "
-                       "directory", name, (unsigned long long)e->offset, (unsigned long long)data,
-                       (unsigned long long)cd);
+                       "directory",
+                       name, (unsigned long long)e->offset, (unsigned long long)data, (unsigned long long)cd);
     if (e->csize > cd - data)
-        return ds_fail(err, "entry '%s' declares %llu compressed bytes from offset %llu, which run %llu bytes past the "
-                       "start of the central directory at offset %llu: expected its data to end before it", name,
-                       (unsigned long long)e->csize, (unsigned long long)data,
+        return ds_fail(err,
+                       "entry '%s' declares %llu compressed bytes from offset %llu, which run %llu bytes past the "
+                       "start of the central directory at offset %llu: expected its data to end before it",
+                       name, (unsigned long long)e->csize, (unsigned long long)data,
                        (unsigned long long)(e->csize - (cd - data)), (unsigned long long)cd);
     s->start = e->offset;
     s->end = data + e->csize;
@@ -336,7 +361,8 @@ int zcd_check_data(int fd, uint64_t file_size, const zcd_archive *z, char *err)
         qsort(s, z->n, sizeof *s, cmp_span);
         for (size_t k = 0; k + 1 < z->n && rc == 0; k++)
             if (s[k].end > s[k + 1].start)
-                rc = ds_fail(err, "entries '%s' and '%s' overlap: the first spans offsets %llu to %llu, the second "
+                rc = ds_fail(err,
+                             "entries '%s' and '%s' overlap: the first spans offsets %llu to %llu, the second "
                              "begins at %llu: expected every entry's header and data apart from the others'",
                              ds_clip(z->entries[s[k].i].name, 80), ds_clip(z->entries[s[k + 1].i].name, 80),
                              (unsigned long long)s[k].start, (unsigned long long)s[k].end,

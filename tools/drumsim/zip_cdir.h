@@ -12,8 +12,8 @@
 #include <stdint.h>
 
 typedef struct {
-    char *name;                    /* the raw name, clipped to ZCD_NAME_MAX bytes (for messages) */
-    uint64_t size, csize, offset;  /* uncompressed and compressed size, local header offset */
+    char *name;                   /* the raw name, clipped to ZCD_NAME_MAX bytes (for messages) */
+    uint64_t size, csize, offset; /* uncompressed and compressed size, local header offset */
 } zcd_entry;
 
 #define ZCD_NAME_MAX 200

@@ -79,9 +79,11 @@ int main(int argc, char **argv)
             omega = v;
             continue;
         }
-        if ((len == 9 && strncmp(argv[a], "avalanche", 9) == 0) || (len == 9 && strncmp(argv[a], "snapshots", 9) == 0)) {
+        if ((len == 9 && strncmp(argv[a], "avalanche", 9) == 0) ||
+            (len == 9 && strncmp(argv[a], "snapshots", 9) == 0)) {
             if (!(v >= 1.0 && v <= 1000.0) || v != (int)v) {
-                fprintf(stderr, "avalanche_profiles: %.*s = %g, expected a whole number in [1, 1000]\n", (int)len, argv[a], v);
+                fprintf(stderr, "avalanche_profiles: %.*s = %g, expected a whole number in [1, 1000]\n", (int)len,
+                        argv[a], v);
                 return 2;
             }
             *(argv[a][0] == 'a' ? &k : &snapshots) = (int)v;

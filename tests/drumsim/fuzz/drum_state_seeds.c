@@ -50,8 +50,11 @@ static int write_seed(const char *dir, const char *name, int N, drum *m)
     bad = !f || fwrite(b, 1, n + 1, f) != n + 1;
     if (f && fclose(f) != 0) bad = 1;
     free(b);
-    if (bad) fprintf(stderr, "drum_state_seeds: cannot write %s\n", path);
-    else printf("%s: N = %d, t = %.3f s, %s\n", path, N, drum_time(m), output(m, DRUM_Y_flowing) ? "flowing" : "at rest");
+    if (bad)
+        fprintf(stderr, "drum_state_seeds: cannot write %s\n", path);
+    else
+        printf("%s: N = %d, t = %.3f s, %s\n", path, N, drum_time(m),
+               output(m, DRUM_Y_flowing) ? "flowing" : "at rest");
     return bad;
 }
 

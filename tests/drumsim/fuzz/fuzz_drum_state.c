@@ -23,8 +23,8 @@
 #define PARAMS_AT 16u /* src/drum_state.c: the parameters follow the 16-byte header */
 
 typedef struct {
-    int errors;      /* DRUM_LOG_ERROR messages seen */
-    int malformed;   /* a message that is empty or more than one line */
+    int errors;    /* DRUM_LOG_ERROR messages seen */
+    int malformed; /* a message that is empty or more than one line */
 } log_seen;
 
 static void logger(void *ctx, drum_log_kind kind, const char *message)
@@ -122,8 +122,10 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     drum *m = instance(N, &l);
     unsigned char *before = saved(m);
     const drum_status st = drum_state_load(m, state, len);
-    if (st != DRUM_OK) refused(m, &l, st, before);
-    else accepted(m, N, &l, state, len);
+    if (st != DRUM_OK)
+        refused(m, &l, st, before);
+    else
+        accepted(m, N, &l, state, len);
     free(before);
     drum_free(m);
     return 0;

@@ -67,27 +67,46 @@ typedef struct {
 static int br_parse(int argc, char **argv, double p[DRUM_P_COUNT], br_opts *o, const char *prog,
                     int (*extra)(const char *name, double v, void *ctx), void *ctx)
 {
-    o->T = 600.0; o->h = 0.01; o->omega = 0.02; o->omega2 = NAN; o->sw = 0.0; o->tmean = NAN; o->diag = 0;
+    o->T = 600.0;
+    o->h = 0.01;
+    o->omega = 0.02;
+    o->omega2 = NAN;
+    o->sw = 0.0;
+    o->tmean = NAN;
+    o->diag = 0;
     o->series = NULL;
     for (int i = 1; i < argc; i++) {
-        if (!strncmp(argv[i], "series=", 7)) { o->series = argv[i] + 7; continue; }
+        if (!strncmp(argv[i], "series=", 7)) {
+            o->series = argv[i] + 7;
+            continue;
+        }
         char name[64];
         double v;
         if (sscanf(argv[i], "%63[^=]=%lf", name, &v) != 2) {
             fprintf(stderr, "%s: argument '%s' is not NAME=VALUE\n", prog, argv[i]);
             return 2;
         }
-        if (!strcmp(name, "T")) o->T = v;
-        else if (!strcmp(name, "h")) o->h = v;
-        else if (!strcmp(name, "Omega")) o->omega = v;
-        else if (!strcmp(name, "Omega2")) o->omega2 = v;
-        else if (!strcmp(name, "switch")) o->sw = v;
-        else if (!strcmp(name, "tmean")) o->tmean = v;
-        else if (!strcmp(name, "diag")) o->diag = v != 0.0;
+        if (!strcmp(name, "T"))
+            o->T = v;
+        else if (!strcmp(name, "h"))
+            o->h = v;
+        else if (!strcmp(name, "Omega"))
+            o->omega = v;
+        else if (!strcmp(name, "Omega2"))
+            o->omega2 = v;
+        else if (!strcmp(name, "switch"))
+            o->sw = v;
+        else if (!strcmp(name, "tmean"))
+            o->tmean = v;
+        else if (!strcmp(name, "diag"))
+            o->diag = v != 0.0;
         else {
             int found = 0;
             for (int k = 0; k < DRUM_P_COUNT; k++)
-                if (!strcmp(drum_param_table()[k].name, name)) { p[k] = v; found = 1; }
+                if (!strcmp(drum_param_table()[k].name, name)) {
+                    p[k] = v;
+                    found = 1;
+                }
             if (!found && extra) found = extra(name, v, ctx);
             if (!found) {
                 fprintf(stderr, "%s: unknown parameter '%s'\n", prog, name);
@@ -164,7 +183,8 @@ static void br_diag_sample(const br_model *mdl, int aggregate)
         const double dist = (j < N - j ? j : N - j) * 2.0 / N; /* to the nearest wall, in R */
         if (dist > reach) reach = dist;
         if (dist < near) near = dist;
-        if (dist >= 0.1) far = 1;
+        if (dist >= 0.1)
+            far = 1;
         else if (aggregate) {
             br_dg.act_wall++;
             br_dg.act_wall_vel += v;
@@ -202,36 +222,51 @@ static int br_run(const br_model *mdl, const br_opts *o, const double p[DRUM_P_C
     const long n = lround(T / h);
     double y[DRUM_Y_COUNT];
     static double cyc_max[BR_MAX_EV], cyc_min[BR_MAX_EV], cum_at_rel[BR_MAX_EV], tcum_at_rel[BR_MAX_EV];
-    for (int k = 0; k < BR_MAX_EV; k++) { cyc_max[k] = -INFINITY; cyc_min[k] = INFINITY; }
+    for (int k = 0; k < BR_MAX_EV; k++) {
+        cyc_max[k] = -INFINITY;
+        cyc_min[k] = INFINITY;
+    }
     /* the series is kept in memory and written after the CPU time is taken */
     double *ser = NULL;
     if (o->series) {
         ser = malloc(sizeof(double) * 4 * (size_t)(n + 1));
-        if (!ser) { fprintf(stderr, "no memory for the series\n"); return 2; }
+        if (!ser) {
+            fprintf(stderr, "no memory for the series\n");
+            return 2;
+        }
     }
     long n_ser = 0;
-    double flux_int = 0.0;   /* rectangle rule, as drum_bench: for mean_flux_ratio */
-    double flux_trap = 0.0, torque_trap = 0.0; /* trapezoid, over [tmean, T] */
-    double tflux_int = 0.0;  /* torque, rectangle rule, for the whole-cycle mean */
+    double flux_int = 0.0;                       /* rectangle rule, as drum_bench: for mean_flux_ratio */
+    double flux_trap = 0.0, torque_trap = 0.0;   /* trapezoid, over [tmean, T] */
+    double tflux_int = 0.0;                      /* torque, rectangle rule, for the whole-cycle mean */
     int seen_rel = 0, seen_stop = 0, status = 0; /* seen_stop: releases whose angle entered cyc_max */
     double w = br_omega_at(o, 0.0);
     mdl->set_omega(mdl->ctx, w);
     mdl->outputs(mdl->ctx, y);
     double prev_flux = y[DRUM_Y_flux], prev_torque = y[DRUM_Y_torque];
-#define BR_SAMPLE(tk)                                                                              \
-    do {                                                                                           \
-        if (ser) {                                                                                 \
-            ser[4 * n_ser] = (tk); ser[4 * n_ser + 1] = y[DRUM_Y_theta];                           \
-            ser[4 * n_ser + 2] = y[DRUM_Y_flux]; ser[4 * n_ser + 3] = y[DRUM_Y_torque]; n_ser++;   \
-        }                                                                                          \
+#define BR_SAMPLE(tk)                                                                                                  \
+    do {                                                                                                               \
+        if (ser) {                                                                                                     \
+            ser[4 * n_ser] = (tk);                                                                                     \
+            ser[4 * n_ser + 1] = y[DRUM_Y_theta];                                                                      \
+            ser[4 * n_ser + 2] = y[DRUM_Y_flux];                                                                       \
+            ser[4 * n_ser + 3] = y[DRUM_Y_torque];                                                                     \
+            n_ser++;                                                                                                   \
+        }                                                                                                              \
     } while (0)
     BR_SAMPLE(0.0);
     const long kmean = lround(o->tmean / h);
     const double c0 = br_cpu_now();
     for (long k = 1; k <= n; k++) {
         const double wk = br_omega_at(o, (k - 1) * h);
-        if (wk != w) { w = wk; mdl->set_omega(mdl->ctx, w); }
-        if (mdl->advance(mdl->ctx, k * h) != 0) { status = 1; break; }
+        if (wk != w) {
+            w = wk;
+            mdl->set_omega(mdl->ctx, w);
+        }
+        if (mdl->advance(mdl->ctx, k * h) != 0) {
+            status = 1;
+            break;
+        }
         mdl->outputs(mdl->ctx, y);
         /* a cycle's maximum: the sampled values and the angle at its release (the pile turns
          * up to the release and the flow pulls it down within milliseconds, so sampling alone
@@ -256,8 +291,10 @@ static int br_run(const br_model *mdl, const br_opts *o, const double p[DRUM_P_C
         prev_flux = y[DRUM_Y_flux];
         prev_torque = y[DRUM_Y_torque];
         if (o->diag) {
-            if (y[DRUM_Y_flowing] != 0.0) br_diag_sample(mdl, k > kmean);
-            else br_diag_stop();
+            if (y[DRUM_Y_flowing] != 0.0)
+                br_diag_sample(mdl, k > kmean);
+            else
+                br_diag_stop();
         }
         BR_SAMPLE(k * h);
     }
@@ -266,7 +303,10 @@ static int br_run(const br_model *mdl, const br_opts *o, const double p[DRUM_P_C
         char ename[1024];
         snprintf(ename, sizeof ename, "%s.events", o->series);
         FILE *fs = fopen(o->series, "w"), *fe = fopen(ename, "w");
-        if (!fs || !fe) { fprintf(stderr, "cannot write %s\n", o->series); return 2; }
+        if (!fs || !fe) {
+            fprintf(stderr, "cannot write %s\n", o->series);
+            return 2;
+        }
         for (long k = 0; k < n_ser; k++)
             fprintf(fs, "%.17g %.17g %.17g %.17g\n", ser[4 * k], ser[4 * k + 1], ser[4 * k + 2], ser[4 * k + 3]);
         for (int k = 0; k < br_ev.n_rel; k++) fprintf(fe, "release %.17g %.17g\n", br_ev.t_rel[k], br_ev.th_rel[k]);
@@ -280,13 +320,15 @@ static int br_run(const br_model *mdl, const br_opts *o, const double p[DRUM_P_C
     counters(mdl->ctx, &steps, &rhs, &jac);
     printf("N=%g rtol=%g u_reg=%g W=%g Omega=%g Omega2=%g switch=%g T=%g h=%g cpu=%.4f rtf=%.1f steps=%.0f "
            "rhs=%.0f jac=%.0f avalanches=%.0f flowing_at_end=%.0f mass=%.3e moment=%.3e",
-           p[DRUM_P_N], p[DRUM_P_rtol], p[DRUM_P_u_reg], p[DRUM_P_W], o->omega, o->omega2, o->sw, T, h, cpu,
-           T / cpu, steps, rhs, jac, y[DRUM_Y_avalanches], y[DRUM_Y_flowing], y[DRUM_Y_mass], y[DRUM_Y_moment]);
+           p[DRUM_P_N], p[DRUM_P_rtol], p[DRUM_P_u_reg], p[DRUM_P_W], o->omega, o->omega2, o->sw, T, h, cpu, T / cpu,
+           steps, rhs, jac, y[DRUM_Y_avalanches], y[DRUM_Y_flowing], y[DRUM_Y_mass], y[DRUM_Y_moment]);
     /* statistics over cycles 1 .. n_rel-2 (complete, not the first), as drum_bench */
     int nc = 0;
     double smax = 0, smin = 0, sstop = 0, sper = 0, sdur = 0;
     for (int k = 1; k + 1 < br_ev.n_rel && k < br_ev.n_stop; k++) {
-        smax += cyc_max[k]; smin += cyc_min[k]; sstop += br_ev.th_stop[k];
+        smax += cyc_max[k];
+        smin += cyc_min[k];
+        sstop += br_ev.th_stop[k];
         sper += br_ev.t_rel[k + 1] - br_ev.t_rel[k];
         sdur += br_ev.t_stop[k] - br_ev.t_rel[k];
         nc++;

@@ -50,7 +50,11 @@ typedef struct {
     int wall_implicit;
 } ex;
 
-static double D_of(const ex *m, double dcoef, double U) { (void)m; return U == 0.0 ? 0.0 : dcoef * pow(fabs(U), 0.4); }
+static double D_of(const ex *m, double dcoef, double U)
+{
+    (void)m;
+    return U == 0.0 ? 0.0 : dcoef * pow(fabs(U), 0.4);
+}
 
 static void release_angles(ex *m)
 {
@@ -120,7 +124,8 @@ static void step(ex *m, double dt)
         const double V = u + dt * a;
         const double r = fabs(V) - fc;
         double un;
-        if (r <= 0.0) un = 0.0;
+        if (r <= 0.0)
+            un = 0.0;
         else {
             un = m->wall_implicit ? solve_wall(r, bw) : r;
             if (V < 0.0) un = -un;
@@ -175,7 +180,8 @@ static int ex_advance(void *ctx, double t_end)
             continue;
         }
         double dt;
-        if (m->dt_fixed > 0.0) dt = m->dt_fixed;
+        if (m->dt_fixed > 0.0)
+            dt = m->dt_fixed;
         else {
             const double ct = cos(m->theta);
             const double c = max_speed(m, ct, m->Dc0 * pow(ct, -0.2));
@@ -183,7 +189,8 @@ static int ex_advance(void *ctx, double t_end)
         }
         const double left = t_end - m->t;
         if (dt >= left * (1.0 - 1e-12)) dt = left;
-        if (m->dt_fixed > 0.0) step(m, dt);
+        if (m->dt_fixed > 0.0)
+            step(m, dt);
         else {
             /* The speed bound is taken at the start of the step; out of rest (U = 0) the layer
              * speeds up within one step, so a step whose end state breaks CFL 1 is redone
@@ -226,7 +233,9 @@ static void ex_outputs(void *ctx, double y[DRUM_Y_COUNT])
         moment += m->x[i] * m->h[i];
         h2 += m->h[i] * m->h[i];
     }
-    mass *= m->dx; moment *= m->dx; h2 *= m->dx;
+    mass *= m->dx;
+    moment *= m->dx;
+    h2 *= m->dx;
     const double dcoef = m->Dc0 * pow(ct, -0.2);
     const double U0 = m->U[N / 2];
     double F = 0.0;
@@ -249,7 +258,11 @@ static void ex_outputs(void *ctx, double y[DRUM_Y_COUNT])
 static int ex_state(void *ctx, int *N, const double **h, const double **U, double *theta, double *dx)
 {
     const ex *m = ctx;
-    *N = m->N; *h = m->h; *U = m->U; *theta = m->theta; *dx = m->dx;
+    *N = m->N;
+    *h = m->h;
+    *U = m->U;
+    *theta = m->theta;
+    *dx = m->dx;
     return 0;
 }
 
@@ -263,10 +276,14 @@ static void ex_counters(void *ctx, double *steps, double *rhs, double *jac)
 static int ex_extra(const char *name, double v, void *ctx)
 {
     ex *m = ctx;
-    if (!strcmp(name, "dt")) m->dt_fixed = v;
-    else if (!strcmp(name, "cmin")) m->cmin = v;
-    else if (!strcmp(name, "wall")) m->wall_implicit = v != 0.0;
-    else return 0;
+    if (!strcmp(name, "dt"))
+        m->dt_fixed = v;
+    else if (!strcmp(name, "cmin"))
+        m->cmin = v;
+    else if (!strcmp(name, "wall"))
+        m->wall_implicit = v != 0.0;
+    else
+        return 0;
     return 1;
 }
 
@@ -281,7 +298,10 @@ int main(int argc, char **argv)
     if (br_parse(argc, argv, p, &o, "explicit_ref", ex_extra, &m)) return 2;
     m.cfl = p[DRUM_P_cfl]; /* the model's parameter, so that cfl=VALUE reaches both codes alike */
     m.N = (int)p[DRUM_P_N];
-    if (m.N < 4 || m.N % 2) { fprintf(stderr, "explicit_ref: N must be even and >= 4\n"); return 2; }
+    if (m.N < 4 || m.N % 2) {
+        fprintf(stderr, "explicit_ref: N must be even and >= 4\n");
+        return 2;
+    }
     m.R = p[DRUM_P_R];
     m.dx = 2.0 * m.R / m.N;
     m.mu1 = tan(p[DRUM_P_theta1]);
@@ -313,10 +333,16 @@ int main(int argc, char **argv)
     /* exact rest: any nonzero speed is motion */
     br_model mdl = {&m, ex_advance, ex_set_omega, ex_outputs, ex_state, m.mu1, 1e-300};
     char extra[160];
-    snprintf(extra, sizeof extra, " method=explicit cfl=%g dt=%g cmin=%g wall_implicit=%d", m.cfl, m.dt_fixed,
-             m.cmin, m.wall_implicit);
+    snprintf(extra, sizeof extra, " method=explicit cfl=%g dt=%g cmin=%g wall_implicit=%d", m.cfl, m.dt_fixed, m.cmin,
+             m.wall_implicit);
     const int st = br_run(&mdl, &o, p, extra, ex_counters);
     fprintf(stderr, "explicit_ref: %ld steps, %ld redone for the CFL bound\n", m.steps, m.redone);
-    free(m.x); free(m.h); free(m.U); free(m.Un); free(m.Q); free(m.h0); free(m.U0);
+    free(m.x);
+    free(m.h);
+    free(m.U);
+    free(m.Un);
+    free(m.Q);
+    free(m.h0);
+    free(m.U0);
     return st;
 }

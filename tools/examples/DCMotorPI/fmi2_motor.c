@@ -78,7 +78,8 @@ EXPORT fmi2Component fmi2Instantiate(fmi2String name, fmi2Type type, fmi2String 
         return NULL;
     }
     if (!guid || strcmp(guid, GUID) != 0) {
-        motor_log(&tmp, fmi2Error, "logStatusError", "fmi2Instantiate: GUID %s: expected %s", guid ? guid : "(null)", GUID);
+        motor_log(&tmp, fmi2Error, "logStatusError", "fmi2Instantiate: GUID %s: expected %s", guid ? guid : "(null)",
+                  GUID);
         return NULL;
     }
     motor_inst *in = calloc(1, sizeof *in);
@@ -121,8 +122,10 @@ EXPORT fmi2Status fmi2SetupExperiment(fmi2Component c, fmi2Boolean tol_defined, 
     motor_inst *in = motor_enter(c, PH(PH_INSTANTIATED), "fmi2SetupExperiment");
     if (!in) return fmi2Error;
     if (!isfinite(t0) || (stop_defined && !(tstop >= t0))) {
-        motor_log(in, fmi2Error, "logStatusError", "fmi2SetupExperiment: start %g, stop %g: expected a finite start "
-                  "not after the stop", t0, tstop);
+        motor_log(in, fmi2Error, "logStatusError",
+                  "fmi2SetupExperiment: start %g, stop %g: expected a finite start "
+                  "not after the stop",
+                  t0, tstop);
         return fmi2Error;
     }
     in->t = t0;
@@ -148,8 +151,10 @@ EXPORT fmi2Status fmi2ExitInitializationMode(fmi2Component c)
     }
     in->phase = PH_STEP;
     if (motor_balance(&in->m)) {
-        motor_log(in, fmi2Warning, "logStatusWarning", "the load torque %g N.m at %g rad/s needs more than V_max = %g V: "
-                  "the motor starts at the limit and slows down", in->m.t_load, in->m.w_ref, in->m.p[MOTOR_P_V_max]);
+        motor_log(in, fmi2Warning, "logStatusWarning",
+                  "the load torque %g N.m at %g rad/s needs more than V_max = %g V: "
+                  "the motor starts at the limit and slows down",
+                  in->m.t_load, in->m.w_ref, in->m.p[MOTOR_P_V_max]);
         return fmi2Warning;
     }
     return fmi2OK;
@@ -189,10 +194,14 @@ EXPORT fmi2Status fmi2GetReal(fmi2Component c, const fmi2ValueReference vr[], si
     if (n && (!vr || !v)) return fmi2Error;
     for (size_t k = 0; k < n; k++) {
         fmi2ValueReference r = vr[k];
-        if (r == VR_Omega_ref) v[k] = in->m.w_ref;
-        else if (r == VR_T_load) v[k] = in->m.t_load;
-        else if (r == VR_Omega || r == VR_current || r == VR_voltage || r == VR_e_int) v[k] = output(in, r);
-        else if (r >= VR_PARAM0 && r < VR_PARAM0 + MOTOR_P_COUNT) v[k] = in->m.p[r - VR_PARAM0];
+        if (r == VR_Omega_ref)
+            v[k] = in->m.w_ref;
+        else if (r == VR_T_load)
+            v[k] = in->m.t_load;
+        else if (r == VR_Omega || r == VR_current || r == VR_voltage || r == VR_e_int)
+            v[k] = output(in, r);
+        else if (r >= VR_PARAM0 && r < VR_PARAM0 + MOTOR_P_COUNT)
+            v[k] = in->m.p[r - VR_PARAM0];
         else {
             motor_log(in, fmi2Error, "logStatusError", "fmi2GetReal: value reference %u is not a Real of DCMotorPI", r);
             return fmi2Error;
@@ -207,11 +216,13 @@ EXPORT fmi2Status fmi2GetInteger(fmi2Component c, const fmi2ValueReference vr[],
     if (!in) return fmi2Error;
     if (n && (!vr || !v)) return fmi2Error;
     for (size_t k = 0; k < n; k++) {
-        if (vr[k] == VR_limiter) v[k] = in->m.mode;
-        else if (vr[k] == VR_switches) v[k] = in->m.switches > 2147483647L ? 2147483647 : (int)in->m.switches;
+        if (vr[k] == VR_limiter)
+            v[k] = in->m.mode;
+        else if (vr[k] == VR_switches)
+            v[k] = in->m.switches > 2147483647L ? 2147483647 : (int)in->m.switches;
         else {
-            motor_log(in, fmi2Error, "logStatusError", "fmi2GetInteger: value reference %u is not an Integer of DCMotorPI",
-                      vr[k]);
+            motor_log(in, fmi2Error, "logStatusError",
+                      "fmi2GetInteger: value reference %u is not an Integer of DCMotorPI", vr[k]);
             return fmi2Error;
         }
     }
@@ -235,8 +246,10 @@ EXPORT fmi2Status fmi2SetReal(fmi2Component c, const fmi2ValueReference vr[], si
         } else if (r >= VR_PARAM0 && r < VR_PARAM0 + MOTOR_P_COUNT) {
             const char *name = motor_param_names[r - VR_PARAM0];
             if (in->phase == PH_STEP) {
-                motor_log(in, fmi2Error, "logStatusError", "fmi2SetReal: %s is a fixed parameter: set it before "
-                          "fmi2ExitInitializationMode", name);
+                motor_log(in, fmi2Error, "logStatusError",
+                          "fmi2SetReal: %s is a fixed parameter: set it before "
+                          "fmi2ExitInitializationMode",
+                          name);
                 return fmi2Error;
             }
             const char *range = motor_param_check((motor_param_id)(r - VR_PARAM0), v[k]);
@@ -245,15 +258,20 @@ EXPORT fmi2Status fmi2SetReal(fmi2Component c, const fmi2ValueReference vr[], si
                 return fmi2Error;
             }
         } else {
-            motor_log(in, fmi2Error, "logStatusError", "fmi2SetReal: value reference %u is not a settable Real of "
-                      "DCMotorPI (inputs 0-1, parameters %d-%d)", r, VR_PARAM0, VR_PARAM0 + MOTOR_P_COUNT - 1);
+            motor_log(in, fmi2Error, "logStatusError",
+                      "fmi2SetReal: value reference %u is not a settable Real of "
+                      "DCMotorPI (inputs 0-1, parameters %d-%d)",
+                      r, VR_PARAM0, VR_PARAM0 + MOTOR_P_COUNT - 1);
             return fmi2Error;
         }
     }
     for (size_t k = 0; k < n; k++) {
-        if (vr[k] == VR_Omega_ref) in->m.w_ref = v[k];
-        else if (vr[k] == VR_T_load) in->m.t_load = v[k];
-        else in->m.p[vr[k] - VR_PARAM0] = v[k];
+        if (vr[k] == VR_Omega_ref)
+            in->m.w_ref = v[k];
+        else if (vr[k] == VR_T_load)
+            in->m.t_load = v[k];
+        else
+            in->m.p[vr[k] - VR_PARAM0] = v[k];
     }
     return fmi2OK;
 }
@@ -266,14 +284,17 @@ EXPORT fmi2Status fmi2DoStep(fmi2Component c, fmi2Real t, fmi2Real h, fmi2Boolea
     /* A master that sums its steps drifts from the instant kept here by rounding only. */
     double tol = 1e-9 * fmax(1.0, fabs(in->t));
     if (!(h > 0) || !isfinite(h) || !(fabs(t - in->t) <= tol)) {
-        motor_log(in, fmi2Error, "logStatusError", "fmi2DoStep(t=%.17g, h=%.17g): expected h > 0 and t = %.17g, the end "
-                  "of the last step", t, h, in->t);
+        motor_log(in, fmi2Error, "logStatusError",
+                  "fmi2DoStep(t=%.17g, h=%.17g): expected h > 0 and t = %.17g, the end "
+                  "of the last step",
+                  t, h, in->t);
         return fmi2Error;
     }
     long sw = motor_step(&in->m, h);
     in->t = t + h;
-    if (sw) motor_log(in, fmi2OK, "logEvents", "t = %.9g s: %ld limiter switch%s, now %s", in->t, sw, sw > 1 ? "es" : "",
-                      in->m.mode ? (in->m.mode > 0 ? "at +V_max" : "at -V_max") : "unsaturated");
+    if (sw)
+        motor_log(in, fmi2OK, "logEvents", "t = %.9g s: %ld limiter switch%s, now %s", in->t, sw, sw > 1 ? "es" : "",
+                  in->m.mode ? (in->m.mode > 0 ? "at +V_max" : "at -V_max") : "unsaturated");
     for (int i = 0; i < 3; i++)
         if (!isfinite(in->m.x[i])) {
             motor_log(in, fmi2Error, "logStatusError", "fmi2DoStep: the state is no longer finite at t = %g s", in->t);

@@ -109,8 +109,8 @@ static void apply(const motor *m, int s, const double e[18], const double x[3], 
     double a[9], c[3];
     system_of(m, s, a, c);
     for (int i = 0; i < 3; i++)
-        y[i] = e[i * 3] * x[0] + e[i * 3 + 1] * x[1] + e[i * 3 + 2] * x[2] +
-               e[9 + i * 3] * c[0] + e[9 + i * 3 + 1] * c[1] + e[9 + i * 3 + 2] * c[2];
+        y[i] = e[i * 3] * x[0] + e[i * 3 + 1] * x[1] + e[i * 3 + 2] * x[2] + e[9 + i * 3] * c[0] +
+               e[9 + i * 3 + 1] * c[1] + e[9 + i * 3 + 2] * c[2];
 }
 
 static double v_of(const motor *m, const double x[3]) { return P(m, Kp) * (m->w_ref - x[1]) + P(m, Ki) * x[2]; }

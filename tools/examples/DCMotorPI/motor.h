@@ -15,19 +15,28 @@
 #define DCMOTOR_MOTOR_H
 
 typedef enum {
-    MOTOR_P_R, MOTOR_P_L, MOTOR_P_Kt, MOTOR_P_J, MOTOR_P_J_load, MOTOR_P_B,
-    MOTOR_P_Kp, MOTOR_P_Ki, MOTOR_P_V_max, MOTOR_P_T_aw, MOTOR_P_COUNT
+    MOTOR_P_R,
+    MOTOR_P_L,
+    MOTOR_P_Kt,
+    MOTOR_P_J,
+    MOTOR_P_J_load,
+    MOTOR_P_B,
+    MOTOR_P_Kp,
+    MOTOR_P_Ki,
+    MOTOR_P_V_max,
+    MOTOR_P_T_aw,
+    MOTOR_P_COUNT
 } motor_param_id;
 
 typedef struct {
     double p[MOTOR_P_COUNT];
-    double w_ref, t_load; /* inputs, held over a step */
-    double x[3];          /* i [A], w [rad/s], z [rad] */
-    int mode;             /* -1, 0, +1: the limiter's state at x */
-    double probe;         /* sub-interval of a step short enough to see every switch [s] */
-    double cache_h[3];    /* per mode, the sub-interval its cached propagator is for; 0 none */
+    double w_ref, t_load;  /* inputs, held over a step */
+    double x[3];           /* i [A], w [rad/s], z [rad] */
+    int mode;              /* -1, 0, +1: the limiter's state at x */
+    double probe;          /* sub-interval of a step short enough to see every switch [s] */
+    double cache_h[3];     /* per mode, the sub-interval its cached propagator is for; 0 none */
     double cache_e[3][18]; /* per mode: exp(A hs) and its integral over [0, hs], row-major 3x3 */
-    long switches;        /* limiter switches so far */
+    long switches;         /* limiter switches so far */
 } motor;
 
 /* Checks one parameter value; returns NULL when it is valid, else the valid range as text. */
@@ -42,7 +51,7 @@ int motor_balance(motor *m);
 /* Advances by h > 0 with the inputs held; returns the number of limiter switches in it. */
 long motor_step(motor *m, double h);
 
-double motor_voltage(const motor *m);   /* V at the current state and inputs */
-double motor_v_unsat(const motor *m);   /* v, before the limiter */
+double motor_voltage(const motor *m); /* V at the current state and inputs */
+double motor_v_unsat(const motor *m); /* v, before the limiter */
 
 #endif
