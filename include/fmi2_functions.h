@@ -7,23 +7,24 @@
 #ifndef DRUMFMU_FMI2_FUNCTIONS_H
 #define DRUMFMU_FMI2_FUNCTIONS_H
 
-#define FMI2_COMMON_FUNCTIONS(X)                                                                                       \
-    X(GetTypesPlatform)                                                                                                \
-    X(GetVersion) X(SetDebugLogging) X(Instantiate) X(FreeInstance) X(SetupExperiment) X(EnterInitializationMode)      \
-        X(ExitInitializationMode) X(Terminate) X(Reset) X(GetReal) X(GetInteger) X(GetBoolean) X(GetString) X(SetReal) \
-            X(SetInteger) X(SetBoolean) X(SetString) X(GetFMUstate) X(SetFMUstate) X(FreeFMUstate)                     \
-                X(SerializedFMUstateSize) X(SerializeFMUstate) X(DeSerializeFMUstate) X(GetDirectionalDerivative)
+/* The lists keep their layout: clang-format 14 does not settle on one for them. */
+/* clang-format off */
+#define FMI2_COMMON_FUNCTIONS(X)                                                                                     \
+    X(GetTypesPlatform) X(GetVersion) X(SetDebugLogging) X(Instantiate) X(FreeInstance) X(SetupExperiment)             \
+    X(EnterInitializationMode) X(ExitInitializationMode) X(Terminate) X(Reset) X(GetReal) X(GetInteger) X(GetBoolean) \
+    X(GetString) X(SetReal) X(SetInteger) X(SetBoolean) X(SetString) X(GetFMUstate) X(SetFMUstate) X(FreeFMUstate)    \
+    X(SerializedFMUstateSize) X(SerializeFMUstate) X(DeSerializeFMUstate) X(GetDirectionalDerivative)
 
-#define FMI2_ME_FUNCTIONS(X)                                                                                           \
-    X(EnterEventMode)                                                                                                  \
-    X(NewDiscreteStates) X(EnterContinuousTimeMode) X(CompletedIntegratorStep) X(SetTime) X(SetContinuousStates)       \
-        X(GetDerivatives) X(GetEventIndicators) X(GetContinuousStates) X(GetNominalsOfContinuousStates)
+#define FMI2_ME_FUNCTIONS(X)                                                                                         \
+    X(EnterEventMode) X(NewDiscreteStates) X(EnterContinuousTimeMode) X(CompletedIntegratorStep) X(SetTime)          \
+    X(SetContinuousStates) X(GetDerivatives) X(GetEventIndicators) X(GetContinuousStates)                           \
+    X(GetNominalsOfContinuousStates)
 
-#define FMI2_CS_FUNCTIONS(X)                                                                                           \
-    X(SetRealInputDerivatives)                                                                                         \
-    X(GetRealOutputDerivatives) X(DoStep) X(CancelStep) X(GetStatus) X(GetRealStatus) X(GetIntegerStatus)              \
-        X(GetBooleanStatus) X(GetStringStatus)
+#define FMI2_CS_FUNCTIONS(X)                                                                                         \
+    X(SetRealInputDerivatives) X(GetRealOutputDerivatives) X(DoStep) X(CancelStep) X(GetStatus) X(GetRealStatus)      \
+    X(GetIntegerStatus) X(GetBooleanStatus) X(GetStringStatus)
 
 #define FMI2_ALL_FUNCTIONS(X) FMI2_COMMON_FUNCTIONS(X) FMI2_ME_FUNCTIONS(X) FMI2_CS_FUNCTIONS(X)
+/* clang-format on */
 
 #endif

@@ -34,6 +34,10 @@ add_dependencies(fmu_testkit fmu_vr_table)
 target_include_directories(fmu_testkit PUBLIC ${PROJECT_SOURCE_DIR}/fmu)
 target_link_libraries(fmu_testkit PUBLIC testkit drum_model ${CMAKE_DL_LIBS} m)
 
+# The C sources keep the layout of .clang-format.
+add_test(NAME layers_format COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_format.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(layers_format PROPERTIES SKIP_RETURN_CODE 77)
+
 foreach(_suite model fmu drumsim physics stability peers bench reproduction examples system sweep)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${_suite}/CMakeLists.txt)
     add_subdirectory(${_suite})

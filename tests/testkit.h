@@ -17,6 +17,7 @@
 #include <stdio.h>
 
 #include "fmi2.h"
+#include "fmi2_functions.h"
 
 /* ---- assertions: every failed check is printed and counted */
 extern _Atomic int test_failures;
@@ -62,22 +63,10 @@ _Noreturn void test_skip(const char *name, const char *fmt, ...) __attribute__((
 
 /* ---- the FMU loader */
 
-#define FMI2_FUNCTIONS(X)                                                                                              \
-    X(GetTypesPlatform)                                                                                                \
-    X(GetVersion) X(SetDebugLogging) X(Instantiate) X(FreeInstance) X(SetupExperiment) X(EnterInitializationMode)      \
-        X(ExitInitializationMode) X(Terminate) X(Reset) X(GetReal) X(GetInteger) X(GetBoolean) X(GetString) X(SetReal) \
-            X(SetInteger) X(SetBoolean) X(SetString) X(GetFMUstate) X(SetFMUstate) X(FreeFMUstate)                     \
-                X(SerializedFMUstateSize) X(SerializeFMUstate) X(DeSerializeFMUstate) X(GetDirectionalDerivative)      \
-                    X(EnterEventMode) X(NewDiscreteStates) X(EnterContinuousTimeMode) X(CompletedIntegratorStep)       \
-                        X(SetTime) X(SetContinuousStates) X(GetDerivatives) X(GetEventIndicators)                      \
-                            X(GetContinuousStates) X(GetNominalsOfContinuousStates) X(SetRealInputDerivatives)         \
-                                X(GetRealOutputDerivatives) X(DoStep) X(CancelStep) X(GetStatus) X(GetRealStatus)      \
-                                    X(GetIntegerStatus) X(GetBooleanStatus) X(GetStringStatus)
-
 typedef struct {
     void *so;
 #define X(name) fmi2##name##TYPE *name;
-    FMI2_FUNCTIONS(X)
+    FMI2_ALL_FUNCTIONS(X) /* include/fmi2_functions.h, the one list */
 #undef X
 } fmu_api;
 

@@ -25,7 +25,7 @@ int fmu_api_load(fmu_api *api, const char *so_path)
         fprintf(stderr, "%s does not export fmi2" #name "\n", so_path);                                                \
         missing++;                                                                                                     \
     }
-    FMI2_FUNCTIONS(X)
+    FMI2_ALL_FUNCTIONS(X)
 #undef X
     if (missing) fmu_api_unload(api);
     return missing != 0;

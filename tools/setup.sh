@@ -14,7 +14,7 @@ case "${1:-}" in
   *) echo "setup: unknown argument '$1'; the only option is --peers" >&2; exit 2 ;;
 esac
 
-debs=(valgrind build-essential cmake pkg-config libsundials-dev libxml2-dev libzip-dev zip unzip python3-venv clang)
+debs=(valgrind build-essential cmake pkg-config libsundials-dev libxml2-dev libzip-dev zip unzip python3-venv clang clang-format)
 missing=()
 for p in "${debs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
