@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: BSD-2-Clause
-# Stiff and extreme cases (issue 4), through the FMI API of the built .fmu. One driver, one
+# Stiff and extreme cases (docs/stability.md), through the FMI API of the built .fmu. One driver, one
 # ctest per case; the loader and the unpacked .fmu are tests/fmu's (fmu_testkit, fmu_unpacked).
 # All cases with their CPU times: test_stability <so> --all (docs/stability.md).
 set(_so ${CMAKE_BINARY_DIR}/tests/fmu/unpacked/binaries/${DRUMFMU_PLATFORM}/RotatingDrum.so)
@@ -19,7 +19,7 @@ set(_cases omega_zero omega_tiny omega_fast reversal omega_steps W_2mm W_eq_R W_
 set(_slow N_4000 rtol_1e-12)
 foreach(_c IN LISTS _cases)
   add_test(NAME stability_${_c} COMMAND test_stability ${_so} ${_c})
-  # a case that runs past 60 s counts as a hang (issue 4); slow ones get twice that
+  # a case that runs past 60 s counts as a hang (docs/stability.md); slow ones get twice that
   if(_c IN_LIST _slow)
     set_tests_properties(stability_${_c} PROPERTIES LABELS "stability;slow" TIMEOUT 120)
   else()

@@ -1,5 +1,5 @@
 /* SPDX-License-Identifier: BSD-2-Clause */
-/* Stiff and extreme cases of issue 4, driven through the FMI API of the built .fmu.
+/* Stiff and extreme cases (docs/stability.md), driven through the FMI API of the built .fmu.
  *
  *   test_stability <RotatingDrum.so> <case>      one case (what ctest runs)
  *   test_stability <RotatingDrum.so> --list      the case names
@@ -404,7 +404,8 @@ static void case_omega_fast(void)
            s.log.warnings, validity, st_name(s.init_status), st_name(s.worst), s.t, s.y[Y_flux], 0.5 * w * R0 * R0,
            s.y[Y_depth], R0, s.y[Y_theta] / DEG);
     if (validity == 0)
-        printf("NOTE omega_fast: the model logged NO validity warning at Omega = 2 rad/s (issue 4 asks for one)\n");
+        printf(
+            "NOTE omega_fast: the model logged NO validity warning at Omega = 2 rad/s, where docs/stability.md expects one\n");
     /* what the model does since c8cda6e: one warning, at the time Omega is applied */
     CHECK_MSG(validity >= 1, "no validity warning logged at Omega = 2 rad/s");
     sim_close(&s);
