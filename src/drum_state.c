@@ -4,7 +4,8 @@
  *
  *   offset  size      field
  *   0       4         magic "DRMS"
- *   4       4         format version (u32) = 3 (3: with the parameters model and start)
+ *   4       4         format version (u32) = 3 (3: with the parameters model and start, and
+ *                     the rest anchor)
  *   8       4         N (u32)
  *   12      4         regime (u32): 0 at rest, 1 flowing
  *   16      8 P       parameters in drum_param_id order (f64), P = DRUM_P_COUNT
@@ -20,6 +21,9 @@
  *   ...     8         the stored state's wave speed as the step that made it computed it
  *                     (f64; NaN: not known, computed from U), which sets the next step
  *   ...     8         whether a face has moved since the release (u64: 0 or 1)
+ *   ...     8 x 2     the rest anchor t_r, theta_r (f64): at rest theta = theta_r +
+ *                     Omega (t - t_r), and the release time follows from it (while the pile
+ *                     flows, the last rest's, unused until the next stop sets a new one)
  *
  * The projection stepper is a one-step method: its state is all of it, and a restored run
  * continues bit-identical to the run that was never interrupted (the look-ahead step from
@@ -41,7 +45,7 @@
 #define HEADER_BYTES 16u
 #define COUNT_MAX ((uint64_t)DRUM_COUNT_MAX)
 
-static size_t size_for(int N) { return HEADER_BYTES + 8u * (DRUM_P_COUNT + 3u + 4u + 2u * (size_t)N + 8u); }
+static size_t size_for(int N) { return HEADER_BYTES + 8u * (DRUM_P_COUNT + 3u + 4u + 2u * (size_t)N + 10u); }
 
 size_t drum_state_size(const drum *m) { return size_for(m->c.N); }
 
@@ -78,6 +82,10 @@ drum_status drum_state_save(const drum *m, unsigned char *buf, size_t len)
     put_u64(b, (uint64_t)m->pj_redone);
     put_f64(b, m->pj_c);
     put_u64(b, (uint64_t)m->pj_moved);
+    /* the anchor the rest motion is computed from: re-basing it on (t, theta) at a load would
+     * move theta and the release time by a rounding, and the run would no longer be the same */
+    put_f64(b, m->rest_t);
+    put_f64(b, m->rest_theta);
     return w.pos == size_for(N) ? DRUM_OK : DRUM_ERROR; /* size_for and the fields agree */
 }
 
@@ -189,6 +197,7 @@ drum_status drum_state_load(drum *m, const unsigned char *buf, size_t len)
     for (int k = 0; k < 3; k++) pj[k] = get_u64(b);
     const double pj_c = get_f64(b);
     const uint64_t moved = get_u64(b);
+    const double rest_t = get_f64(b), rest_theta = get_f64(b);
     const int solver = (int)m->p[DRUM_P_solver];
     const char *bad_integ = NULL;
     if (integ > INTEG_CVODE)
@@ -207,6 +216,11 @@ drum_status drum_state_load(drum *m, const unsigned char *buf, size_t len)
         bad_integ = "a moved flag other than 0 or 1";
     for (int k = 0; k < 3 && !bad_integ; k++)
         if (pj[k] > COUNT_MAX) bad_integ = "a projection counter beyond 2^53";
+    /* at rest theta is what the anchor gives, to the bit (drum_advance computes it so) */
+    if (!bad_integ && !(isfinite(rest_t) && isfinite(rest_theta)))
+        bad_integ = "a rest anchor that is not finite";
+    else if (!bad_integ && regime == REGIME_REST && !(rest_t <= t && rest_theta + omega * (t - rest_t) == theta))
+        bad_integ = "a rest anchor that does not give theta at t";
     if (bad_integ) {
         drum_logf(m, DRUM_LOG_ERROR, "drum state holds %s (integrator %llu, t = %.17g s, ts = %.17g s)", bad_integ,
                   (unsigned long long)integ, t, ts);
@@ -295,8 +309,8 @@ drum_status drum_state_load(drum *m, const unsigned char *buf, size_t len)
     m->omega = omega;
     m->avalanches = av;
     m->regime = (drum_regime)regime;
-    m->rest_t = m->t;
-    m->rest_theta = m->theta;
+    m->rest_t = rest_t;
+    m->rest_theta = rest_theta;
     m->theta_stop = theta_stop;
     m->integ = (drum_integ)integ;
     m->ts = ts;

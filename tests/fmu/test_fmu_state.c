@@ -268,7 +268,7 @@ static unsigned char *forged_grid(const unsigned char *good, size_t n, uint32_t 
     size_t g = (size_t)get_le(good + 20, 4);
     size_t at = 24 + g + 4 + 4 + 8 * DRUM_P_COUNT + 4 + 8 * FMU_IN_COUNT + 3 * 8 + 1; /* model length */
     size_t m_old = (size_t)get_le(good + at, 8);
-    size_t m_new = 16 + 8 * (DRUM_P_COUNT + 3 + 4 + 2 * (size_t)n_forged + 8); /* src/drum_state.c */
+    size_t m_new = 16 + 8 * (DRUM_P_COUNT + 3 + 4 + 2 * (size_t)n_forged + 10); /* src/drum_state.c */
     size_t total = at + 8 + m_new + 8;
     unsigned char *b = calloc(1, total);
     CHECK(b && at + 8 + m_old + 8 == n);

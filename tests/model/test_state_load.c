@@ -34,6 +34,7 @@ enum { N = 16 };
 #define OFF_TS (OFF_INTEG + 8u)
 #define OFF_PJ(k) (OFF_TS + 16u + 8u * (k)) /* projection steps, evaluations, redone */
 #define OFF_PJ_C OFF_PJ(3)
+#define OFF_REST (OFF_PJ_C + 16u) /* the rest anchor t_r, theta_r, after the moved flag */
 
 typedef struct {
     int errors;
@@ -216,8 +217,20 @@ static void rest_beyond_neg(unsigned char *b) { put_f64(b, OFF_THETA, -theta_sta
 static void rest_beyond_1e9(unsigned char *b) { put_f64(b, OFF_THETA, theta_start() + 1e-9); }
 /* legal: the release angle itself, and two ulps past it, which the rest motion's rounding can
  * leave (drum_advance at a step ending on the release time) */
-static void rest_at_start(unsigned char *b) { put_f64(b, OFF_THETA, theta_start()); }
-static void rest_2ulp(unsigned char *b) { put_f64(b, OFF_THETA, nextafter(nextafter(theta_start(), 1.0), 1.0)); }
+/* a pile at rest at theta, its rest anchor moved with it, so that the anchor gives theta at t */
+static void rest_at(unsigned char *b, double theta)
+{
+    put_f64(b, OFF_THETA, theta);
+    put_f64(b, OFF_REST, get_f64(b, OFF_T));
+    put_f64(b, OFF_REST + 8u, theta);
+}
+static void rest_at_start(unsigned char *b) { rest_at(b, theta_start()); }
+static void rest_2ulp(unsigned char *b) { rest_at(b, nextafter(nextafter(theta_start(), 1.0), 1.0)); }
+/* the anchor is what theta at rest and the release time are computed from: one that does not
+ * give the state's theta is none the model makes */
+static void rest_anchor_off(unsigned char *b) { put_f64(b, OFF_REST + 8u, get_f64(b, OFF_REST + 8u) + 1e-3); }
+static void rest_anchor_late(unsigned char *b) { put_f64(b, OFF_REST, get_f64(b, OFF_T) + 1.0); }
+static void rest_anchor_nan(unsigned char *b) { put_f64(b, OFF_REST, NAN); }
 /* Omega t overflowing must not widen the rounding allowance past theta_start */
 static void rest_beyond_huge_omega(unsigned char *b)
 {
@@ -318,9 +331,47 @@ static void discard_keeps_state(void)
     free(b);
 }
 
+/* A state saved at rest, part way from a stop to the next release, continues as the run that
+ * was never saved: to the bit, through the release and the avalanche after it. The rest motion
+ * and the release time are computed from the rest anchor; a load that re-based it on the saved
+ * (t, theta) moved theta by a rounding, and the release and everything after it with it
+ * (measured with the loader re-basing the anchor: theta up to 4.4e-16 rad apart, other outputs
+ * differing too, over the 4 s after the load). */
+static void restore_at_rest_continues(void)
+{
+    log_seen l1 = {0}, l2 = {0};
+    drum *a = instance(&l1), *b = instance(&l2);
+    drum_set_omega(a, 0.1);
+    for (double t = 0.0; t < 1.8; t += 0.0137) drum_advance(a, t); /* past the first stop, an odd grid */
+    const int at_rest = output(a, DRUM_Y_flowing) == 0.0 && output(a, DRUM_Y_avalanches) >= 1.0;
+    unsigned char *s = save(a);
+    const int loaded = drum_state_load(b, s, state_len) == DRUM_OK;
+    int same = 1;
+    double worst = 0.0;
+    for (int k = 1; k <= 300 && loaded; k++) {
+        const double t = drum_time(a) + 0.0137;
+        drum_advance(a, t);
+        drum_advance(b, t);
+        double ya[DRUM_Y_COUNT], yb[DRUM_Y_COUNT];
+        drum_outputs(a, ya);
+        drum_outputs(b, yb);
+        if (memcmp(ya, yb, sizeof ya) != 0) same = 0;
+        worst = fmax(worst, fabs(ya[DRUM_Y_theta] - yb[DRUM_Y_theta]));
+    }
+    const double av = output(a, DRUM_Y_avalanches);
+    printf("%s: restored at rest at t = 1.8 s, continued to %.2f s (%g avalanches): outputs %s, theta %.3g rad apart\n",
+           at_rest && loaded && same && av >= 2.0 ? "ok" : "FAIL", drum_time(a), av, same ? "bit-identical" : "differ",
+           worst);
+    if (!(at_rest && loaded && same && av >= 2.0)) test_failures++;
+    free(s);
+    drum_free(a);
+    drum_free(b);
+}
+
 int main(void)
 {
     make_real_states();
+    restore_at_rest_continues();
     expect("the initial state", S_START, as_saved, 1, "");
     expect("a state flowing", S_FLOWING, as_saved, 1, "");
     expect("a state at rest after an avalanche", S_STOPPED, as_saved, 1, "");
@@ -340,6 +391,9 @@ int main(void)
            "theta_start");
     expect("at rest, theta = theta_start", S_STOPPED, rest_at_start, 1, "");
     expect("at rest, theta = theta_start + 2 ulp", S_STOPPED, rest_2ulp, 1, "");
+    expect("at rest, the rest anchor's angle off by 1e-3 rad", S_STOPPED, rest_anchor_off, 0, "rest anchor");
+    expect("at rest, the rest anchor after t", S_STOPPED, rest_anchor_late, 0, "rest anchor");
+    expect("flowing, the rest anchor NaN", S_FLOWING, rest_anchor_nan, 0, "rest anchor");
     expect("at rest, U_4 = 1 mm/s", S_STOPPED, rest_moving, 0, "at rest");
     expect("flowing, theta = theta_start + 0.1", S_FLOWING, flowing_steep, 1, "");
     expect("avalanches = 2^63 - 1", S_START, avalanches_max, 0, "counter");
