@@ -118,16 +118,7 @@ int ds_cmd_run(const ds_options *o)
         status = 1;
     }
     if (o->display) to_display(&f.md, &p, &out);
-    /* Whatever was computed is written, also after a failure, so that it can be inspected. */
-    if (o->output_file) {
-        if (ds_csv_write_file(o->output_file, &out, err)) {
-            fprintf(stderr, "drumsim: %s\n", err);
-            status = status ? status : 2;
-        }
-    } else if (ds_csv_write(stdout, &out) || fflush(stdout)) {
-        fprintf(stderr, "drumsim: cannot write the results to standard output\n");
-        status = status ? status : 2;
-    }
+    status = ds_csv_emit(o->output_file, &out, status);
     ds_table_free(&out);
     ds_plan_free(&p);
     ds_fmu_close(&f);

@@ -103,15 +103,7 @@ int ds_cmd_system(const ds_options *o)
     else if (rc_end)
         fprintf(stderr, "drumsim: %s\n", err2), status = 1;
     if (o->display) to_display(&sys, &sp, &out);
-    if (o->output_file) {
-        if (ds_csv_write_file(o->output_file, &out, err)) {
-            fprintf(stderr, "drumsim: %s\n", err);
-            status = status ? status : 2;
-        }
-    } else if (ds_csv_write(stdout, &out) || fflush(stdout)) {
-        fprintf(stderr, "drumsim: cannot write the results to standard output\n");
-        status = status ? status : 2;
-    }
+    status = ds_csv_emit(o->output_file, &out, status);
     ds_table_free(&out);
     ds_sys_plan_free(&sp);
     ds_system_close(&sys);

@@ -226,3 +226,18 @@ int ds_csv_write_file(const char *path, const ds_table *t, char *err)
     if (rc) return ds_fail(err, "cannot write '%s': %s", path, strerror(errno));
     return 0;
 }
+
+int ds_csv_emit(const char *path, const ds_table *t, int status)
+{
+    char err[DS_ERRLEN];
+    if (path) {
+        if (ds_csv_write_file(path, t, err)) {
+            fprintf(stderr, "drumsim: %s\n", err);
+            return status ? status : 2;
+        }
+    } else if (ds_csv_write(stdout, t) || fflush(stdout)) {
+        fprintf(stderr, "drumsim: cannot write the results to standard output\n");
+        return status ? status : 2;
+    }
+    return status;
+}

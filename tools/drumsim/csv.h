@@ -33,5 +33,9 @@ int ds_csv_check_time(const ds_table *t, const char *what, char *err);
 
 int ds_csv_write(FILE *f, const ds_table *t);
 int ds_csv_write_file(const char *path, const ds_table *t, char *err);
+/* A run's results to path, or to standard output without one: the status a command returns,
+ * status itself, or 2 where it was 0 and the writing failed (said on standard error). Whatever
+ * was computed is written, also after a failure, so that it can be inspected. */
+int ds_csv_emit(const char *path, const ds_table *t, int status);
 
 #endif
