@@ -10,8 +10,8 @@ get_filename_component(_drumsim_venv_bin "${DRUMFMU_PYTHON}" DIRECTORY)
 get_filename_component(DRUMSIM_VENV "${_drumsim_venv_bin}" DIRECTORY)
 
 # The parsers alone (no dlopen, no libzip): what the fuzz targets link.
-set(DRUMSIM_PARSER_SOURCES util.c diag.c numparse.c units.c model_description.c validate.c csv.c input_signal.c scene.c
-    zip_cdir.c ssd.c)
+include(${PROJECT_SOURCE_DIR}/cmake/drumsim_parsers.cmake)
+set(DRUMSIM_PARSER_SOURCES ${DRUMSIM_PARSER_FILES})
 list(TRANSFORM DRUMSIM_PARSER_SOURCES PREPEND "${CMAKE_CURRENT_SOURCE_DIR}/")
 set(DRUMSIM_PARSER_SOURCES "${DRUMSIM_PARSER_SOURCES}" CACHE INTERNAL "drumsim parser sources")
 

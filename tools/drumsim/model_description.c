@@ -8,6 +8,7 @@
 
 #include "numparse.h"
 #include "util.h"
+#include "xml_doc.h"
 
 #include <libxml/parser.h>
 #include <libxml/tree.h>
@@ -571,53 +572,17 @@ static int read_root(reader *r, const xmlNode *root)
     return 0;
 }
 
-/* libxml2 reports through a global handler by default; a context keeps the message for us. */
-static void quiet_errors(void *ctx, const char *msg, ...)
-{
-    (void)ctx;
-    (void)msg;
-}
-
 int md_parse(const char *xml, size_t len, model_description *md, char *err)
 {
     memset(md, 0, sizeof *md);
     if (len > MD_FILE_LIMIT)
         return ds_fail(err, "modelDescription.xml is %zu bytes, expected at most %u", len, MD_FILE_LIMIT);
-    if (len > 2147483647u) return ds_fail(err, "modelDescription.xml is too large");
-    xmlParserCtxtPtr ctxt = xmlNewParserCtxt();
-    if (!ctxt) return ds_fail(err, "libxml2 cannot create a parser context");
-    xmlSetGenericErrorFunc(NULL, quiet_errors);
-    xmlDocPtr doc = xmlCtxtReadMemory(ctxt, xml, (int)len, "modelDescription.xml", NULL,
-                                      XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING);
-    if (!doc || !ctxt->wellFormed) {
-        xmlErrorPtr e = xmlCtxtGetLastError(ctxt);
-        char msg[300] = "not well-formed XML";
-        if (e && e->message) {
-            snprintf(msg, sizeof msg, "%s", e->message);
-            size_t n = strlen(msg);
-            while (n && (msg[n - 1] == '\n' || msg[n - 1] == ' ')) msg[--n] = '\0';
-        }
-        ds_fail(err,
-                "modelDescription.xml line %d: malformed XML: %s (expected a well-formed FMI 2.0 model description)",
-                e ? e->line : 0, msg);
-        if (doc) xmlFreeDoc(doc);
-        xmlFreeParserCtxt(ctxt);
-        return -1;
-    }
-    xmlDtdPtr dtd = doc->intSubset ? doc->intSubset : doc->extSubset;
-    if (dtd) {
-        ds_fail(err,
-                "modelDescription.xml has a document type declaration <!DOCTYPE %s ...>: expected none "
-                "(FMI 2.0 model descriptions have no DTD and no entity declarations)",
-                dtd->name ? ds_clip((const char *)dtd->name, 40) : "");
-        xmlFreeDoc(doc);
-        xmlFreeParserCtxt(ctxt);
-        return -1;
-    }
+    xmlDocPtr doc = ds_xml_read(xml, len, "modelDescription.xml", "a well-formed FMI 2.0 model description",
+                                "FMI 2.0 model descriptions have no DTD and no entity declarations", err);
+    if (!doc) return -1;
     reader r = {md, err};
     int rc = read_root(&r, xmlDocGetRootElement(doc));
     xmlFreeDoc(doc);
-    xmlFreeParserCtxt(ctxt);
     if (rc) md_free(md);
     return rc;
 }

@@ -6,6 +6,7 @@
 
 #include "numparse.h"
 #include "util.h"
+#include "xml_doc.h"
 
 #include <libxml/parser.h>
 #include <libxml/tree.h>
@@ -381,41 +382,16 @@ static int read_root(const xmlNode *root, ssd_system *s, char *err)
     return rc ? rc : check_links(s, err);
 }
 
-static void quiet(void *ctx, const char *msg, ...) { (void)ctx, (void)msg; }
-
 int ssd_parse(const char *xml, size_t len, ssd_system *s, char *err)
 {
     memset(s, 0, sizeof *s);
     if (len > SSD_FILE_LIMIT)
         return ds_fail(err, "SystemStructure.ssd is %zu bytes, expected at most %u", len, SSD_FILE_LIMIT);
-    xmlParserCtxtPtr ctxt = xmlNewParserCtxt();
-    if (!ctxt) return ds_fail(err, "libxml2 cannot create a parser context");
-    xmlSetGenericErrorFunc(NULL, quiet);
-    xmlDocPtr doc = xmlCtxtReadMemory(ctxt, xml, (int)len, "SystemStructure.ssd", NULL,
-                                      XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING);
-    if (!doc || !ctxt->wellFormed) {
-        xmlErrorPtr e = xmlCtxtGetLastError(ctxt);
-        char msg[300] = "not well-formed XML";
-        if (e && e->message) {
-            snprintf(msg, sizeof msg, "%s", e->message);
-            size_t n = strlen(msg);
-            while (n && (msg[n - 1] == '\n' || msg[n - 1] == ' ')) msg[--n] = '\0';
-        }
-        ds_fail(err, "SystemStructure.ssd line %d: malformed XML: %s (expected an SSP 1.0 system structure)",
-                e ? e->line : 0, msg);
-        if (doc) xmlFreeDoc(doc);
-        xmlFreeParserCtxt(ctxt);
-        return -1;
-    }
-    xmlDtdPtr dtd = doc->intSubset ? doc->intSubset : doc->extSubset;
-    int rc;
-    if (dtd)
-        rc = ds_fail(err,
-                     "SystemStructure.ssd has a document type declaration: expected none (SSP 1.0 files have no DTD)");
-    else
-        rc = read_root(xmlDocGetRootElement(doc), s, err);
+    xmlDocPtr doc =
+        ds_xml_read(xml, len, "SystemStructure.ssd", "an SSP 1.0 system structure", "SSP 1.0 files have no DTD", err);
+    if (!doc) return -1;
+    int rc = read_root(xmlDocGetRootElement(doc), s, err);
     xmlFreeDoc(doc);
-    xmlFreeParserCtxt(ctxt);
     if (rc) ssd_free(s);
     return rc;
 }
