@@ -46,13 +46,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 
-static int failures;
-#define FAIL(...)                                                                                                      \
-    do {                                                                                                               \
-        printf("FAIL: " __VA_ARGS__);                                                                                  \
-        printf("\n");                                                                                                  \
-        failures++;                                                                                                    \
-    } while (0)
+#include "testkit.h"
+
 static const double U_RND = 0x1p-53;
 
 static double F_disc(double x, double R)
@@ -158,6 +153,5 @@ int main(void)
     free(x);
     free(h);
     drum_free(m);
-    if (failures) printf("%d failure(s)\n", failures);
-    return failures != 0;
+    return test_done("test_inertia");
 }

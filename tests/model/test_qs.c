@@ -29,13 +29,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-static int failures;
-#define FAIL(...)                                                                                                      \
-    do {                                                                                                               \
-        printf("FAIL: " __VA_ARGS__);                                                                                  \
-        printf("\n");                                                                                                  \
-        failures++;                                                                                                    \
-    } while (0)
+#include "testkit.h"
 
 static drum *make(double W, double omega, int level)
 {
@@ -192,6 +186,5 @@ int main(void)
         }
         drum_free(s6);
     }
-    printf("%s\n", failures ? "test_qs: FAILED" : "test_qs: passed");
-    return failures ? 1 : 0;
+    return test_done("test_qs");
 }

@@ -32,13 +32,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 
-static int failures;
-#define FAIL(...)                                                                                                      \
-    do {                                                                                                               \
-        printf("FAIL: " __VA_ARGS__);                                                                                  \
-        printf("\n");                                                                                                  \
-        failures++;                                                                                                    \
-    } while (0)
+#include "testkit.h"
 
 static const drum_output_id cont[] = {DRUM_Y_theta, DRUM_Y_flux, DRUM_Y_torque, DRUM_Y_depth, DRUM_Y_inertia};
 enum { NC = sizeof cont / sizeof cont[0] };
@@ -198,6 +192,5 @@ int main(void)
     projection_case(1);
     projection_case(2);
     edges();
-    if (failures) printf("%d failure(s)\n", failures);
-    return failures != 0;
+    return test_done("test_start_steady");
 }

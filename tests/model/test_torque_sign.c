@@ -35,13 +35,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 
-static int failures;
-#define FAIL(...)                                                                                                      \
-    do {                                                                                                               \
-        printf("FAIL: " __VA_ARGS__);                                                                                  \
-        printf("\n");                                                                                                  \
-        failures++;                                                                                                    \
-    } while (0)
+#include "testkit.h"
 
 /* E / (rho_b g W) of the resting pile h at angle theta. */
 static double energy(const double *h, int N, double R, double theta)
@@ -136,6 +130,5 @@ int main(void)
 {
     run(0.05);
     run(-0.05);
-    if (failures) printf("%d failure(s)\n", failures);
-    return failures != 0;
+    return test_done("test_torque_sign");
 }

@@ -41,13 +41,7 @@
 #include <stdio.h>
 #include <string.h>
 
-static int failures;
-#define FAIL(...)                                                                                                      \
-    do {                                                                                                               \
-        printf("FAIL: " __VA_ARGS__);                                                                                  \
-        printf("\n");                                                                                                  \
-        failures++;                                                                                                    \
-    } while (0)
+#include "testkit.h"
 
 static double beta(double a, double b) { return exp(lgamma(a) + lgamma(b) - lgamma(a + b)); }
 
@@ -240,6 +234,5 @@ int main(void)
             FAIL("Omega = 0 does not give theta1");
     }
 
-    printf("%s\n", failures ? "test_tss_angle: FAILED" : "test_tss_angle: passed");
-    return failures ? 1 : 0;
+    return test_done("test_tss_angle");
 }

@@ -24,13 +24,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 
-static int failures;
-#define FAIL(...)                                                                                                      \
-    do {                                                                                                               \
-        printf("FAIL: " __VA_ARGS__);                                                                                  \
-        printf("\n");                                                                                                  \
-        failures++;                                                                                                    \
-    } while (0)
+#include "testkit.h"
 
 typedef struct {
     const drum_tss *t;
@@ -152,6 +146,5 @@ int main(void)
                     ((2.0 / 3.0) * R * R * R * sin(t.theta) - cos(t.theta) * xh - 0.5 * sin(t.theta) * h2);
                 if (!(fabs(T / Tw - 1.0) <= 1e-12)) FAIL("torque %.17g, from the moments %.17g", T, Tw);
             }
-    printf("%s\n", failures ? "test_tss_profile: FAILED" : "test_tss_profile: passed");
-    return failures ? 1 : 0;
+    return test_done("test_tss_profile");
 }

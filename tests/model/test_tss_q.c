@@ -36,13 +36,7 @@ int main(void)
 #include <math.h>
 #include <quadmath.h>
 
-static int failures;
-#define FAIL(...)                                                                                                      \
-    do {                                                                                                               \
-        printf("FAIL: " __VA_ARGS__);                                                                                  \
-        printf("\n");                                                                                                  \
-        failures++;                                                                                                    \
-    } while (0)
+#include "testkit.h"
 
 typedef __float128 quad;
 
@@ -177,7 +171,6 @@ int main(void)
           isnan(drum_tss_q_inverse(NAN))))
         FAIL("q^-1 outside [0, 2/15] is not NaN");
 
-    printf("%s\n", failures ? "test_tss_q: FAILED" : "test_tss_q: passed");
-    return failures ? 1 : 0;
+    return test_done("test_tss_q");
 }
 #endif
