@@ -19,9 +19,11 @@
  * upwind advection at order 1; MUSCL advection and the Rusanov surface dissipation at order 2).
  * The dissipation -(c_j / 2)(h^R - h^L) enters the face flux, so at order 2 the flux condition
  * couples U to h: an outer fixed-point iteration takes the dissipation of the last surface
- * (it is O(dx^2) of the flux where the surface is smooth, so it converges in a few rounds).
+ * (it is O(dx^2) of the flux where the surface is smooth), with Anderson mixing.
  * Cost: O(N) per evaluation of Phi, at most STEADY_ROOT_ITERS of them per outer round and
- * STEADY_OUTER rounds. */
+ * STEADY_OUTER rounds (measured with order 2 and minmod slopes, N = 50 to 1600: about 20 rounds at
+ * 0.3 rad/s, 45 to 95 at 1 rad/s; at 2 rad/s and N >= 200 the iteration does not settle, and the
+ * start is refused with a logged error). */
 #include "drum_internal.h"
 #include "drum_root5.h"
 
@@ -30,7 +32,7 @@
 #include <string.h>
 
 #define STEADY_ROOT_ITERS 200
-#define STEADY_OUTER 40
+#define STEADY_OUTER 300
 #define THETA_EDGE 1.5 /* rad: the bracket of theta, 86 deg either way */
 
 typedef struct {
@@ -166,10 +168,14 @@ drum_status drum_steady_state(drum *m, double omega, double *umin_out)
     if (!sc.regularised && (int)m->p[DRUM_P_order] == 2) sc.muscl = sc.dissipation = 1;
     double *a = malloc(sizeof(double) * (size_t)(N + 1));
     double *Qs = malloc(sizeof(double) * (size_t)(N + 1));
+    /* the last round's targets and their image, for the Anderson step (below) */
+    double *ga = malloc(sizeof(double) * (size_t)(N + 1));
+    double *ap = malloc(sizeof(double) * (size_t)(N + 1));
+    double *gp = malloc(sizeof(double) * (size_t)(N + 1));
     double *h = malloc(sizeof(double) * (size_t)N);
     double *U = malloc(sizeof(double) * (size_t)(N + 1));
     drum_status st = DRUM_OK;
-    if (!a || !Qs || !h || !U) {
+    if (!a || !Qs || !h || !U || !ga || !ap || !gp) {
         drum_logf(m, DRUM_LOG_ERROR, "start = steady: out of memory for N = %d cells", N);
         st = DRUM_ERROR;
         goto done;
@@ -199,11 +205,33 @@ drum_status drum_steady_state(drum *m, double omega, double *umin_out)
         for (int j = 1; j < N; j++) {
             const double w = fabs(U[j]), D = f.dcoef * pow(w, 0.4), q = 1.375 * w;
             const double cw = w > 0.0 ? q + sqrt(q * q + c->g * f.ct * D) : 0.0;
-            const double an = Qs[j] + 0.5 * cw * ((h[j] - h[j - 1]) - 0.5 * (psi[j] + psi[j - 1]));
-            change = fmax(change, fabs(an - a[j]) / fabs(Qs[j]));
-            a[j] = an;
+            ga[j] = Qs[j] + 0.5 * cw * ((h[j] - h[j - 1]) - 0.5 * (psi[j] + psi[j - 1]));
+            change = fmax(change, fabs(ga[j] - a[j]) / fabs(Qs[j]));
         }
         if (change <= 1e-14) break;
+        /* The plain iteration a <- G(a) contracts by 0.6 a round at Omega = 0.3 rad/s and not
+         * at all from about 1 rad/s (N = 50 to 200, measured). Anderson mixing of depth one
+         * takes the combination of the last two images whose residual G(a) - a is least:
+         * a <- G(a) - gamma (G(a) - G(a_prev)), gamma = <r, r - r_prev> / |r - r_prev|^2.
+         * The sums run in mirror pairs, so that -Omega gives the mirrored state. */
+        double gamma = 0.0;
+        if (rounds > 0) {
+            double num = 0.0, den = 0.0;
+            for (int j = 1; j <= N / 2; j++) {
+                const int k = N - j;
+                const double rj = ga[j] - a[j], dj = rj - (gp[j] - ap[j]);
+                const double rk = ga[k] - a[k], dk = rk - (gp[k] - ap[k]);
+                num += j == k ? rj * dj : rj * dj + rk * dk;
+                den += j == k ? dj * dj : dj * dj + dk * dk;
+            }
+            gamma = den > 0.0 ? num / den : 0.0;
+        }
+        for (int j = 1; j < N; j++) {
+            const double next = ga[j] - gamma * (ga[j] - gp[j]);
+            ap[j] = a[j];
+            gp[j] = ga[j];
+            a[j] = rounds > 0 ? next : ga[j];
+        }
     }
     if (sc.dissipation && !(change <= 1e-14)) {
         drum_logf(m, DRUM_LOG_ERROR,
@@ -222,6 +250,9 @@ drum_status drum_steady_state(drum *m, double omega, double *umin_out)
 done:
     free(a);
     free(Qs);
+    free(ga);
+    free(ap);
+    free(gp);
     free(h);
     free(U);
     return st;

@@ -21,7 +21,11 @@
  *    of the stepper moves by up to e U_max / (k G) in slope, and theta (the least-squares slope)
  *    by no more. The start is held to that bound, with k = dt / 2 at order 2 and dt at order 1 as
  *    the stepper took them, against a start from rest after 60 s, and over 10 s from the start.
- * 3. Omega = 0: DRUM_WARNING, the pile at rest at theta_0; a new Omega before the first advance
+ * 3. The steady start at order 2 on the grids N = 50 to 800 at 0.3 rad/s, and at N = 200 at
+ *    1 rad/s: its fixed point of the surface dissipation settles on every one (the plain
+ *    iteration contracted by 0.6 a round at 0.3 rad/s and N = 100, did not settle in its 40
+ *    rounds, and the start was refused; at 1 rad/s it hardly contracted).
+ * 4. Omega = 0: DRUM_WARNING, the pile at rest at theta_0; a new Omega before the first advance
  *    makes the steady state anew. Omega = 1e4 rad/s: no steady angle below 86 deg, DRUM_ERROR,
  *    the state left as it was. Omega = -0.3: the mirror of 0.3 (theta -> -theta, to rounding).
  *    After the first advance a new Omega no longer restarts the state; drum_restart re-arms it;
@@ -130,6 +134,34 @@ static void projection_case(int order)
     drum_free(r);
 }
 
+static void grids(void)
+{
+    static const struct {
+        int N;
+        double omega;
+    } cases[] = {{50, 0.3}, {100, 0.3}, {200, 0.3}, {400, 0.3}, {800, 0.3}, {200, 1.0}};
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+        double p[DRUM_P_COUNT];
+        drum_params_default(p);
+        p[DRUM_P_start] = DRUM_START_STEADY;
+        p[DRUM_P_solver] = DRUM_SOLVER_PROJECTION;
+        p[DRUM_P_N] = cases[i].N;
+        drum *m = drum_create(p, 0.0, NULL, NULL);
+        if (!m) {
+            FAIL("drum_create at N = %d", cases[i].N);
+            continue;
+        }
+        const drum_status st = drum_set_omega(m, cases[i].omega);
+        double y[DRUM_Y_COUNT];
+        drum_outputs(m, y);
+        printf("steady start at N = %d, Omega = %g rad/s: status %d, flowing %g\n", cases[i].N, cases[i].omega, (int)st,
+               y[DRUM_Y_flowing]);
+        if (!(st == DRUM_OK && y[DRUM_Y_flowing] == 1.0))
+            FAIL("the steady start at N = %d, Omega = %g rad/s was refused", cases[i].N, cases[i].omega);
+        drum_free(m);
+    }
+}
+
 static void edges(void)
 {
     double y[DRUM_Y_COUNT], y3[DRUM_Y_COUNT];
@@ -191,6 +223,7 @@ int main(void)
     cvode_case();
     projection_case(1);
     projection_case(2);
+    grids();
     edges();
     return test_done("test_start_steady");
 }
