@@ -163,7 +163,12 @@ static void free_storage(drum *m)
     free(m->pj_Uh);
     free(m->pj_V);
     free(m->pj_R);
+    free(m->pj_W0);
+    free(m->pj_Ue);
+    free(m->pj_F);
+    free(m->pj_Wh);
     m->x = m->h = m->U = m->Dw = m->Qw = m->pj_h = m->pj_U = m->pj_phi = m->pj_psi = m->pj_Uh = NULL;
+    m->pj_V = m->pj_R = m->pj_F = m->pj_W0 = m->pj_Wh = m->pj_Ue = NULL;
 }
 
 /* Allocates everything that depends on the parameters; the state is left zero. */
@@ -184,7 +189,12 @@ static drum_status build(drum *m, const double p[DRUM_P_COUNT])
     m->pj_Uh = malloc(sizeof(double) * (size_t)(N + 1));
     m->pj_V = malloc(sizeof(double) * (size_t)(N + 1));
     m->pj_R = malloc(sizeof(double) * (size_t)(N + 1));
-    if (!m->x || !m->h || !m->U || !m->Dw || !m->Qw || !m->pj_h || !m->pj_U || !m->pj_phi || !m->pj_psi || !m->pj_Uh) {
+    m->pj_W0 = malloc(sizeof(double) * (size_t)(N + 1));
+    m->pj_Ue = malloc(sizeof(double) * (size_t)(N + 1));
+    m->pj_F = malloc(sizeof(double) * (size_t)(N + 1));
+    m->pj_Wh = malloc(sizeof(double) * (size_t)(N + 1));
+    if (!m->x || !m->h || !m->U || !m->Dw || !m->Qw || !m->pj_h || !m->pj_U || !m->pj_phi || !m->pj_psi || !m->pj_Uh ||
+        !m->pj_V || !m->pj_R || !m->pj_F || !m->pj_W0 || !m->pj_Wh || !m->pj_Ue) {
         drum_logf(m, DRUM_LOG_ERROR, "out of memory for N = %d cells", N);
         return DRUM_ERROR;
     }

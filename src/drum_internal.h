@@ -146,7 +146,7 @@ struct drum {
     int pj_moved;             /* a face has moved since the release */
     int pj_moves;             /* one moves at the end of the look-ahead step */
     double *pj_h, *pj_U, *pj_Uh, *pj_phi, *pj_psi;
-    double *pj_V, *pj_R;
+    double *pj_V, *pj_R, *pj_F, *pj_W0, *pj_Wh, *pj_Ue;
     long pj_steps, pj_evals, pj_redone; /* quasi_steady: pj_steps counts its advances */
 
     /* The quasi_steady level (drum_qs.c), constants made at creation. */

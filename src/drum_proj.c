@@ -4,30 +4,36 @@
  *
  * The same semi-discrete model as drum_rhs.c (h in N cells, U on the N-1 inner faces, the
  * pile frame with M2 = sum x_i^2 dx), without any regularisation. A kick of length k at the
- * surface (h, theta):
- *   V_j = U_j + k [G (tan(theta) - s_j) - (11/4) U_j (dU/dx)_j],  s_j = (h_j - h_{j-1}) / dx,
+ * surface (h, theta), advecting with the velocity field A (U itself, or an extrapolation):
+ *   V_j = U_j + k [G (tan(theta) - s_j) - (11/4) A_j (dA/dx)_j],  s_j = (h_j - h_{j-1}) / dx,
  *         G = (5/7) g cos(theta)                 (the balance without friction)
- *   |V_j| <= k G mu1        -> U_j = 0 exactly: the face sticks (for a face at rest this is
+ *   E_j = b k G delta D(U_j) where U_j V_j > 0, else 0   (the explicit part of the wall term)
+ *   |V_j| - E_j <= k G mu1  -> U_j = 0 exactly: the face sticks (for a face at rest this is
  *                              the static test |tan(theta) - s_j| <= mu1)
- *   otherwise U_j = sgn(V_j) u, u + k G delta D(u) = |V_j| - k G mu1
- * i.e. backward Euler of the friction law, Coulomb and wall friction together: D ~ u^(2/5)
- * makes the wall term infinitely stiff at u -> 0, so only an implicit treatment lets a face
- * come to rest (wall_root solves the face equation). A drift of length dt moves the surface
- * with the fluxes Q_j = U_j D(U_j) of the kick:
+ *   otherwise U_j = sgn(V_j) u, u + (1 - b) k G delta D(u) = |V_j| - E_j - k G mu1
+ * Coulomb friction is the exact projection; the wall term is taken by the theta-method with
+ * b = 1/2 at order 2 (the trapezoidal rule) and b = 0 at order 1 (backward Euler). D ~ u^(2/5)
+ * makes the wall term infinitely stiff at u -> 0, so its new-velocity half must be implicit
+ * for a face to come to rest (wall_root solves the face equation). A drift of length dt moves
+ * the surface with the fluxes Q_j = U_j D(U_j) of the kick:
  *   h_i -= dt [(Q_{i+1} - Q_i) / dx + x_i F / M2],  theta += dt (Omega - F / M2),  F = dx sum_j Q_j
  * sum_i h_i and sum_i x_i h_i do not change in exact arithmetic (sum x_i = 0 and
  * -sum_i x_i (Q_{i+1} - Q_i) = F / dx), so both invariants hold to round-off.
  *
- * order 1: a kick of dt with upwind (dU/dx)_j, then a drift (symplectic Euler; the scheme of
- * tools/bench/explicit/explicit_ref). order 2: a half kick, a drift, a half kick
- * (Stormer-Verlet, second order for the coupling of h and U), with (dU/dx)_j the minmod-limited
- * MUSCL difference
- *   U_j > 0: (U_j - U_{j-1} + (phi_j - phi_{j-1}) / 2) / dx,
- *   U_j < 0: (U_{j+1} - U_j - (phi_{j+1} - phi_j) / 2) / dx,  phi_j = minmod(U_j - U_{j-1}, U_{j+1} - U_j)
+ * order 1: a kick of dt with A = U and upwind (dA/dx)_j, then a drift (symplectic Euler; the
+ * scheme of tools/bench/explicit/explicit_ref). order 2: a half kick, a drift, a half kick
+ * (Stormer-Verlet), with (dA/dx)_j the MUSCL difference limited by the monotonized central
+ * limiter,
+ *   A_j > 0: (A_j - A_{j-1} + (phi_j - phi_{j-1}) / 2) / dx,
+ *   A_j < 0: (A_{j+1} - A_j - (phi_{j+1} - phi_j) / 2) / dx,  phi_j = mc(A_j - A_{j-1}, A_{j+1} - A_j)
  * (phi = 0 on the walls), and the limited surface dissipation of drift(). The slope s_j and
- * the flux difference are centred already. The velocity-dependent forces (advection, wall
- * friction) and the stick-slip events keep the trajectory first order in time in the middle of
- * an avalanche; theta_stop converges much faster (docs/accuracy.md). Every expression is written
+ * the flux difference are centred already. Every force is taken by the trapezoidal rule over
+ * the step, so that order 2 is second order in time where every face slides
+ * (docs/accuracy.md): the slope force at the step's two ends (one per half kick); the wall
+ * term in both halves (b = 1/2); the advection at the start velocity in the first half kick
+ * and at the extrapolated end velocity 2 U(n+1/2) - U(n) in the second; and the depth D of the
+ * drift's fluxes at the step's middle angle (midpoint_depth). The stick-slip events stay first
+ * order, and they set the time error of the avalanche statistics. Every expression is written
  * so that the mirrored state (x -> -x, U -> -U, theta -> -theta) goes through the same
  * roundings: the mirror Omega -> -Omega is exact.
  *
@@ -42,7 +48,7 @@
  * The arrest: when a step ends with every face at U = 0 and statically stable (and a face has
  * moved since the release), the pile is at rest. Its faces stopped inside the step, not at its
  * end; the stop time is put where the last face's linear velocity path
- * u_j(tau) = U_j + (tau / k)(V_j - sgn(U_j) k G mu1 - U_j) crosses zero. Without that the stop
+ * u_j(tau) = U_j + (tau / k)(V_j - sgn(U_j) (k G mu1 + E_j) - U_j) crosses zero. Without that the stop
  * time is quantised by the step (5 ms in the tail at N = 200, 1 % of an avalanche's duration).
  *
  * The stepper never shortens a step to land on a communication point: it keeps the state
@@ -50,6 +56,7 @@
  * the two are interpolated linearly (drum_outputs.c). The step sequence is therefore a
  * function of the state alone, and a run is the same for any communication grid, to the bit. */
 #include "drum_internal.h"
+#include "drum_limiters.h"
 #include "drum_root5.h"
 
 #include <math.h>
@@ -72,12 +79,6 @@
 #else
 #define PROJ_VECTOR_CLONES
 #endif
-
-static inline double minmod(double a, double b)
-{
-    if (a * b <= 0.0) return 0.0;
-    return fabs(a) < fabs(b) ? a : b;
-}
 
 /* w = u^(1/5) > 0 of w^5 + b w^2 = r, r > 0, b > 0, by Halley's method. f(w) = w^5 + b w^2 - r
  * is increasing and convex for w > 0, and both r^(1/5) and sqrt(r / b) lie on the right of
@@ -123,63 +124,75 @@ static double max_speed(const drum *m, const double *U, const drum_frame *f)
 }
 
 /* The momentum update ("kick") of length dt at the surface (h, theta): U -> Un with the
- * friction projection; Q gets U D(U) of the new velocities and, with_cw, cw their wave
+ * friction projection, advecting with Ua; Wi holds |U|^(1/5) for the explicit half of the
+ * trapezoidal wall term, or is NULL for backward Euler; Wo gets |Un|^(1/5), as the face
+ * equation found it. Q gets U D(U) of the new velocities and, with_cw, cw their wave
  * speeds (0 where a face sticks), for the drift's dissipation. Returns the largest wave speed;
  * *alpha is the fraction of the kick at which the last face that stuck in it did so, *umin
  * the slowest face after it.
  *
  * The work is done in passes over the faces, each but the last without branches so that it
- * vectorizes (the kick is most of the run time): the explicit forces V and r = |V| - k G mu1;
+ * vectorizes (the kick is most of the run time): the explicit forces V and
+ * r = |V| - E - k G mu1;
  * one Halley step of the face equation from the fitted start, on every face; the velocities,
  * fluxes and wave speeds from it; then, face by face, the few faces that stuck (their arrest
  * time) or that wall_root takes further, whose values it recomputes the way wall_root does.
  * Every face gets the value the face-by-face loop would give it, to the bit. */
-PROJ_VECTOR_CLONES static double kick(drum *m, const drum_frame *f, double dt, const double *h, const double *U,
-                                      double *Un, int with_cw, double *alpha, double *umin_out)
+PROJ_VECTOR_CLONES static double kick(drum *m, const drum_frame *f, double dt, const double *restrict h,
+                                      const double *restrict U, const double *restrict Ua, const double *restrict Wi,
+                                      double *Un, double *restrict Wo, int with_cw, double *alpha, double *umin_out)
 {
     const drum_const *c = &m->c;
     const int N = c->N;
     const double inv_dx = 1.0 / c->dx, adv = 2.75 * inv_dx;
     const double fc = dt * f->G * c->mu1;
     const double bw = dt * f->G * c->delta * f->dcoef;
+    /* order 2 takes the wall term by the trapezoidal rule, half at the kick's start (Wi holds
+     * |U|^(1/5) there) and half in the face equation; order 1 by backward Euler */
+    const double be = Wi ? 0.5 * bw : 0.0, bi = bw - be;
+    if (!Wi) Wi = U; /* read, and multiplied by be = 0 */
     const double dtG = dt * f->G, tt = f->tt, dcoef = f->dcoef;
     const double gc = c->g * f->ct;
     double *restrict phi = m->pj_phi, *restrict Q = m->Qw, *restrict cw = m->Dw;
-    double *restrict Vv = m->pj_V, *restrict Rv = m->pj_R, *restrict Wv = Un;
+    double *restrict Vv = m->pj_V, *restrict Rv = m->pj_R, *restrict Fv = m->pj_F, *restrict Wv = Un;
     const double half = (int)m->p[DRUM_P_order] == 2 ? 0.5 : 0.0;
 
     phi[0] = phi[N] = 0.0;
     if (half != 0.0)
-        for (int j = 1; j < N; j++) phi[j] = minmod(U[j] - U[j - 1], U[j + 1] - U[j]);
+        for (int j = 1; j < N; j++) phi[j] = drum_mc_limit(Ua[j] - Ua[j - 1], Ua[j + 1] - Ua[j]);
     else
         for (int j = 1; j < N; j++) phi[j] = 0.0;
     /* the explicit forces, face by face, without branches so that the loop vectorizes */
     for (int j = 1; j < N; j++) {
-        const double u = U[j];
-        const double dUp = (u - U[j - 1]) + half * (phi[j] - phi[j - 1]);
-        const double dUm = (U[j + 1] - u) - half * (phi[j + 1] - phi[j]);
-        const double dU = u > 0.0 ? dUp : u < 0.0 ? dUm : 0.0;
+        const double u = U[j], ua = Ua[j], wi = Wi[j];
+        const double dUp = (ua - Ua[j - 1]) + half * (phi[j] - phi[j - 1]);
+        const double dUm = (Ua[j + 1] - ua) - half * (phi[j + 1] - phi[j]);
+        const double dU = ua > 0.0 ? dUp : ua < 0.0 ? dUm : 0.0;
         const double s = (h[j] - h[j - 1]) * inv_dx;
-        const double V = u + (dtG * (tt - s) - dt * adv * u * dU);
+        const double V = u + (dtG * (tt - s) - dt * adv * ua * dU);
+        /* the explicit half of the wall term, where the face keeps its direction (one that
+         * turns takes the implicit part alone) */
+        const double E = u * V > 0.0 ? be * (wi * wi) : 0.0;
         Vv[j] = V;
-        Rv[j] = fabs(V) - fc;
+        Rv[j] = fabs(V) - (fc + E);
     }
     /* one Halley step from the fitted start, for every face (a placeholder r where it sticks) */
     for (int j = 1; j < N; j++) {
         const double rj = Rv[j];
         const double r = rj > 0.0 ? rj : 1.0;
         const double w0 = drum_root5_start(r);
-        Wv[j] = halley(w0, r, bw);
-        Rv[j] = bw * w0 * w0 <= 0.005 * r ? 1.0 : -1.0; /* -1: wall_root takes more steps */
+        Wv[j] = halley(w0, r, bi);
+        Fv[j] = bi * w0 * w0 <= 0.005 * r ? 1.0 : -1.0; /* -1: wall_root takes more steps */
     }
     /* the new velocities, fluxes and wave speeds where one step sufficed, again without branches */
     Q[0] = Q[N] = cw[0] = cw[N] = 0.0;
     for (int j = 1; j < N; j++) {
-        const double V = Vv[j], r = fabs(V) - fc, w = Wv[j];
+        const double V = Vv[j], r = Rv[j], w = Wv[j];
         const double w2 = w * w, w5 = w2 * w2 * w;
         const double un = V > 0.0 ? w5 : -w5;
         const double D = dcoef * w2; /* D0 |U|^(2/5) */
         const double a = 1.375 * w5, cj = a + sqrt(a * a + gc * D);
+        Wo[j] = r <= 0.0 ? 0.0 : w;
         Un[j] = r <= 0.0 ? 0.0 : un;
         Q[j] = r <= 0.0 ? 0.0 : D * un;
         if (with_cw) cw[j] = r <= 0.0 ? 0.0 : cj;
@@ -188,20 +201,22 @@ PROJ_VECTOR_CLONES static double kick(drum *m, const drum_frame *f, double dt, c
      * extreme speeds */
     double amax = 0.0, umax = 0.0, umin = INFINITY;
     for (int j = 1; j < N; j++) {
-        const double u = U[j], V = Vv[j], r = fabs(V) - fc;
+        const double u = U[j], V = Vv[j], r = Rv[j];
         if (r <= 0.0) {
             /* a face that moved and stuck: where its velocity path reached zero */
             if (u != 0.0) {
-                const double u1 = u > 0.0 ? V - fc : V + fc;
+                const double fe = fc + (u * V > 0.0 ? be * (Wi[j] * Wi[j]) : 0.0);
+                const double u1 = u > 0.0 ? V - fe : V + fe;
                 const double a = u * u1 <= 0.0 ? u / (u - u1) : 1.0;
                 if (a > amax) amax = a;
             }
-        } else if (Rv[j] < 0.0) {
-            const double w = wall_root(r, bw);
+        } else if (Fv[j] < 0.0) {
+            const double w = wall_root(r, bi);
             const double w2 = w * w, w5 = w2 * w2 * w;
             const double un = V > 0.0 ? w5 : -w5;
             const double D = dcoef * w2;
             const double a = 1.375 * w5;
+            Wo[j] = w;
             Un[j] = un;
             Q[j] = D * un;
             if (with_cw) cw[j] = a + sqrt(a * a + gc * D);
@@ -211,6 +226,7 @@ PROJ_VECTOR_CLONES static double kick(drum *m, const drum_frame *f, double dt, c
         umin = w5 < umin ? w5 : umin;
     }
     Un[0] = Un[N] = 0.0;
+    Wo[0] = Wo[N] = 0.0;
     *alpha = amax;
     *umin_out = umin;
     return wave_speed(umax, f, c->g);
@@ -233,7 +249,7 @@ PROJ_VECTOR_CLONES static void drift(drum *m, double dt, const double *h, double
         const double *cw = m->Dw;
         double *psi = m->pj_psi;
         psi[0] = psi[N - 1] = 0.0;
-        for (int i = 1; i < N - 1; i++) psi[i] = minmod(h[i] - h[i - 1], h[i + 1] - h[i]);
+        for (int i = 1; i < N - 1; i++) psi[i] = drum_minmod(h[i] - h[i - 1], h[i + 1] - h[i]);
         for (int j = 1; j < N; j++)
             if (cw[j] != 0.0) Q[j] -= 0.5 * cw[j] * ((h[j] - h[j - 1]) - 0.5 * (psi[j] + psi[j - 1]));
     }
@@ -247,10 +263,49 @@ PROJ_VECTOR_CLONES static void drift(drum *m, double dt, const double *h, double
     *thn = theta + dt * (m->omega - FM);
 }
 
+/* W_j = |U_j|^(1/5), the start of the first half kick's trapezoidal wall term. It is taken
+ * from U alone, not kept from the step that made U, so that the state is (h, U, theta) and a
+ * restored run continues as the uninterrupted one. */
+PROJ_VECTOR_CLONES static void roots(int N, const double *U, double *W)
+{
+    for (int j = 0; j <= N; j++) {
+        const double a = fabs(U[j]);
+        const double w = drum_root5(a > 0.0 ? a : 1.0);
+        W[j] = a > 0.0 ? w : 0.0;
+    }
+}
+
+/* The velocity the second half kick advects with: 2 Uh - U, the step's end velocity to first
+ * order, so that the advection term is taken by the trapezoidal rule; 0 where the face stuck
+ * or where that would turn it. */
+PROJ_VECTOR_CLONES static void extrapolate(int N, const double *U, const double *Uh, double *Ue)
+{
+    for (int j = 0; j <= N; j++) {
+        const double e = 2.0 * Uh[j] - U[j];
+        Ue[j] = e * Uh[j] > 0.0 ? e : 0.0;
+    }
+}
+
+/* The drift moves the surface with Q = U D(U, theta) over the whole step, so D belongs at
+ * the step's middle: the first half kick made it at the step's start angle. theta at the
+ * middle is taken to second order from the fluxes themselves, and D scales with
+ * (cos theta)^(-1/5) (eq. 82), one factor for all faces. */
+static void midpoint_depth(drum *m, const drum_frame *f, double dt, double theta)
+{
+    const int N = m->c.N;
+    double *Q = m->Qw;
+    /* F in mirror pairs, as in drift() */
+    double F = 0.0;
+    for (int j = 1; j < N / 2; j++) F += Q[j] + Q[N - j];
+    F += Q[N / 2];
+    const double th_mid = theta + 0.5 * dt * (m->omega - F * m->c.dx / m->c.M2);
+    const double r = pow(cos(th_mid) / f->ct, -0.2);
+    for (int j = 1; j < N; j++) Q[j] *= r;
+}
+
 /* One step of length dt from (h, U, theta) into (hn, Un, *thn). Order 1: kick, then drift
  * with the new velocities (symplectic Euler). Order 2: half kick, drift, half kick
- * (Stormer-Verlet), second order for the wave coupling of h and U, which is what dominated
- * the first-order time error (docs/accuracy.md). Returns the largest wave speed the step
+ * (Stormer-Verlet) with the trapezoidal forces of the header. Returns the largest wave speed the step
  * met; *alpha is the fraction of the step at which its last arrest happened, *moving
  * whether any face moves at the end. */
 static double step(drum *m, double dt, const double *h, const double *U, double theta, double *hn, double *Un,
@@ -260,7 +315,7 @@ static double step(drum *m, double dt, const double *h, const double *U, double 
     double a1, a2, umin;
     m->pj_evals = drum_count_add(m->pj_evals, 1);
     if ((int)m->p[DRUM_P_order] == 1) {
-        const double cmax = kick(m, &f, dt, h, U, Un, 0, &a1, &umin);
+        const double cmax = kick(m, &f, dt, h, U, U, NULL, Un, m->pj_W0, 0, &a1, &umin);
         drift(m, dt, h, theta, hn, thn);
         *alpha = a1;
         *moving = cmax > 0.0;
@@ -268,11 +323,14 @@ static double step(drum *m, double dt, const double *h, const double *U, double 
         m->pj_cend = cmax;
         return cmax;
     }
-    double *Uh = m->pj_Uh;
-    const double c1 = kick(m, &f, 0.5 * dt, h, U, Uh, 1, &a1, &umin);
+    double *Uh = m->pj_Uh, *W0 = m->pj_W0, *Wh = m->pj_Wh;
+    roots(m->c.N, U, W0);
+    const double c1 = kick(m, &f, 0.5 * dt, h, U, U, W0, Uh, Wh, 1, &a1, &umin);
+    extrapolate(m->c.N, U, Uh, m->pj_Ue);
+    midpoint_depth(m, &f, dt, theta);
     drift(m, dt, h, theta, hn, thn);
     const drum_frame f2 = drum_frame_of(&m->c, *thn);
-    const double c2 = kick(m, &f2, 0.5 * dt, hn, Uh, Un, 0, &a2, &umin);
+    const double c2 = kick(m, &f2, 0.5 * dt, hn, Uh, m->pj_Ue, Wh, Un, W0, 0, &a2, &umin);
     *alpha = a2 > 0.0 ? 0.5 + 0.5 * a2 : 0.5 * a1;
     *moving = c2 > 0.0;
     m->pj_umin = umin;

@@ -16,15 +16,16 @@
  * The discrete equations are those of the integrator that carries continuous flow in the long
  * run: with solver = auto or cvode, CVODE's (drum_rhs.c: upwind advection, the regularised sign
  * and depth); with solver = projection, the stepper's (drum_proj.c: exact Coulomb law and depth,
- * upwind advection at order 1; MUSCL advection and the Rusanov surface dissipation at order 2).
+ * upwind advection at order 1; MUSCL advection with the slopes of drum_limiters.h and the
+ * Rusanov surface dissipation at order 2).
  * The dissipation -(c_j / 2)(h^R - h^L) enters the face flux, so at order 2 the flux condition
  * couples U to h: an outer fixed-point iteration takes the dissipation of the last surface
  * (it is O(dx^2) of the flux where the surface is smooth), with Anderson mixing.
  * Cost: O(N) per evaluation of Phi, at most STEADY_ROOT_ITERS of them per outer round and
- * STEADY_OUTER rounds (measured with order 2 and minmod slopes, N = 50 to 1600: about 20 rounds at
- * 0.3 rad/s, 45 to 95 at 1 rad/s; at 2 rad/s and N >= 200 the iteration does not settle, and the
- * start is refused with a logged error). */
+ * STEADY_OUTER rounds (measured with the MC slopes, N = 50, 200 and 1600: it settles at 0.3, 1 and
+ * 2 rad/s; at 5 rad/s and N = 200 it does not, and the start is refused with a logged error). */
 #include "drum_internal.h"
+#include "drum_limiters.h"
 #include "drum_root5.h"
 
 #include <math.h>
@@ -40,12 +41,6 @@ typedef struct {
     int muscl;       /* MUSCL advection (drum_proj.c, order 2) */
     int dissipation; /* the Rusanov surface flux (drum_proj.c, order 2) */
 } scheme;
-
-static inline double minmod(double a, double b)
-{
-    if (a * b <= 0.0) return 0.0;
-    return fabs(a) < fabs(b) ? a : b;
-}
 
 /* U with U D(U) = a at the frame f: exact D = dcoef |U|^(2/5) in closed form; the regularised
  * D = dcoef (U^2 + eps^2)^(1/5) by Newton from the exact root, which lies on the far side
@@ -95,7 +90,7 @@ static double surface_at(drum *m, const scheme *sc, double theta, const double *
     double *phi = m->pj_phi;
     phi[0] = phi[N] = 0.0;
     if (sc->muscl)
-        for (int j = 1; j < N; j++) phi[j] = minmod(U[j] - U[j - 1], U[j + 1] - U[j]);
+        for (int j = 1; j < N; j++) phi[j] = drum_mc_limit(U[j] - U[j - 1], U[j + 1] - U[j]);
     const double adv = 2.75 / c->dx;
     double sum = 0.0;
     h[0] = 0.0;
@@ -200,7 +195,7 @@ drum_status drum_steady_state(drum *m, double omega, double *umin_out)
         const drum_frame f = drum_frame_of(c, theta);
         double *psi = m->pj_psi;
         psi[0] = psi[N - 1] = 0.0;
-        for (int i = 1; i < N - 1; i++) psi[i] = minmod(h[i] - h[i - 1], h[i + 1] - h[i]);
+        for (int i = 1; i < N - 1; i++) psi[i] = drum_minmod(h[i] - h[i - 1], h[i + 1] - h[i]);
         change = 0.0;
         for (int j = 1; j < N; j++) {
             const double w = fabs(U[j]), D = f.dcoef * pow(w, 0.4), q = 1.375 * w;

@@ -1,27 +1,34 @@
 /* SPDX-License-Identifier: BSD-2-Clause */
-/* Orders of convergence of the projection stepper on the first avalanche of the default
- * scene (Omega = 0.02 rad/s from the flat pile, released at 4.36 s, at rest before 5 s),
- * measured on theta_stop, the angle the pile stops at.
+/* Orders of convergence of the projection stepper, in space and in time.
  *
- * Space (cfl 0.4): N = 50, 100, 200, 400. With three or more grids the observed order of
- * successive differences d_k = |s(2N) - s(N)| is p = log2(d_k / d_{k+1}); it needs no
- * converged value. Measured with order = 2 (limited MUSCL): d = 1.50e-2, 4.25e-3, 1.51e-3
- * deg, p = 1.82 and 1.49 (the limiter clips at the fronts and walls, so p lies below 2 and
- * varies from grid to grid); with order = 1 (upwind): d = 8.27e-2, 4.42e-2, 2.33e-2 deg,
- * p = 0.90 and 0.92. The checks are p >= 1.3 for order 2, and p in [0.7, 1.3] for order 1:
- * a first-order scheme cannot pass the first, and a second-order one cannot pass the second,
- * while the spread measured (+-0.2 about the mean) fits inside each.
+ * The orders are measured where the solution is smooth: a transient of continuous flow. The
+ * run starts in the steady flow of Omega = 0.3 rad/s (start = steady, every face sliding),
+ * the drum speeds up to 0.36 rad/s at t = 1 ms, and theta at t = 1 s is compared (the pile
+ * relaxes with tau = 0.66 s, so the transient is well under way; no face stops). With three
+ * levels the observed order of successive differences d_k = |s_{k+1} - s_k| is
+ * p = log2(d_k / d_{k+1}); it needs no converged value.
  *
- * Time (N = 200): cfl 0.4, 0.2, 0.1 halve the step; the ratio of the two differences is 2^p.
- * Measured: order 2 (Stormer-Verlet) d = 7.35e-5, 7.35e-6 deg, ratio 10.0; order 1
- * (symplectic Euler) d = 3.36e-3, 2.02e-3 deg, ratio 1.66. Checks: ratio >= 3 (order >= 1.58)
- * for order 2; ratio in [1.3, 3] for order 1. The order-1 ratio sits below 2 because the
- * stop-time error has a part that does not scale with the step (the arrest of each face is
- * put on a linear velocity path); the time differences of order 2 are 100 times below the
- * space differences at the same N, so they are also checked to be below 1e-3 deg, the
- * order-1 size.
+ * Space (cfl 0.4, so dt falls with dx and this is the order of the whole scheme): N = 50,
+ * 100, 200, 400. Measured with order = 2: d = 1.36e-3, 3.36e-4, 8.34e-5 deg, p = 2.02, 2.01;
+ * order = 1: d = 9.47e-3, 4.50e-3, 2.20e-3 deg, p = 1.07 and 1.03 (the steady state alone gives
+ * the same: p = 2.01 to 2.02 and 1.01 to 1.06 up to N = 1600). Checks: p in [1.7, 2.3] for
+ * order 2 and in [0.7, 1.3] for order 1; neither scheme could pass the other's.
  *
- * The whole test is about 0.5 s of CPU (10,000 steps at N = 400). */
+ * Time (N = 200, cfl 0.4, 0.2, 0.1 halve the step; the ratio of the two differences is 2^p).
+ * Measured: order 2 (Stormer-Verlet with the trapezoidal forces) d = 6.3e-7, 1.45e-7 deg,
+ * ratio 4.3 (4.8 and 6.5 at the next halvings); order 1 (symplectic Euler) d = 3.0e-5,
+ * 1.9e-5 deg, ratio 1.57 (2.08 at the next). Checks: ratio >= 3 (p >= 1.58) for order 2, and
+ * in [1.3, 3] for order 1.
+ *
+ * The avalanche: theta_stop of the first avalanche of the default scene (Omega = 0.02 rad/s
+ * from the flat pile, released at 4.36 s, at rest before 5 s). Its convergence is set by the
+ * stick-slip events at the fronts and walls, which are first order, so its observed order
+ * wanders from grid to grid (docs/accuracy.md); what order 2 buys there is a smaller error.
+ * Measured: N = 200 to 400 moves it by 1.09e-3 deg at order 2 and by 2.33e-2 deg at order 1;
+ * cfl 0.4, 0.2, 0.1 at N = 200 by 4.4e-6 and 1.2e-5 deg at order 2. Checks: order 2's grid
+ * difference at most a tenth of order 1's, and its time differences under 1e-4 deg.
+ *
+ * The whole test is about 1 s of CPU. */
 #include "drum.h"
 
 #include <math.h>
@@ -57,46 +64,93 @@ static double first_stop(int N, int order, double cfl, long *steps)
     return stop;
 }
 
+/* theta [deg] at t = 1 s of the smooth transient (see the top), or NAN. */
+static double smooth_theta(int N, int order, double cfl)
+{
+    double p[DRUM_P_COUNT];
+    drum_params_default(p);
+    p[DRUM_P_N] = N;
+    p[DRUM_P_solver] = DRUM_SOLVER_PROJECTION;
+    p[DRUM_P_order] = order;
+    p[DRUM_P_cfl] = cfl;
+    p[DRUM_P_start] = DRUM_START_STEADY;
+    drum *m = drum_create(p, 0.0, NULL, NULL);
+    if (!m) return NAN;
+    double y[DRUM_Y_COUNT], theta = NAN;
+    if (drum_set_omega(m, 0.3) == DRUM_OK && drum_advance(m, 1e-3) == DRUM_OK && drum_set_omega(m, 0.36) == DRUM_OK &&
+        drum_advance(m, 1.0) == DRUM_OK) {
+        drum_outputs(m, y);
+        /* every face slid throughout: no release was counted, and the pile flows */
+        if (y[DRUM_Y_flowing] == 1 && y[DRUM_Y_avalanches] == 0) theta = y[DRUM_Y_theta] * DEG;
+    }
+    drum_free(m);
+    return theta;
+}
+
+static int check_order(const char *what, int order, const double s[4], double pmin, double pmax)
+{
+    int ok = 1;
+    for (int i = 0; i < 2; i++) {
+        const double d0 = fabs(s[i + 1] - s[i]), d1 = fabs(s[i + 2] - s[i + 1]);
+        const double p = log2(d0 / d1);
+        const int good = p >= pmin && p <= pmax;
+        printf("%s: order %d, %s, levels %d-%d: differences %.3e, %.3e deg, observed order %.3f (want [%g, %g])\n",
+               good ? "ok" : "FAIL", order, what, i, i + 2, d0, d1, p, pmin, pmax);
+        ok = ok && good;
+    }
+    return ok;
+}
+
 static void space(int order, double pmin, double pmax)
 {
     static const int Ns[4] = {50, 100, 200, 400};
-    double s[4], d[3];
+    double s[4];
     for (int i = 0; i < 4; i++) {
-        long steps = 0;
-        s[i] = first_stop(Ns[i], order, 0.4, &steps);
-        printf("order %d N = %3d: theta_stop = %.9f deg (%ld steps)\n", order, Ns[i], s[i], steps);
+        s[i] = smooth_theta(Ns[i], order, 0.4);
+        printf("order %d N = %3d: theta(1 s) = %.12f deg\n", order, Ns[i], s[i]);
     }
-    for (int i = 0; i < 3; i++) d[i] = fabs(s[i + 1] - s[i]);
-    for (int i = 0; i < 2; i++) {
-        const double p = log2(d[i] / d[i + 1]);
-        const int ok = p >= pmin && p <= pmax;
-        printf("%s: order %d, N = %d/%d/%d: differences %.3e, %.3e deg, observed order %.3f (want [%g, %g])\n",
-               ok ? "ok" : "FAIL", order, Ns[i], Ns[i + 1], Ns[i + 2], d[i], d[i + 1], p, pmin, pmax);
-        if (!ok) test_failures++;
-    }
+    if (!check_order("space (N = 50, 100, 200, 400)", order, s, pmin, pmax)) test_failures++;
 }
 
-static void time_order(int order, double rmin, double rmax, double dmax)
+static void time_order(int order, double rmin, double rmax)
 {
     static const double cfl[3] = {0.4, 0.2, 0.1};
     double s[3];
     for (int i = 0; i < 3; i++) {
-        long steps = 0;
-        s[i] = first_stop(200, order, cfl[i], &steps);
-        printf("order %d N = 200 cfl %.1f: theta_stop = %.9f deg (%ld steps)\n", order, cfl[i], s[i], steps);
+        s[i] = smooth_theta(200, order, cfl[i]);
+        printf("order %d N = 200 cfl %.1f: theta(1 s) = %.12f deg\n", order, cfl[i], s[i]);
     }
     const double d0 = fabs(s[1] - s[0]), d1 = fabs(s[2] - s[1]), r = d0 / d1;
-    const int ok = r >= rmin && r <= rmax && d0 <= dmax;
-    printf("%s: order %d in time: differences %.3e, %.3e deg, ratio %.2f (want [%g, %g], first <= %g deg)\n",
-           ok ? "ok" : "FAIL", order, d0, d1, r, rmin, rmax, dmax);
+    const int ok = r >= rmin && r <= rmax;
+    printf("%s: order %d in time: differences %.3e, %.3e deg, ratio %.2f (want [%g, %g])\n", ok ? "ok" : "FAIL", order,
+           d0, d1, r, rmin, rmax);
     if (!ok) test_failures++;
+}
+
+static void avalanche(void)
+{
+    long steps = 0;
+    const double a2 = first_stop(200, 2, 0.4, &steps), b2 = first_stop(400, 2, 0.4, &steps);
+    const double a1 = first_stop(200, 1, 0.4, &steps), b1 = first_stop(400, 1, 0.4, &steps);
+    const double d2 = fabs(b2 - a2), d1 = fabs(b1 - a1);
+    REPORT(
+        d2 <= 0.1 * d1,
+        "first avalanche, N = 200 to 400: theta_stop moves by %.3e deg at order 2, %.3e deg at order 1 (want at most a tenth)",
+        d2, d1);
+    const double t0 = first_stop(200, 2, 0.2, &steps), t1 = first_stop(200, 2, 0.1, &steps);
+    const double e0 = fabs(t0 - a2), e1 = fabs(t1 - t0);
+    REPORT(
+        e0 <= 1e-4 && e1 <= 1e-4,
+        "first avalanche, N = 200, cfl 0.4, 0.2, 0.1: theta_stop moves by %.3e, %.3e deg at order 2 (want <= 1e-4 deg)",
+        e0, e1);
 }
 
 int main(void)
 {
-    space(2, 1.3, INFINITY);
+    space(2, 1.7, 2.3);
     space(1, 0.7, 1.3);
-    time_order(2, 3.0, INFINITY, 1e-3);
-    time_order(1, 1.3, 3.0, INFINITY);
+    time_order(2, 3.0, INFINITY);
+    time_order(1, 1.3, 3.0);
+    avalanche();
     return test_done("test_orders");
 }

@@ -21,9 +21,12 @@ Given identical inputs, times and call sequence, any theta difference would mean
 depends on something else (host, load path, reading outputs between steps).
 
 Also checked, on fmpy's result: the regimes were crossed (two releases in the first 20 s,
-continuous flow after the switch to 0.3 rad/s, flux within 3e-11 of Omega R^2 / 2 at 40 s,
-i.e. 20 s into the continuous regime, where CVODE has landed on the discrete steady state and
-only round-off is left (measured -2.4e-12; test_phys_steady derives the steady identity).
+continuous flow after the switch to 0.3 rad/s, and the flux at 40 s within rtol = 1e-6 of
+Omega R^2 / 2 (the steady identity, which test_phys_steady derives). 40 s is 18 s, 27 relaxation
+times, after CVODE took over the continuous flow, so the transient itself is down to e^-27; what
+is left is CVODE's own error, which its local error test keeps within rtol of its solution.
+Measured: 1e-12 to 2e-10 between 40 and 60 s, moving with every change of the flowing stepper
+that moves the hand-over, so the bound is rtol, not a measured value.
 
 Usage: test_phys_fmpy.py RotatingDrum.fmu path/to/fmpy_scene path/to/RotatingDrum.so
 """
@@ -97,7 +100,7 @@ def main(fmu, harness, so):
         failures.append(f"{a20} releases in the first 20 s, expected 2 (at 4.36 and 15.9 s)")
     if not flowing[cont].all():
         failures.append("the flow stopped at Omega = 0.3 rad/s")
-    if abs(q_rel) > 3e-11:
+    if abs(q_rel) > 1e-6:
         failures.append(f"flux at 40 s is {q_rel:+.2e} relative off Omega R^2 / 2")
     print(f"wall time: C host {w1 - w0:.2f} s, fmpy {w2 - w1:.2f} s")
     for f in failures:
