@@ -24,8 +24,8 @@
  * from the flat pile, released at 4.36 s, at rest before 5 s). Its convergence is set by the
  * stick-slip events at the fronts and walls, which are first order, so its observed order
  * wanders from grid to grid (docs/accuracy.md); what order 2 buys there is a smaller error.
- * Measured: N = 200 to 400 moves it by 1.09e-3 deg at order 2 and by 2.33e-2 deg at order 1;
- * cfl 0.4, 0.2, 0.1 at N = 200 by 4.4e-6 and 1.2e-5 deg at order 2. Checks: order 2's grid
+ * Measured: N = 200 to 400 moves it by 1.14e-3 deg at order 2 and by 2.33e-2 deg at order 1;
+ * cfl 0.4, 0.2, 0.1 at N = 200 by 3.9e-5 and 4.9e-6 deg at order 2. Checks: order 2's grid
  * difference at most a tenth of order 1's, and its time differences under 1e-4 deg.
  *
  * The whole test is about 1 s of CPU. */
