@@ -34,10 +34,11 @@
 
 /* Omega below which the inertial model, started from rest, keeps avalanching (docs/model.md,
  * "The quasi_steady level"): measured for the default material and R = 144 mm with the
- * projection stepper (N = 200, order 2), by bisection to 7 %, as a function of W alone; 0 where
- * no avalanche stops (W = 0.07 m: none down to 0.01 rad/s). Linear in between and beyond. */
+ * projection stepper (N = 200, order 2), by bisection to 0.4 % (the threshold itself moves by
+ * about 2.5 % with the grid, docs/accuracy.md), as a function of W alone; 0 where no avalanche
+ * stops (W = 0.07 m: none down to 0.01 rad/s). Linear in between and beyond. */
 static const double OMEGA_AV_W[] = {0.07, 0.09, 0.11, 0.15, 0.205};
-static const double OMEGA_AV[] = {0.0, 0.0965, 0.1747, 0.2459, 0.3025};
+static const double OMEGA_AV[] = {0.0, 0.0992, 0.1686, 0.2406, 0.2946};
 
 static double omega_av_estimate(double W)
 {
