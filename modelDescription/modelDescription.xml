@@ -222,7 +222,7 @@
       <Real min="0" max="0.6" start="0.4"/>
     </ScalarVariable>
     <ScalarVariable name="order" valueReference="31" causality="parameter" variability="fixed" initial="exact"
-      description="Projection stepper: spatial order of the advection term, 1 upwind, 2 minmod-limited MUSCL">
+      description="Projection stepper: order of the scheme, 1 upwind advection and symplectic Euler, 2 MUSCL (monotonized-central slopes) with trapezoidal forces">
       <Integer min="1" max="2" start="2"/>
     </ScalarVariable>
 
