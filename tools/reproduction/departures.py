@@ -25,8 +25,10 @@ from common import DEG, TOP, drumsim_run, stops  # noqa: E402
 
 R = 0.144
 TURN = 0.0873  # rad from theta_0 = 30 deg to theta_start = 35 deg
-# (order, N, Omega below, Omega above): the brackets of docs/accuracy.md
-PROBES = [(2, 100, 0.1725, 0.1769), (2, 200, 0.1725, 0.1769), (2, 400, 0.1725, 0.1769),
+# (order, N, Omega below, Omega above): the brackets of docs/accuracy.md (projection stepper alone), but
+# for order 2 at N = 400, where the FMU (solver auto, CVODE while every face slides) still avalanches at
+# 0.1725 rad/s and its bracket is the next one up
+PROBES = [(2, 100, 0.1682, 0.1725), (2, 200, 0.1682, 0.1725), (2, 400, 0.1725, 0.1769),
           (1, 100, 0.1308, 0.1342), (1, 200, 0.1183, 0.1213), (1, 400, 0.1017, 0.1043)]
 
 
