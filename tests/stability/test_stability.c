@@ -1047,7 +1047,7 @@ static int run_all(const char *so, int timeout_s)
 {
     int failed = 0;
     printf("| case | what | init | worst DoStep | warnings | errors | DoStep CPU [s] | process CPU [s] | wall [s] | "
-           "CVODE steps | avalanches | result |\n");
+           "integrator steps | avalanches | result |\n");
     printf("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
     fflush(stdout);
     char *details = calloc(1, 1 << 20);
