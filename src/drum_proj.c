@@ -202,29 +202,20 @@ PROJ_VECTOR_CLONES static double kick(drum *m, const drum_frame *f, double dt, c
     double amax = 0.0, umax = 0.0, umin = INFINITY;
     for (int j = 1; j < N; j++) {
         const double u = U[j], V = Vv[j], r = Rv[j];
-        if (r <= 0.0 && fabs(V) - fc > 0.0) {
-            /* Stuck by the explicit half of the wall term alone: that half, taken at the kick's
-             * start velocity, overshoots where the drag falls off towards rest (D ~ u^(2/5)).
-             * Backward Euler, which cannot overshoot, keeps such a face sliding, as the friction
-             * law does. */
-            const double w = wall_root(fabs(V) - fc, bw);
-            const double w2 = w * w, w5 = w2 * w2 * w;
-            const double un = V > 0.0 ? w5 : -w5;
-            const double D = dcoef * w2;
-            const double a = 1.375 * w5;
-            Wo[j] = w;
-            Un[j] = un;
-            Q[j] = D * un;
-            if (with_cw) cw[j] = a + sqrt(a * a + gc * D);
-        } else if (r <= 0.0) {
+        /* Stuck by the explicit half of the wall term alone: that half, taken at the kick's
+         * start velocity, overshoots where the drag falls off towards rest (D ~ u^(2/5)).
+         * Backward Euler, which cannot overshoot, keeps such a face sliding, as the friction
+         * law does. */
+        const int implicit_all = r <= 0.0 && fabs(V) - fc > 0.0;
+        if (r <= 0.0 && !implicit_all) {
             /* a face that moved and stuck: where its velocity path reached zero */
             if (u != 0.0) {
                 const double u1 = u > 0.0 ? V - fc : V + fc;
                 const double a = u * u1 <= 0.0 ? u / (u - u1) : 1.0;
                 if (a > amax) amax = a;
             }
-        } else if (Fv[j] < 0.0) {
-            const double w = wall_root(r, bi);
+        } else if (implicit_all || Fv[j] < 0.0) {
+            const double w = implicit_all ? wall_root(fabs(V) - fc, bw) : wall_root(r, bi);
             const double w2 = w * w, w5 = w2 * w2 * w;
             const double un = V > 0.0 ? w5 : -w5;
             const double D = dcoef * w2;

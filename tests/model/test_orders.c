@@ -38,8 +38,8 @@
 
 #include "testkit.h"
 
-/* theta_stop [deg] of the first avalanche, or NAN if it did not stop by 8 s. */
-static double first_stop(int N, int order, double cfl, long *steps)
+/* The projection stepper at the defaults but for N, order, cfl and start. */
+static drum *projection(int N, int order, double cfl, int start)
 {
     double p[DRUM_P_COUNT];
     drum_params_default(p);
@@ -47,7 +47,14 @@ static double first_stop(int N, int order, double cfl, long *steps)
     p[DRUM_P_solver] = DRUM_SOLVER_PROJECTION;
     p[DRUM_P_order] = order;
     p[DRUM_P_cfl] = cfl;
-    drum *m = drum_create(p, 0.0, NULL, NULL);
+    p[DRUM_P_start] = start;
+    return drum_create(p, 0.0, NULL, NULL);
+}
+
+/* theta_stop [deg] of the first avalanche, or NAN if it did not stop by 8 s. */
+static double first_stop(int N, int order, double cfl, long *steps)
+{
+    drum *m = projection(N, order, cfl, DRUM_START_REST);
     if (!m) return NAN;
     drum_set_omega(m, 0.02);
     double y[DRUM_Y_COUNT], stop = NAN;
@@ -67,14 +74,7 @@ static double first_stop(int N, int order, double cfl, long *steps)
 /* theta [deg] at t = 1 s of the smooth transient (see the top), or NAN. */
 static double smooth_theta(int N, int order, double cfl)
 {
-    double p[DRUM_P_COUNT];
-    drum_params_default(p);
-    p[DRUM_P_N] = N;
-    p[DRUM_P_solver] = DRUM_SOLVER_PROJECTION;
-    p[DRUM_P_order] = order;
-    p[DRUM_P_cfl] = cfl;
-    p[DRUM_P_start] = DRUM_START_STEADY;
-    drum *m = drum_create(p, 0.0, NULL, NULL);
+    drum *m = projection(N, order, cfl, DRUM_START_STEADY);
     if (!m) return NAN;
     double y[DRUM_Y_COUNT], theta = NAN;
     if (drum_set_omega(m, 0.3) == DRUM_OK && drum_advance(m, 1e-3) == DRUM_OK && drum_set_omega(m, 0.36) == DRUM_OK &&
