@@ -140,7 +140,8 @@ static double max_speed(const drum *m, const double *U, const drum_frame *f)
  * Every face gets the value the face-by-face loop would give it, to the bit. */
 PROJ_VECTOR_CLONES static double kick(drum *m, const drum_frame *f, double dt, const double *restrict h,
                                       const double *restrict U, const double *restrict Ua, const double *restrict Wi,
-                                      double *Un, double *restrict Wo, int with_cw, double *alpha, double *umin_out)
+                                      double *restrict Un, double *restrict Wo, int with_cw, double *alpha,
+                                      double *umin_out)
 {
     const drum_const *c = &m->c;
     const int N = c->N;
@@ -154,7 +155,7 @@ PROJ_VECTOR_CLONES static double kick(drum *m, const drum_frame *f, double dt, c
     const double dtG = dt * f->G, tt = f->tt, dcoef = f->dcoef;
     const double gc = c->g * f->ct;
     double *restrict phi = m->pj_phi, *restrict Q = m->Qw, *restrict cw = m->Dw;
-    double *restrict Vv = m->pj_V, *restrict Rv = m->pj_R, *restrict Fv = m->pj_F, *restrict Wv = Un;
+    double *restrict Vv = m->pj_V, *restrict Rv = m->pj_R, *restrict Fv = m->pj_F;
     const double half = (int)m->p[DRUM_P_order] == 2 ? 0.5 : 0.0;
 
     phi[0] = phi[N] = 0.0;
@@ -181,13 +182,13 @@ PROJ_VECTOR_CLONES static double kick(drum *m, const drum_frame *f, double dt, c
         const double rj = Rv[j];
         const double r = rj > 0.0 ? rj : 1.0;
         const double w0 = drum_root5_start(r);
-        Wv[j] = halley(w0, r, bi);
+        Wo[j] = halley(w0, r, bi);
         Fv[j] = bi * w0 * w0 <= 0.005 * r ? 1.0 : -1.0; /* -1: wall_root takes more steps */
     }
     /* the new velocities, fluxes and wave speeds where one step sufficed, again without branches */
     Q[0] = Q[N] = cw[0] = cw[N] = 0.0;
     for (int j = 1; j < N; j++) {
-        const double V = Vv[j], r = Rv[j], w = Wv[j];
+        const double V = Vv[j], r = Rv[j], w = Wo[j];
         const double w2 = w * w, w5 = w2 * w2 * w;
         const double un = V > 0.0 ? w5 : -w5;
         const double D = dcoef * w2; /* D0 |U|^(2/5) */
