@@ -8,11 +8,18 @@
  *   V_j = U_j + k [G (tan(theta) - s_j) - (11/4) A_j (dA/dx)_j],  s_j = (h_j - h_{j-1}) / dx,
  *         G = (5/7) g cos(theta)                 (the balance without friction)
  *   E_j = b k G delta D(U_j) where U_j V_j > 0, else 0   (the explicit part of the wall term)
- *   |V_j| - E_j <= k G mu1  -> U_j = 0 exactly: the face sticks (for a face at rest this is
+ *   |V_j| <= k G mu1        -> U_j = 0 exactly: the face sticks (for a face at rest this is
  *                              the static test |tan(theta) - s_j| <= mu1)
  *   otherwise U_j = sgn(V_j) u, u + (1 - b) k G delta D(u) = |V_j| - E_j - k G mu1
+ *   and where that has no root, |V_j| - E_j <= k G mu1, the same with b = 0
  * Coulomb friction is the exact projection; the wall term is taken by the theta-method with
- * b = 1/2 at order 2 (the trapezoidal rule) and b = 0 at order 1 (backward Euler). D ~ u^(2/5)
+ * b = 1/2 at order 2 (the trapezoidal rule) and b = 0 at order 1 (backward Euler). The explicit
+ * part, at the kick's start velocity, overshoots where the drag falls off towards rest, so a
+ * face that it alone would stop takes backward Euler. That switch is not continuous: just past
+ * it the face keeps a few percent of its speed that the trapezoidal rule would have taken
+ * (measured: up to 6 % of |U| at |U| ~ 2e-4 m/s, some 75 faces in 60 s of the default scene),
+ * which only the arrests see; the avalanche statistics at cfl 0.4 and 0.1 agree to 0.007 %
+ * (docs/accuracy.md). D ~ u^(2/5)
  * makes the wall term infinitely stiff at u -> 0, so its new-velocity half must be implicit
  * for a face to come to rest (wall_root solves the face equation). A drift of length dt moves
  * the surface with the fluxes Q_j = U_j D(U_j) of the kick:
@@ -48,7 +55,7 @@
  * The arrest: when a step ends with every face at U = 0 and statically stable (and a face has
  * moved since the release), the pile is at rest. Its faces stopped inside the step, not at its
  * end; the stop time is put where the last face's linear velocity path
- * u_j(tau) = U_j + (tau / k)(V_j - sgn(U_j) (k G mu1 + E_j) - U_j) crosses zero. Without that the stop
+ * u_j(tau) = U_j + (tau / k)(V_j - sgn(U_j) k G mu1 - U_j) crosses zero. Without that the stop
  * time is quantised by the step (5 ms in the tail at N = 200, 1 % of an avalanche's duration).
  *
  * The stepper never shortens a step to land on a communication point: it keeps the state
@@ -151,7 +158,7 @@ PROJ_VECTOR_CLONES static double kick(drum *m, const drum_frame *f, double dt, c
     /* order 2 takes the wall term by the trapezoidal rule, half at the kick's start (Wi holds
      * |U|^(1/5) there) and half in the face equation; order 1 by backward Euler */
     const double be = Wi ? 0.5 * bw : 0.0, bi = bw - be;
-    if (!Wi) Wi = U; /* read, and multiplied by be = 0 */
+    const double *restrict wsrc = Wi ? Wi : U; /* read, and multiplied by be = 0 without Wi */
     const double dtG = dt * f->G, tt = f->tt, dcoef = f->dcoef;
     const double gc = c->g * f->ct;
     double *restrict phi = m->pj_phi, *restrict Q = m->Qw, *restrict cw = m->Dw;
@@ -165,7 +172,7 @@ PROJ_VECTOR_CLONES static double kick(drum *m, const drum_frame *f, double dt, c
         for (int j = 1; j < N; j++) phi[j] = 0.0;
     /* the explicit forces, face by face, without branches so that the loop vectorizes */
     for (int j = 1; j < N; j++) {
-        const double u = U[j], ua = Ua[j], wi = Wi[j];
+        const double u = U[j], ua = Ua[j], wi = wsrc[j];
         const double dUp = (ua - Ua[j - 1]) + half * (phi[j] - phi[j - 1]);
         const double dUm = (Ua[j + 1] - ua) - half * (phi[j + 1] - phi[j]);
         const double dU = ua > 0.0 ? dUp : ua < 0.0 ? dUm : 0.0;
@@ -293,7 +300,9 @@ PROJ_VECTOR_CLONES static void extrapolate(int N, const double *U, const double 
 
 /* The drift moves the surface with Q = U D(U, theta) over the whole step, so D belongs at
  * the step's middle: the first half kick made it at the step's start angle. theta at the
- * middle is taken to second order from the fluxes themselves, and D scales with
+ * middle is taken from the fluxes before the drift adds their surface dissipation (which is
+ * O(dx^2) of them where the surface is smooth: the estimate was measured within 6e-8 rad of
+ * the step's mean angle during an avalanche, 1e-8 of D), and D scales with
  * (cos theta)^(-1/5) (eq. 82), one factor for all faces. */
 static void midpoint_depth(drum *m, const drum_frame *f, double dt, double theta)
 {

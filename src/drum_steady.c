@@ -208,7 +208,9 @@ drum_status drum_steady_state(drum *m, double omega, double *umin_out)
          * at all from about 1 rad/s (N = 50 to 200, measured). Anderson mixing of depth one
          * takes the combination of the last two images whose residual G(a) - a is least:
          * a <- G(a) - gamma (G(a) - G(a_prev)), gamma = <r, r - r_prev> / |r - r_prev|^2.
-         * The sums run in mirror pairs, so that -Omega gives the mirrored state. */
+         * The sums run in mirror pairs, so that they add nothing to the steady state's
+         * asymmetry under -Omega, which the running sums of the fluxes and the root search
+         * leave at rounding (theta(0.3) + theta(-0.3) is 1e-16 rad at N = 50 and 100). */
         double gamma = 0.0;
         if (rounds > 0) {
             double num = 0.0, den = 0.0;

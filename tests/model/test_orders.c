@@ -8,7 +8,8 @@
  * levels the observed order of successive differences d_k = |s_{k+1} - s_k| is
  * p = log2(d_k / d_{k+1}); it needs no converged value.
  *
- * Space (cfl 0.4, so dt falls with dx and this is the order of the whole scheme): N = 50,
+ * Space (cfl 0.4, so dt falls with dx; the time error is far below the space error here, so
+ * this is the order in space, and only the time check below tests the order in time): N = 50,
  * 100, 200, 400. Measured with order = 2: d = 1.36e-3, 3.36e-4, 8.34e-5 deg, p = 2.02, 2.01;
  * order = 1: d = 9.47e-3, 4.50e-3, 2.20e-3 deg, p = 1.07 and 1.03 (the steady state alone gives
  * the same: p = 2.01 to 2.02 and 1.01 to 1.06 up to N = 1600). Checks: p in [1.7, 2.3] for
@@ -26,7 +27,9 @@
  * wanders from grid to grid (docs/accuracy.md); what order 2 buys there is a smaller error.
  * Measured: N = 200 to 400 moves it by 1.14e-3 deg at order 2 and by 2.33e-2 deg at order 1;
  * cfl 0.4, 0.2, 0.1 at N = 200 by 3.9e-5 and 4.9e-6 deg at order 2. Checks: order 2's grid
- * difference at most a tenth of order 1's, and its time differences under 1e-4 deg.
+ * difference at most a tenth of order 1's, and its time differences under 1e-4 deg. These are
+ * checks of size, not of order: the stepper that was first order in time passed them too
+ * (1.5e-3 against 2.3e-2 deg; 7.2e-5 and 6.9e-6 deg).
  *
  * The whole test is about 1 s of CPU. */
 #include "drum.h"
