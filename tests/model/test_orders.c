@@ -28,7 +28,7 @@
  * Measured: N = 200 to 400 moves it by 1.14e-3 deg at order 2 and by 2.33e-2 deg at order 1;
  * cfl 0.4, 0.2, 0.1 at N = 200 by 3.9e-5 and 4.9e-6 deg at order 2. Checks: order 2's grid
  * difference at most a tenth of order 1's, and its time differences under 1e-4 deg. These are
- * checks of size, not of order: the stepper that was first order in time passed them too
+ * checks of size, not of order: a stepper first order in time (that of commit 52d2d8c) passes them too
  * (1.5e-3 against 2.3e-2 deg; 7.2e-5 and 6.9e-6 deg).
  *
  * The whole test is about 1 s of CPU. */

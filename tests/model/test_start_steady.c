@@ -23,8 +23,8 @@
  *    the stepper took them, against a start from rest after 60 s, and over 10 s from the start.
  * 3. The steady start at order 2 on the grids N = 50 to 800 at 0.3 rad/s, and at N = 200 at
  *    1 rad/s: its fixed point of the surface dissipation settles on every one (the plain
- *    iteration contracted by 0.6 a round at 0.3 rad/s and N = 100, did not settle in its 40
- *    rounds, and the start was refused; at 1 rad/s it hardly contracted).
+ *    iteration contracts by only 0.6 a round at 0.3 rad/s and N = 100, and hardly at all at
+ *    1 rad/s: without the Anderson mixing it does not settle in 40 rounds there).
  * 4. Omega = 0: DRUM_WARNING, the pile at rest at theta_0; a new Omega before the first advance
  *    makes the steady state anew. Omega = 1e4 rad/s: no steady angle below 86 deg, DRUM_ERROR,
  *    the state left as it was. Omega = -0.3: the mirror of 0.3 (theta -> -theta, to rounding).
