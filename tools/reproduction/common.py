@@ -20,6 +20,14 @@ def tool(build_dir, *parts):
     return path
 
 
+def write_table(out_dir, name, lines, echo=True):
+    """Writes the lines of a figure's numbers to OUT_DIR/name, one a line, and prints them."""
+    with open(os.path.join(out_dir, name), "w") as f:
+        f.write("\n".join(lines) + "\n")
+    if echo:
+        print("\n".join(lines))
+
+
 def run(cmd, **kw):
     r = subprocess.run(cmd, capture_output=True, text=True, **kw)
     if r.returncode != 0:

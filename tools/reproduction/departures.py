@@ -21,7 +21,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from common import DEG, TOP, drumsim_run, stops  # noqa: E402
+from common import DEG, TOP, drumsim_run, stops, write_table  # noqa: E402
 
 R = 0.144
 TURN = 0.0873  # rad from theta_0 = 30 deg to theta_start = 35 deg
@@ -81,9 +81,7 @@ def main(argv):
     last = DEG * c["theta_stop"][-1]
     lines += ["", "# avalanche drop on the default scene (theta_start = 35 deg)",
               f"theta_stop of the last avalanche {last:.3f} deg: drop {35.0 - last:.3f} deg"]
-    with open(os.path.join(out, "departures.txt"), "w") as f:
-        f.write("\n".join(lines) + "\n")
-    print("\n".join(lines))
+    write_table(out, "departures.txt", lines)
     return 0
 
 

@@ -23,11 +23,11 @@ sys.path.insert(0, os.path.join(HERE, "..", "sweep"))
 import sweep  # noqa: E402
 import sweep_point  # noqa: E402
 import sweep_spec  # noqa: E402
+from common import DEG, write_table  # noqa: E402
 
 OMEGA_FIRST, OMEGA_LAST = 0.005, 0.35  # rad/s: Q from 52 to 3630 mm^2/s at R = 144 mm
-PHASE_AVALANCHING, PHASE_ABOVE = 0.1, 0.18  # rad/s, either side of Omega_c (about 0.173 rad/s)
+PHASE_AVALANCHING, PHASE_ABOVE = 0.1, 0.18  # rad/s, either side of Omega_c (about 0.170 rad/s)
 PHASE_SECONDS = 40.0
-DEG = 180.0 / math.pi
 
 
 def run_sweep(build, out, rates, workers):
@@ -111,9 +111,7 @@ def summary(out, rows, R, phases, wall, workers):
         th, thd = s["theta"] * DEG, s["theta_dot"] * DEG
         lines.append("phase Omega %g rad/s: theta %.3f to %.3f deg, theta_dot %.3f to %.3f deg/s, %d releases in %g s"
                      % (omega, th.min(), th.max(), thd.min(), thd.max(), int(s["avalanches"][-1]), PHASE_SECONDS))
-    path = os.path.join(out, "fig10.txt")
-    with open(path, "w") as f:
-        f.write("\n".join(lines) + "\n")
+    write_table(out, "fig10.txt", lines, echo=False)
     return lines
 
 

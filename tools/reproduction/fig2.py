@@ -16,7 +16,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from common import DEG, TOP, drumsim_run, stops  # noqa: E402
+from common import DEG, TOP, drumsim_run, stops, write_table  # noqa: E402
 
 OMEGAS = ("0.019", "0.034", "0.049", "0.064", "0.079")
 
@@ -66,9 +66,7 @@ def main(argv):
     fig.suptitle("Fig. 2 reproduced: theta(t), R = 144 mm, W = 110 mm, d = 2 mm, from rest at 30 deg")
     fig.tight_layout()
     fig.savefig(os.path.join(out, "fig2.png"), dpi=100)
-    with open(os.path.join(out, "fig2.txt"), "w") as f:
-        f.write("\n".join(lines) + "\n")
-    print("\n".join(lines))
+    write_table(out, "fig2.txt", lines)
     return 0
 
 

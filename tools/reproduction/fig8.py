@@ -21,7 +21,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from common import DEG, read_csv, run, tool  # noqa: E402
+from common import DEG, read_csv, run, tool, write_table  # noqa: E402
 
 SNAPSHOTS = 8
 
@@ -74,9 +74,7 @@ def main(argv):
     fig.savefig(os.path.join(out, "fig8.png"), dpi=100)
     lines = [h.lstrip("# ") for h in header] + ["t [s]  theta [deg]  max D [mm]"]
     lines += [f"{t:.4f}  {th:.3f}  {d:.2f}" for t, th, d in rows]
-    with open(os.path.join(out, "fig8.txt"), "w") as f:
-        f.write("\n".join(lines) + "\n")
-    print("\n".join(lines))
+    write_table(out, "fig8.txt", lines)
     return 0
 
 
