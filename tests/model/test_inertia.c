@@ -46,6 +46,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 
+#include "p2_surface_kit.h"
 #include "testkit.h"
 
 static const double U_RND = 0x1p-53;
@@ -81,15 +82,7 @@ int main(void)
     /* 2. P2 surface */
     const int N = m->c.N;
     const double dx = m->c.dx, A = 0.01;
-    double mean = 0.0;
-    for (int i = 0; i < N; i++) {
-        const double s = m->x[i] / R;
-        m->h[i] = A * (3.0 * s * s - 1.0) * 0.5;
-        mean += m->h[i];
-    }
-    mean /= N;
-    for (int i = 0; i < N; i++) m->h[i] -= mean;
-    m->out_valid = 0;
+    set_p2_surface(m, A);
     drum_outputs(m, y);
     const double Ic = K * (M_PI * R * R * R * R / 4.0 + 4.0 * A * R * R * R / 15.0 + 4.0 * A * A * A * R / 105.0);
     const double E = K * (-R * A * dx * dx / 3.0 - A * A * A * dx * dx / (5.0 * R));

@@ -62,6 +62,7 @@
 #include <math.h>
 #include <stdio.h>
 
+#include "p2_surface_kit.h"
 #include "testkit.h"
 
 static const double A = 0.01; /* amplitude of the P2 surface [m] */
@@ -77,16 +78,7 @@ static double torque_of(int N, double theta)
     p[DRUM_P_theta_0] = theta;
     drum *m = drum_create(p, 0.0, NULL, NULL);
     if (!m) return NAN;
-    const double R = m->c.R;
-    double mean = 0.0;
-    for (int i = 0; i < N; i++) {
-        const double s = m->x[i] / R;
-        m->h[i] = A * (3.0 * s * s - 1.0) * 0.5;
-        mean += m->h[i];
-    }
-    mean /= N;
-    for (int i = 0; i < N; i++) m->h[i] -= mean;
-    m->out_valid = 0;
+    set_p2_surface(m, A);
     double y[DRUM_Y_COUNT];
     drum_outputs(m, y);
     if (!(m->regime == REGIME_REST && y[DRUM_Y_theta] == theta))
